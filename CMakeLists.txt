@@ -1,0 +1,55 @@
+# The C-LGMD hardware-in-the-loop rig.
+#
+# One tree, two kinds of build:
+#   host  (default): firmware host builds, emulators, rig, tools, tests, benchmarks
+#   board (-DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-arm-none-eabi.cmake):
+#         the portable libraries and the two firmware images for the STM32F407
+# Each top-level folder owns one job (docs/ARCHITECTURE.md); a folder joins the
+# build when it has a CMakeLists.txt, so work in progress elsewhere never
+# breaks a folder that is finished.
+cmake_minimum_required(VERSION 3.25)
+project(lgmd_rig VERSION 0.1.0 LANGUAGES C CXX ASM)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(ProjectWarnings)   # rig_warnings(target), rig_firmware_flags(target)
+
+# True when this is the arm-none-eabi board build (set by the toolchain file).
+if(RIG_BOARD_BUILD)
+  message(STATUS "lgmd_rig: board build for ${RIG_BOARD_MCU}")
+else()
+  set(RIG_BOARD_BUILD OFF)
+endif()
+
+# Public research stimuli live outside the repository (a clone stands alone);
+# tests that read them carry the CTest label "stimuli".
+set(LGMD_STIMULI_DIR "${CMAKE_SOURCE_DIR}/../shared/data/lgmd-stimuli"
+    CACHE PATH "Folder with the public LGMD stimuli (da.avi, la.avi, ...)")
+
+option(RIG_BUILD_TESTS "Build the unit and trial tests" ON)
+option(RIG_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(RIG_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+
+if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
+  include(HostDependencies)  # OpenCV, Eigen3, Bullet (one precision), GTest, benchmark
+endif()
+
+# Order follows the dependency rule: protocols <- hal <- firmware <- rig.
+foreach(dir protocols hal lgmd emulators fc_firmware rig)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(NOT RIG_BOARD_BUILD AND RIG_BUILD_TESTS AND NOT RIG_FUZZ)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+# emulators: every subfolder with a CMakeLists.txt is one component (one job each).
+if(RIG_BOARD_BUILD OR RIG_FUZZ)
+  return()  # host-only code
+endif()
+file(GLOB _parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *)
+list(SORT _parts)
+foreach(part IN LISTS _parts)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${part}
+     AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
