@@ -43,7 +43,12 @@ if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
 endif()
 
 # Order follows the dependency rule: protocols <- hal <- firmware <- rig.
-foreach(dir protocols hal lgmd emulators fc_firmware rig)
+# A fuzzing build (clang, -DRIG_FUZZ=ON) holds only the decoders under fuzz.
+set(_rig_folders protocols hal lgmd emulators fc_firmware rig)
+if(RIG_FUZZ)
+  set(_rig_folders protocols)
+endif()
+foreach(dir IN LISTS _rig_folders)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
