@@ -1,0 +1,218 @@
+#include "scenario/load.hpp"
+
+#include <filesystem>
+#include <limits>
+
+namespace rig::scenario {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kBig = 1e6;
+// The arena and everything in it must fit a room-sized box; a value outside
+// this is a typo (mm for m), not a scene.
+constexpr double kMaxCoordinate_m = 100.0;
+
+const std::vector<std::string> kTextures = {"checker", "stripes", "noise", "plain", "bricks"};
+const std::vector<std::string> kCommands = {"up", "down", "left", "right"};
+
+ObstacleShape read_shape(Fields& f) {
+  return f.choice_or("shape", "box", {"box", "cylinder"}) == "cylinder" ? ObstacleShape::cylinder
+                                                                       : ObstacleShape::box;
+}
+
+ArenaSpec read_arena(Fields& f) {
+  ArenaSpec a;
+  if (auto size = f.opt_vec3("size_m", 1.0, kMaxCoordinate_m)) a.size_m = *size;
+  a.floor_texture = f.choice_or("floor_texture", a.floor_texture, kTextures);
+  a.wall_texture = f.choice_or("wall_texture", a.wall_texture, kTextures);
+  f.finish();
+  return a;
+}
+
+ObstacleSpec read_obstacle(Fields& f, size_t index) {
+  ObstacleSpec o;
+  o.name = f.string_or("name", "obstacle" + std::to_string(index));
+  o.shape = read_shape(f);
+  o.center_m = f.get_vec3("center_m", -kMaxCoordinate_m, kMaxCoordinate_m);
+  o.size_m = f.get_vec3("size_m", 0.001, kMaxCoordinate_m);
+  o.texture = f.choice_or("texture", o.texture, kTextures);
+  f.finish();
+  return o;
+}
+
+IntruderSpec read_intruder(Fields& f, size_t index) {
+  IntruderSpec in;
+  in.name = f.string_or("name", "intruder" + std::to_string(index));
+  in.shape = read_shape(f);
+  in.size_m = f.get_vec3("size_m", 0.001, kMaxCoordinate_m);
+  in.texture = f.choice_or("texture", in.texture, kTextures);
+  auto points = f.seq_of_maps("path");
+  if (points.empty()) f.error("path", "needs at least one {t_s, position_m} point");
+  double last_t = -1.0;
+  for (auto& p : points) {
+    Waypoint w;
+    w.t_s = p.get_number("t_s", 0.0, kBig);
+    w.position_m = p.get_vec3("position_m", -kMaxCoordinate_m, kMaxCoordinate_m);
+    if (w.t_s <= last_t) p.error("t_s", "times along a path must increase");
+    last_t = w.t_s;
+    p.finish();
+    in.path.push_back(w);
+  }
+  f.finish();
+  return in;
+}
+
+MissionSpec read_mission(Fields& f) {
+  MissionSpec m;
+  const std::string kind = f.get_choice("kind", {"hover", "forward", "waypoints"});
+  m.kind = kind == "forward"     ? MissionKind::forward
+           : kind == "waypoints" ? MissionKind::waypoints
+                                 : MissionKind::hover;
+  if (auto start = f.opt_vec3("start_m", -kMaxCoordinate_m, kMaxCoordinate_m)) m.start_m = *start;
+  m.start_yaw_deg = f.number_or("start_yaw_deg", 0.0, -180.0, 180.0);
+  m.altitude_m = f.number_or("altitude_m", m.altitude_m, 0.2, 10.0);
+  if (m.kind == MissionKind::forward) {
+    m.forward_speed_mps = f.get_number("forward_speed_mps", 0.0, 3.0);
+    m.forward_start_s = f.number_or("forward_start_s", 0.0, 0.0, kBig);
+  }
+  if (m.kind == MissionKind::waypoints) {
+    auto points = f.seq_of_maps("waypoints");
+    if (points.empty()) f.error("waypoints", "needs at least one {position_m}");
+    for (auto& p : points) {
+      m.waypoints_m.push_back(p.get_vec3("position_m", -kMaxCoordinate_m, kMaxCoordinate_m));
+      p.finish();
+    }
+  }
+  m.land_at_end = f.bool_or("land_at_end", false);
+  f.finish();
+  return m;
+}
+
+CameraSpec read_camera(Fields& f) {
+  CameraSpec c;
+  c.width_px = static_cast<uint16_t>(f.integer_or("width_px", c.width_px, 8, 640));
+  c.height_px = static_cast<uint16_t>(f.integer_or("height_px", c.height_px, 8, 480));
+  c.horizontal_fov_deg = f.number_or("horizontal_fov_deg", c.horizontal_fov_deg, 10.0, 170.0);
+  c.fps = f.number_or("fps", c.fps, 1.0, 120.0);
+  if (auto mount = f.opt_vec3("mount_offset_m", -1.0, 1.0)) c.mount_offset_m = *mount;
+  f.finish();
+  return c;
+}
+
+LinkSpec read_link(Fields& f) {
+  LinkSpec l;
+  l.baud = static_cast<uint32_t>(f.integer_or("baud", l.baud, 1200, 4000000));
+  l.latency_s = f.number_or("latency_s", 0.0, 0.0, 1.0);
+  if (auto faults = f.opt_map("faults")) {
+    LinkFaults& x = l.faults;
+    x.bit_error_rate = faults->number_or("bit_error_rate", 0.0, 0.0, 0.5);
+    x.byte_drop_rate = faults->number_or("byte_drop_rate", 0.0, 0.0, 1.0);
+    x.garbage_rate = faults->number_or("garbage_rate", 0.0, 0.0, 1.0);
+    x.duplicate_rate = faults->number_or("duplicate_rate", 0.0, 0.0, 1.0);
+    for (auto& w : faults->seq_of_maps("silent_windows")) {
+      const double from = w.get_number("from_s", 0.0, kBig);
+      const double to = w.get_number("to_s", 0.0, kBig);
+      if (to <= from) w.error("to_s", "must be after from_s");
+      x.silent_windows_s.push_back({from, to});
+      w.finish();
+    }
+    faults->finish();
+  }
+  f.finish();
+  return l;
+}
+
+std::string resolve_relative(const std::string& base_file, const std::string& p) {
+  if (p.empty()) return p;
+  fs::path path(p);
+  if (path.is_absolute()) return p;
+  return (fs::path(base_file).parent_path() / path).lexically_normal().string();
+}
+
+std::string resolve_vehicle(Fields& f, const std::string& scenario_file,
+                            const std::string& fixtures_dir) {
+  const std::string v = f.string_or("vehicle", "quad330");
+  std::string resolved;
+  if (v.find('/') == std::string::npos && v.find(".yaml") == std::string::npos) {
+    resolved = (fs::path(fixtures_dir) / "vehicles" / (v + ".yaml")).string();
+  } else {
+    resolved = resolve_relative(scenario_file, v);
+  }
+  if (!fs::exists(resolved)) f.error("vehicle", "no vehicle file at " + resolved);
+  return resolved;
+}
+
+}  // namespace
+
+std::optional<Scenario> load_scenario(const std::string& path, const std::string& fixtures_dir,
+                                      Diagnostics& diag) {
+  const auto root = load_yaml_file(path, diag);
+  if (!root) return std::nullopt;
+  Fields top(*root, path, "", diag);
+
+  Scenario s;
+  s.file = path;
+  s.name = top.get_string("name");
+  s.description = top.string_or("description", "");
+  s.seed = static_cast<uint64_t>(
+      top.integer_or("seed", 1, 0, std::numeric_limits<int64_t>::max()));
+  s.duration_s = top.get_number("duration_s", 0.1, 3600.0);
+  s.vehicle_file = resolve_vehicle(top, path, fixtures_dir);
+
+  if (auto arena = top.opt_map("arena")) s.arena = read_arena(*arena);
+  size_t i = 0;
+  for (auto& o : top.seq_of_maps("obstacles")) s.obstacles.push_back(read_obstacle(o, i++));
+  i = 0;
+  for (auto& in : top.seq_of_maps("intruders")) s.intruders.push_back(read_intruder(in, i++));
+  if (auto mission = top.opt_map("mission")) {
+    s.mission = read_mission(*mission);
+  } else {
+    top.error("mission", "missing (a mapping with at least kind: hover|forward|waypoints)");
+  }
+  if (auto camera = top.opt_map("camera")) s.camera = read_camera(*camera);
+  if (auto links = top.opt_map("links")) {
+    if (auto d = links->opt_map("detector_fc")) s.detector_link = read_link(*d);
+    if (auto r = links->opt_map("radio")) s.radio_link = read_link(*r);
+    links->finish();
+  }
+  if (auto bus = top.opt_map("sensor_bus")) {
+    s.sensor_bus = bus->choice_or("transport", "internal", {"internal", "socketcan"}) == "socketcan"
+                       ? SensorBus::socketcan
+                       : SensorBus::internal;
+    s.can_interface = bus->string_or("interface", s.can_interface);
+    bus->finish();
+  }
+  if (auto lgmd = top.opt_map("lgmd")) {
+    s.lgmd.avoidance = lgmd->bool_or("avoidance", true);
+    const std::string params = lgmd->string_or("params", "");
+    s.lgmd.params_file = resolve_relative(path, params);
+    if (!params.empty() && !fs::exists(s.lgmd.params_file))
+      lgmd->error("params", "no parameter file at " + s.lgmd.params_file);
+    lgmd->finish();
+  }
+  if (auto pass = top.opt_map("pass")) {
+    s.pass.no_collision = pass->bool_or("no_collision", true);
+    s.pass.min_clearance_m = pass->number_or("min_clearance_m", 0.0, 0.0, 10.0);
+    s.pass.escape_required = pass->bool_or("escape_required", false);
+    s.pass.escape_allowed = pass->string_list("escape_allowed", kCommands);
+    pass->finish();
+  }
+  top.finish();
+
+  // Cross-field checks that a schema of single fields cannot express.
+  const auto& a = s.arena.size_m;
+  const auto inside = [&](const Vec3& p) {
+    return p[0] > -a[0] / 2 && p[0] < a[0] / 2 && p[1] > -a[1] / 2 && p[1] < a[1] / 2 &&
+           p[2] >= 0.0 && p[2] < a[2];
+  };
+  if (!inside(s.mission.start_m)) top.error("mission", "start_m lies outside the arena");
+  if (s.mission.altitude_m >= a[2]) top.error("mission", "altitude_m is above the arena ceiling");
+  for (const auto& o : s.obstacles)
+    if (!inside(o.center_m)) top.error("obstacles", o.name + ": center_m lies outside the arena");
+
+  if (!diag.ok()) return std::nullopt;
+  return s;
+}
+
+}  // namespace rig::scenario

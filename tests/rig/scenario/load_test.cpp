@@ -1,0 +1,162 @@
+// The scenario loader: a good file reads back field by field; every kind of
+// mistake is reported with the file, the line and the field path.
+#include "scenario/load.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using rig::scenario::Diagnostics;
+using rig::scenario::load_scenario;
+
+namespace {
+
+class ScenarioLoad : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("scenario_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_ / "vehicles");
+    std::ofstream(dir_ / "vehicles" / "quad330.yaml") << "mass_kg: 1.0\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& text) {
+    const fs::path p = dir_ / "s.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::optional<rig::scenario::Scenario> load(const std::string& text, Diagnostics& diag) {
+    return load_scenario(write(text), dir_.string(), diag);
+  }
+  fs::path dir_;
+};
+
+const char* kGood = R"(name: left-box
+description: a box to the left of the route
+seed: 7
+duration_s: 12.5
+vehicle: quad330
+arena: {size_m: [10, 6, 3], floor_texture: noise, wall_texture: stripes}
+obstacles:
+  - {name: pole, shape: cylinder, center_m: [3, 0.5, 1.5], size_m: [0.2, 0.2, 3]}
+intruders:
+  - name: ball
+    size_m: [0.3, 0.3, 0.3]
+    path:
+      - {t_s: 0, position_m: [3, 2, 1]}
+      - {t_s: 4, position_m: [0.5, 0, 1]}
+mission: {kind: forward, altitude_m: 1.2, forward_speed_mps: 0.5, forward_start_s: 3}
+camera: {width_px: 99, height_px: 72, horizontal_fov_deg: 70}
+links:
+  detector_fc:
+    baud: 57600
+    faults: {bit_error_rate: 1e-5, silent_windows: [{from_s: 2, to_s: 3}]}
+lgmd: {avoidance: false}
+pass: {no_collision: true, min_clearance_m: 0.05, escape_allowed: [right, up]}
+)";
+
+TEST_F(ScenarioLoad, GoodFileReadsBackEveryField) {
+  Diagnostics diag;
+  auto s = load(kGood, diag);
+  ASSERT_TRUE(s.has_value()) << diag.joined();
+  EXPECT_EQ(s->name, "left-box");
+  EXPECT_EQ(s->seed, 7u);
+  EXPECT_DOUBLE_EQ(s->duration_s, 12.5);
+  EXPECT_EQ(s->vehicle_file, (dir_ / "vehicles" / "quad330.yaml").string());
+  EXPECT_EQ(s->arena.wall_texture, "stripes");
+  ASSERT_EQ(s->obstacles.size(), 1u);
+  EXPECT_EQ(s->obstacles[0].shape, rig::scenario::ObstacleShape::cylinder);
+  EXPECT_DOUBLE_EQ(s->obstacles[0].center_m[1], 0.5);
+  ASSERT_EQ(s->intruders.size(), 1u);
+  ASSERT_EQ(s->intruders[0].path.size(), 2u);
+  EXPECT_DOUBLE_EQ(s->intruders[0].path[1].t_s, 4.0);
+  EXPECT_EQ(s->mission.kind, rig::scenario::MissionKind::forward);
+  EXPECT_DOUBLE_EQ(s->mission.forward_speed_mps, 0.5);
+  EXPECT_EQ(s->camera.width_px, 99);
+  EXPECT_DOUBLE_EQ(s->camera.horizontal_fov_deg, 70.0);
+  EXPECT_EQ(s->detector_link.baud, 57600u);
+  EXPECT_DOUBLE_EQ(s->detector_link.faults.bit_error_rate, 1e-5);
+  ASSERT_EQ(s->detector_link.faults.silent_windows_s.size(), 1u);
+  EXPECT_FALSE(s->lgmd.avoidance);
+  EXPECT_EQ(s->pass.escape_allowed, (std::vector<std::string>{"right", "up"}));
+}
+
+TEST_F(ScenarioLoad, UnknownFieldIsNamedWithItsLine) {
+  Diagnostics diag;
+  auto s = load("name: x\nduration_s: 5\nduraton_s: 6\nmission: {kind: hover}\n", diag);
+  EXPECT_FALSE(s.has_value());
+  ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+  EXPECT_NE(diag.errors[0].find("s.yaml:3: duraton_s: unknown field"), std::string::npos)
+      << diag.errors[0];
+}
+
+TEST_F(ScenarioLoad, OutOfRangeNestedFieldIsNamedWithPathAndLine) {
+  Diagnostics diag;
+  auto s = load(
+      "name: x\nduration_s: 5\nmission: {kind: hover}\nobstacles:\n"
+      "  - {center_m: [1, 0, 1], size_m: [0.2, 0.2, 0.2]}\n"
+      "  - {center_m: [1, 0, 1], size_m: [0.2, -1, 0.2]}\n",
+      diag);
+  EXPECT_FALSE(s.has_value());
+  ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+  EXPECT_NE(diag.errors[0].find(":6: obstacles[1].size_m: component 1 = -1 is outside"),
+            std::string::npos)
+      << diag.errors[0];
+}
+
+TEST_F(ScenarioLoad, EveryMistakeIsReportedAtOnce) {
+  Diagnostics diag;
+  auto s = load("duration_s: fast\nmission: {kind: orbit}\ncamera: {fps: 0}\n", diag);
+  EXPECT_FALSE(s.has_value());
+  const std::string all = diag.joined();
+  EXPECT_NE(all.find("name: missing"), std::string::npos) << all;
+  EXPECT_NE(all.find(":1: duration_s: expected a number, got 'fast'"), std::string::npos) << all;
+  EXPECT_NE(all.find(":2: mission.kind: 'orbit' is not one of: hover, forward, waypoints"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find(":3: camera.fps: 0 is outside"), std::string::npos) << all;
+}
+
+TEST_F(ScenarioLoad, SyntaxErrorGivesTheLine) {
+  Diagnostics diag;
+  auto s = load("name: x\nmission: {kind: hover\nduration_s: 3\n", diag);
+  EXPECT_FALSE(s.has_value());
+  ASSERT_FALSE(diag.errors.empty());
+  EXPECT_NE(diag.errors[0].find("YAML syntax"), std::string::npos) << diag.errors[0];
+}
+
+TEST_F(ScenarioLoad, MissingFileAndMissingVehicleAreErrors) {
+  Diagnostics diag;
+  EXPECT_FALSE(load_scenario((dir_ / "nope.yaml").string(), dir_.string(), diag).has_value());
+  EXPECT_NE(diag.joined().find("nope.yaml: cannot open"), std::string::npos);
+
+  Diagnostics diag2;
+  EXPECT_FALSE(load("name: x\nduration_s: 2\nvehicle: quad999\nmission: {kind: hover}\n", diag2)
+                   .has_value());
+  EXPECT_NE(diag2.joined().find("vehicle: no vehicle file at"), std::string::npos)
+      << diag2.joined();
+}
+
+TEST_F(ScenarioLoad, CrossFieldChecks) {
+  Diagnostics diag;
+  auto s = load(
+      "name: x\nduration_s: 2\narena: {size_m: [4, 4, 2]}\n"
+      "mission: {kind: hover, altitude_m: 2.5}\n"
+      "obstacles: [{name: far, center_m: [9, 0, 1], size_m: [1, 1, 1]}]\n"
+      "intruders: [{size_m: [1,1,1], path: [{t_s: 2, position_m: [0,0,1]}, "
+      "{t_s: 1, position_m: [0,0,1]}]}]\n",
+      diag);
+  EXPECT_FALSE(s.has_value());
+  const std::string all = diag.joined();
+  EXPECT_NE(all.find("altitude_m is above the arena ceiling"), std::string::npos) << all;
+  EXPECT_NE(all.find("far: center_m lies outside the arena"), std::string::npos) << all;
+  EXPECT_NE(all.find("intruders[0].path[1].t_s: times along a path must increase"),
+            std::string::npos)
+      << all;
+}
+
+}  // namespace
