@@ -1,0 +1,156 @@
+#pragma once
+// The C-LGMD model's parameters: the one table of this module.
+//
+// Every field carries its unit, its valid range (checked by check_params()
+// and by the YAML loader, both from kFloatParams / kIntParams below) and its
+// source. docs/LGMD_MODEL.md is the specification; docs/lgmd.md records what
+// was calibrated away from its defaults, and why.
+//
+// Portable: no heap, no exceptions, no RTTI (builds for the STM32F4 board).
+#include <cstdint>
+
+namespace lgmd {
+
+// How K_f0 is mapped to kappa_f in [0, 255] (seed eq. 10).
+enum class Normalisation : uint8_t {
+  // A bounded, monotone reading of seed eq. 10 (as printed it is unbounded):
+  //   kappa = 255 * max(0, tanh((sqrt(K0) - C1*sqrt(n_cell)) / (C2*sqrt(n_cell))))
+  tanh_reading = 0,
+  // Yue & Rind 2006: kappa = 255 * 1 / (1 + exp(-K0 / n_cell)) (C1, C2 unused;
+  // note that a still scene maps to 127.5, not 0).
+  sigmoid_classic = 1,
+};
+
+// Which subfield the escape command flees from (DCMD).
+enum class EscapePolicy : uint8_t {
+  // Seed Algorithm 1: move toward the least excited C-LGMD; the comparison
+  // order is U, D, L, R with ">=" so that ties go to the later one.
+  algorithm1_least = 0,
+  // For comparison: move away from the most excited C-LGMD (strongest L ->
+  // right, R -> left, U -> down, D -> up). Ties go to the earlier of U, D, L, R.
+  opposite_of_strongest = 1,
+};
+
+// The selectivity rule that separates approach from recession, translation
+// and onsets (docs/LGMD_MODEL.md, "Known limits").
+enum class Selectivity : uint8_t {
+  off = 0,  // the plain model: a spike is kappa >= T_s (and FFI quiet)
+  // A spike counts only while the unnormalised potential K_f0 keeps growing:
+  // K_f0 >= rise_ratio * K_{f-1,0}. Looming edges accelerate, so K grows
+  // frame after frame until contact; a receding object's K falls, a translating
+  // one's stays flat. Source: the "potential keeps rising across the n_sp
+  // frames" rule named in docs/LGMD_MODEL.md (cf. the looming-acceleration
+  // argument of Gabbiani et al. 2002 and the rising-excitation checks in the
+  // LGMD models of Fu et al.).
+  rising_potential = 1,
+};
+
+constexpr const char* to_string(Normalisation n) {
+  return n == Normalisation::tanh_reading ? "tanh_reading" : "sigmoid_classic";
+}
+constexpr const char* to_string(EscapePolicy p) {
+  return p == EscapePolicy::algorithm1_least ? "algorithm1_least" : "opposite_of_strongest";
+}
+constexpr const char* to_string(Selectivity s) {
+  return s == Selectivity::off ? "off" : "rising_potential";
+}
+
+struct Params {
+  // -- S layer ---------------------------------------------------------------
+  // W_I: weight of the delayed inhibition, S = E - W_I * I.  [-], 0..5.
+  // Source: public LGMD code of Fu et al. (0.3-0.8); LGMD_MODEL.md default 0.3.
+  float w_i = 0.3f;
+
+  // -- G layer (Yue & Rind 2006) ---------------------------------------------
+  // C_w: divisor of max|Ce| in omega = delta_c + max|Ce| / C_w.  [-], 0.01..1000.
+  float c_w = 4.0f;
+  // delta_c: floor of omega (avoids division by zero).  [-], 1e-6..1000.
+  float delta_c = 0.01f;
+  // C_de: decay coefficient in the grouping threshold G*C_de >= T_de.  [-], 0.001..100.
+  float c_de = 0.5f;
+  // T_de: grouping threshold.  [luminance units], 0..10000.
+  float t_de = 15.0f;
+
+  // -- FFI (Yue & Rind 2006; Colias board code) --------------------------------
+  // T_FFI: no spike while sum|P_{f-1}| / n_cell > T_FFI.  [luminance units per
+  // cell], 0..255.
+  float t_ffi = 10.0f;
+
+  // -- Normalisation (seed eq. 10, read as a bounded tanh) ---------------------
+  Normalisation normalisation = Normalisation::tanh_reading;
+  // C1: offset of the tanh reading, in sqrt(K0 / n_cell) units.  [sqrt(lum)], 0..100.
+  // Calibrated (docs/lgmd.md): the level of sqrt(K0/n) below which nothing registers.
+  float c1 = 0.5f;
+  // C2: gain (width) of the tanh reading, in sqrt(K0 / n_cell) units.  [sqrt(lum)], 0.001..100.
+  // Calibrated (docs/lgmd.md).
+  float c2 = 4.0f;
+
+  // -- Spikes and collision (seed eq. 15-16) -----------------------------------
+  // T_s: spike threshold on kappa.  [kappa units, 0-255 scale], 0..255.
+  // Calibrated (docs/lgmd.md) for small off-centre approaching objects.
+  float t_s = 100.0f;
+  // n_sp: a collision needs this many consecutive spiking frames.  [frames], 1..32.
+  // Source: Colias board code.
+  uint8_t n_sp = 4;
+
+  // -- Selectivity (LGMD_MODEL.md "Known limits") ------------------------------
+  Selectivity selectivity = Selectivity::rising_potential;
+  // rise_ratio: with rising_potential, a frame spikes only if
+  // K_f0 >= rise_ratio * K_{f-1,0}.  [-], 1..10. Calibrated (docs/lgmd.md).
+  float rise_ratio = 1.05f;
+
+  // -- Escape (seed Algorithm 1) -----------------------------------------------
+  EscapePolicy escape_policy = EscapePolicy::algorithm1_least;
+  // speed_0: magnitude of the commanded body velocity.  [m/s], 0..5.
+  // Chosen for the 33 cm quadcopter (LGMD_MODEL.md).
+  float speed0_m_s = 0.5f;
+
+  // -- Timing ----------------------------------------------------------------
+  // Camera frame rate; used only to stamp t_s in outputs.  [Hz], 1..1000.
+  // Source: Colias LGMD board code (OV7670 at 30 Hz).
+  float frame_rate_hz = 30.0f;
+};
+
+// Range table, shared by check_params() and the YAML loader (lgmd/yaml).
+struct FloatParamSpec {
+  const char* name;  // key in YAML files and CSV headers
+  float Params::*member;
+  float min;
+  float max;
+  const char* unit;
+};
+
+inline constexpr FloatParamSpec kFloatParams[] = {
+    {"w_i", &Params::w_i, 0.0f, 5.0f, "-"},
+    {"c_w", &Params::c_w, 0.01f, 1000.0f, "-"},
+    {"delta_c", &Params::delta_c, 1e-6f, 1000.0f, "-"},
+    {"c_de", &Params::c_de, 0.001f, 100.0f, "-"},
+    {"t_de", &Params::t_de, 0.0f, 10000.0f, "luminance units"},
+    {"t_ffi", &Params::t_ffi, 0.0f, 255.0f, "luminance units per cell"},
+    {"c1", &Params::c1, 0.0f, 100.0f, "sqrt(luminance units)"},
+    {"c2", &Params::c2, 0.001f, 100.0f, "sqrt(luminance units)"},
+    {"t_s", &Params::t_s, 0.0f, 255.0f, "kappa units"},
+    {"rise_ratio", &Params::rise_ratio, 1.0f, 10.0f, "-"},
+    {"speed0_m_s", &Params::speed0_m_s, 0.0f, 5.0f, "m/s"},
+    {"frame_rate_hz", &Params::frame_rate_hz, 1.0f, 1000.0f, "Hz"},
+};
+
+struct IntParamSpec {
+  const char* name;
+  uint8_t Params::*member;
+  uint8_t min;
+  uint8_t max;
+  const char* unit;
+};
+
+inline constexpr uint8_t kMaxSpikeHistory = 32;
+
+inline constexpr IntParamSpec kIntParams[] = {
+    {"n_sp", &Params::n_sp, 1, kMaxSpikeHistory, "frames"},
+};
+
+// nullptr when every field is in range (and finite); otherwise a static
+// message naming the first bad field, e.g. "c2 out of range [0.001, 100]".
+const char* check_params(const Params& p);
+
+}  // namespace lgmd
