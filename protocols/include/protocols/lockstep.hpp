@@ -124,8 +124,7 @@ constexpr uint8_t kDoneStopping = 0x08;     // firmware returned from firmware_m
 
 // Done, body 24 bytes fixed + entries:
 //   sequence u32 (the grant's), flags u8, n_tx_runs u8, n_pin_events u8,
-//   n_pwm_events u8, now_us u64,
-//   can_tx[2] u16 each, reserved u32 (0),
+//   reserved u8 (0), now_us u64, can_tx[2] u16 each, n_pwm_events u32,
 //   then n_tx_runs ByteRun, n_pin_events PinEvent, n_pwm_events PwmEvent.
 // now_us is the firmware's clock: the grant's end_us, or later when a
 // blocking transaction ran past it. The port has written every byte of every
