@@ -347,6 +347,20 @@ DecodeResult decode(const uint8_t* packet, size_t n, Fault& out) {
   return finish(r);
 }
 
+size_t encode(const BusTime& m, uint8_t* out, size_t cap) {
+  Writer w{out, cap};
+  write_header(w, MessageType::bus_time);
+  w.u64(m.now_us);
+  return finish(w);
+}
+
+DecodeResult decode(const uint8_t* packet, size_t n, BusTime& out) {
+  Reader r{packet, n};
+  read_header(r, MessageType::bus_time);
+  out.now_us = r.u64();
+  return finish(r);
+}
+
 Fault make_fault(FaultCode code, const char* text) {
   Fault f;
   f.code = code;

@@ -40,6 +40,7 @@ enum class MessageType : uint8_t {
   done = 3,      // port -> rig: reached the grant's end; what it output
   shutdown = 4,  // rig -> port: stop (Board::running() becomes false)
   fault = 5,     // port -> rig: the port cannot go on (then it exits)
+  bus_time = 6,  // port -> rig: sent just before each sensor-bus request
 };
 
 // A run of bytes on one USART, complete back to back: byte i is complete at
@@ -146,6 +147,15 @@ constexpr size_t kDoneFixedBytes = 24;
 
 // Shutdown, empty body.
 
+// BusTime, body 8 bytes: now_us u64. The port sends it on the lockstep socket
+// immediately before the frames of each sensor-bus request, so the rig's
+// sensor-bus server hands the emulators the simulated time at which the
+// transaction starts (the CAN frames of protocols/sensor_bus.hpp carry none).
+struct BusTime {
+  TimeUs now_us = 0;
+};
+constexpr size_t kBusTimeBodyBytes = 8;
+
 // Fault, body: code u16, text_bytes u16, text (not NUL-terminated).
 enum class FaultCode : uint16_t {
   protocol = 1,       // a message from the rig did not decode
@@ -187,12 +197,14 @@ size_t encode(const Grant& m, uint8_t* out, size_t cap);
 size_t encode(const Done& m, uint8_t* out, size_t cap);
 size_t encode_shutdown(uint8_t* out, size_t cap);
 size_t encode(const Fault& m, uint8_t* out, size_t cap);
+size_t encode(const BusTime& m, uint8_t* out, size_t cap);
 
 DecodeResult decode(const uint8_t* packet, size_t n, Hello& out);
 DecodeResult decode(const uint8_t* packet, size_t n, Grant& out);
 DecodeResult decode(const uint8_t* packet, size_t n, Done& out);
 DecodeResult decode_shutdown(const uint8_t* packet, size_t n);
 DecodeResult decode(const uint8_t* packet, size_t n, Fault& out);
+DecodeResult decode(const uint8_t* packet, size_t n, BusTime& out);
 
 // Builds a Fault from text (truncated to kMaxFaultText).
 Fault make_fault(FaultCode code, const char* text);

@@ -130,6 +130,14 @@ TEST(Lockstep, HelloShutdownFaultRoundTrip) {
   EXPECT_EQ(n, ls::kHeaderBytes);
   EXPECT_TRUE(ls::decode_shutdown(buf, n).ok());
 
+  n = ls::encode(ls::BusTime{0x0102030405060708ull}, buf, sizeof buf);
+  ASSERT_EQ(n, ls::kHeaderBytes + ls::kBusTimeBodyBytes);
+  EXPECT_EQ(buf[0], 6);
+  EXPECT_EQ(buf[4], 0x08);
+  ls::BusTime bt;
+  ASSERT_TRUE(ls::decode(buf, n, bt).ok());
+  EXPECT_EQ(bt.now_us, 0x0102030405060708ull);
+
   const ls::Fault f = ls::make_fault(ls::FaultCode::rx_timeout, "usart2: 3 of 5 bytes");
   n = ls::encode(f, buf, sizeof buf);
   ls::Fault back;
