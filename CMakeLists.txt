@@ -48,7 +48,13 @@ set(_rig_folders protocols hal lgmd emulators fc_firmware rig)
 if(RIG_FUZZ)
   set(_rig_folders protocols)
 endif()
+# For work in progress in a shared tree: -DRIG_SKIP="fc_firmware;rig" leaves
+# those top-level folders out of this build directory.
+set(RIG_SKIP "" CACHE STRING "Top-level folders to leave out of this build")
 foreach(dir IN LISTS _rig_folders)
+  if(dir IN_LIST RIG_SKIP)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
