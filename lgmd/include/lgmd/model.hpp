@@ -91,7 +91,7 @@ struct Storage {
   int16_t* col_a;           // max_w + 4: P(y-1) + P(y+1) per column
   int16_t* col_b;           // max_w + 4: P(y-2) + P(y+2) per column
   float* s_rows;            // 3 rows of S, each max_w + 2 (1 zero column per side)
-  float* ce_col;            // max_w: vertical 3-sums of S
+  float* ce_col;            // max_w + 2: vertical 3-sums of S (padded like s_rows)
   float* g_row;             // max_w: G~ of the row being summed
   uint16_t* row_left_end;   // max_h: [0, left_end) is Left
   uint16_t* row_right_begin;  // max_h: [right_begin, w) is Right; between: Up or Down
@@ -198,7 +198,7 @@ class BasicModel {
   int16_t col_a_[kPadP];
   int16_t col_b_[kPadP];
   float s_rows_[3 * kPadS];
-  float ce_col_[MaxWidth];
+  float ce_col_[kPadS];
   float g_row_[MaxWidth];
   uint16_t row_left_end_[MaxHeight];
   uint16_t row_right_begin_[MaxHeight];

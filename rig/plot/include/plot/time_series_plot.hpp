@@ -18,6 +18,7 @@ struct Series {
   Color color{};
   int thickness_px = 1;
   bool dashed = false;
+  bool points_only = false;  // small dots, no connecting line (events)
 };
 
 // A horizontal line across the panel (a threshold).
