@@ -192,7 +192,11 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
     lgmd->finish();
   }
   if (auto pass = top.opt_map("pass")) {
-    s.pass.no_collision = pass->bool_or("no_collision", true);
+    const std::string rule =
+        pass->choice_or("collision", "forbidden", {"forbidden", "required", "ignored"});
+    s.pass.collision = rule == "required"  ? CollisionRule::required
+                       : rule == "ignored" ? CollisionRule::ignored
+                                           : CollisionRule::forbidden;
     s.pass.min_clearance_m = pass->number_or("min_clearance_m", 0.0, 0.0, 10.0);
     s.pass.escape_required = pass->bool_or("escape_required", false);
     s.pass.escape_allowed = pass->string_list("escape_allowed", kCommands);

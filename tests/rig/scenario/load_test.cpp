@@ -56,7 +56,7 @@ links:
     baud: 57600
     faults: {bit_error_rate: 1e-5, silent_windows: [{from_s: 2, to_s: 3}]}
 lgmd: {avoidance: false}
-pass: {no_collision: true, min_clearance_m: 0.05, escape_allowed: [right, up]}
+pass: {collision: required, min_clearance_m: 0.05, escape_allowed: [right, up]}
 )";
 
 TEST_F(ScenarioLoad, GoodFileReadsBackEveryField) {
@@ -82,6 +82,7 @@ TEST_F(ScenarioLoad, GoodFileReadsBackEveryField) {
   EXPECT_DOUBLE_EQ(s->detector_link.faults.bit_error_rate, 1e-5);
   ASSERT_EQ(s->detector_link.faults.silent_windows_s.size(), 1u);
   EXPECT_FALSE(s->lgmd.avoidance);
+  EXPECT_EQ(s->pass.collision, rig::scenario::CollisionRule::required);
   EXPECT_EQ(s->pass.escape_allowed, (std::vector<std::string>{"right", "up"}));
 }
 

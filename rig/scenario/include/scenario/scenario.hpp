@@ -85,8 +85,12 @@ struct LgmdSpec {
   std::string params_file;      // optional lgmd::Params YAML, relative to the scenario file
 };
 
+// What a collision does to the verdict: forbidden (the normal trial),
+// required (a control run that shows the trial can fail), ignored.
+enum class CollisionRule { forbidden, required, ignored };
+
 struct PassCriteria {
-  bool no_collision = true;
+  CollisionRule collision = CollisionRule::forbidden;
   double min_clearance_m = 0.0;               // clearance must stay above this
   std::vector<std::string> escape_allowed;    // commands that count as away from the threat
   bool escape_required = false;               // at least one escape command must occur
