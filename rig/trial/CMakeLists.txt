@@ -1,0 +1,5 @@
+# rig/trial: one whole-system trial: the loop, outcome, verdict, outputs.
+add_library(rig_trial STATIC src/verdict.cpp)
+target_include_directories(rig_trial PUBLIC include)
+target_link_libraries(rig_trial PUBLIC rig_scenario)
+rig_warnings(rig_trial)

@@ -1,0 +1,36 @@
+#pragma once
+// What happened in a trial, as the rig observed it (the facts a verdict is
+// judged on). Filled by the trial loop; judged by verdict.hpp.
+#include <string>
+#include <vector>
+
+namespace rig::trial {
+
+struct EscapeEvent {
+  double t_s = 0;          // simulated time the rig decoded the command's first frame
+  std::string command;     // up, down, left, right
+  uint32_t detector_seq = 0;
+};
+
+struct CollisionEvent {
+  double t_s = 0;
+  std::string with;        // obstacle/intruder name, or "floor (hard landing)"
+};
+
+struct TrialOutcome {
+  std::string scenario;
+  uint64_t seed = 0;
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  bool completed = false;             // ran to duration_s
+  std::string firmware_failure;       // which firmware hung/crashed/exited, and how
+  std::vector<CollisionEvent> collisions;
+  double min_clearance_m = 1e9;
+  std::string min_clearance_to;
+  double min_clearance_t_s = 0;
+  std::vector<EscapeEvent> escapes;
+  // Link and bus health, as counts (name -> value) for the report.
+  std::vector<std::pair<std::string, uint64_t>> counters;
+};
+
+}  // namespace rig::trial

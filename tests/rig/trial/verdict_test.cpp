@@ -1,0 +1,89 @@
+// Verdicts: each pass criterion can fail a trial on its own, every reason is
+// listed, and verdict.json carries the fields CI and users read.
+#include "trial/verdict.hpp"
+
+#include <gtest/gtest.h>
+
+using rig::scenario::CollisionRule;
+using rig::scenario::PassCriteria;
+using rig::trial::judge;
+using rig::trial::TrialOutcome;
+
+namespace {
+
+TrialOutcome clean_run() {
+  TrialOutcome o;
+  o.scenario = "s";
+  o.completed = true;
+  o.sim_time_s = 10;
+  o.wall_time_s = 0.5;
+  o.min_clearance_m = 0.4;
+  o.min_clearance_to = "box";
+  return o;
+}
+
+TEST(Verdict, CleanRunPasses) {
+  const auto v = judge(PassCriteria{}, clean_run());
+  EXPECT_TRUE(v.passed);
+  EXPECT_TRUE(v.reasons.empty());
+}
+
+TEST(Verdict, CollisionFailsUnlessRequiredOrIgnored) {
+  TrialOutcome o = clean_run();
+  o.collisions.push_back({3.25, "box-left"});
+  PassCriteria p;
+  auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_EQ(v.reasons[0], "collided with box-left at t=3.250 s");
+
+  p.collision = CollisionRule::required;
+  EXPECT_TRUE(judge(p, o).passed);
+  p.collision = CollisionRule::ignored;
+  EXPECT_TRUE(judge(p, o).passed);
+
+  p.collision = CollisionRule::required;
+  EXPECT_FALSE(judge(p, clean_run()).passed);  // a control run that did not collide
+}
+
+TEST(Verdict, EscapeTowardTheThreatFails) {
+  TrialOutcome o = clean_run();
+  o.escapes.push_back({4.0, "right", 120});
+  o.escapes.push_back({5.0, "left", 150});
+  PassCriteria p;
+  p.escape_allowed = {"right"};
+  const auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_NE(v.reasons[0].find("'left' at t=5.000 s"), std::string::npos);
+}
+
+TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
+  TrialOutcome o = clean_run();
+  o.completed = false;
+  o.sim_time_s = 2.5;
+  o.firmware_failure = "fc-firmware: killed by signal 11 (SIGSEGV)";
+  o.min_clearance_m = 0.05;
+  PassCriteria p;
+  p.escape_required = true;
+  p.min_clearance_m = 0.1;
+  const auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  EXPECT_EQ(v.reasons.size(), 4u);
+}
+
+TEST(Verdict, JsonCarriesTheRequiredFields) {
+  TrialOutcome o = clean_run();
+  o.escapes.push_back({4.0, "right", 120});
+  o.firmware_failure = "say \"hi\"";
+  const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
+  for (const char* key : {"\"result\": \"fail\"", "\"collided\": false",
+                          "\"min_clearance_m\": 0.4000", "\"sim_time_s\": 10.0000",
+                          "\"wall_time_s\": 0.500", "\"real_time_factor\": 20.00",
+                          "{\"t_s\": 4.0000, \"command\": \"right\", \"detector_seq\": 120}",
+                          "say \\\"hi\\\""}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
+  }
+}
+
+}  // namespace
