@@ -1,5 +1,7 @@
 # protocols: wire formats only. No I/O, no heap, no exceptions; builds for
-# the board and the host alike. Every .cpp in src/ is part of the library.
+# the board and the host alike. Every .cpp in src/ is part of the library
+# (engineer-owned files such as lockstep.cpp and camera_shm.cpp join by
+# being there).
 file(GLOB _protocol_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(_protocol_sources)
   add_library(protocols STATIC ${_protocol_sources})
@@ -8,4 +10,30 @@ if(_protocol_sources)
 else()
   add_library(protocols INTERFACE)
   target_include_directories(protocols INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endif()
+
+# Fuzzing build (-DRIG_FUZZ=ON, CMAKE_CXX_COMPILER=clang++): one libFuzzer
+# executable per decoder, fuzz/fuzz_<decoder>.cpp -> bin/fuzz_<decoder>.
+# The library is instrumented too (fuzzer-no-link), so coverage reaches into
+# the decoders; ASan and UBSan turn any overflow or UB into a crash.
+if(RIG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RIG_FUZZ needs clang++ (libFuzzer); configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (found ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  set(_sanitizers address,undefined)
+  target_compile_options(protocols PRIVATE -fsanitize=fuzzer-no-link,${_sanitizers}
+                                           -fno-sanitize-recover=all -g)
+  file(GLOB _fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(src IN LISTS _fuzzers)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE protocols)
+    rig_warnings(${name})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,${_sanitizers}
+                                           -fno-sanitize-recover=all -g)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,${_sanitizers})
+    list(APPEND _fuzz_targets ${name})
+  endforeach()
+  add_custom_target(fuzzers DEPENDS ${_fuzz_targets})
 endif()

@@ -65,6 +65,7 @@ enum class FrameError : uint8_t {
   unknown_id,      // message id not defined on this link
   bad_crc,         // CRC mismatch
   trailing_bytes,  // bytes after the CRC (decode_frame only)
+  bad_field,       // frame intact but a payload field out of range (message decoders)
 };
 const char* to_string(FrameError e);
 

@@ -151,12 +151,17 @@ struct SensorAssemblerStats {
 };
 
 // The rig's side: assembles requests from one node (the server keeps one
-// per node; pass node_filter 0 to accept any node, one transaction at a time).
+// per node; node_filter 0 accepts any node, one transaction at a time). A
+// header repeating the last completed (node, txn) is a duplicate and is not
+// delivered again, so a doubled frame never runs a register read twice.
 class SensorRequestAssembler {
  public:
   explicit SensorRequestAssembler(uint8_t node_filter = 0) : node_filter_(node_filter) {}
   // True when request() holds a newly completed request.
   bool push(const CanFrame& f);
+  // Forget the transaction in progress and the last completed one (the node
+  // restarted; its transaction counter starts again).
+  void reset();
   const SensorRequest& request() const { return request_; }
   const SensorAssemblerStats& stats() const { return stats_; }
   bool in_progress() const { return in_progress_; }
@@ -164,19 +169,24 @@ class SensorRequestAssembler {
  private:
   uint8_t node_filter_;
   bool in_progress_ = false;
+  bool have_completed_ = false;
+  uint8_t completed_node_ = 0;
+  uint8_t completed_txn_ = 0;
   uint8_t next_segment_ = 0;
   uint8_t received_ = 0;
   SensorRequest request_{};
   SensorAssemblerStats stats_{};
 };
 
-// The firmware's side: after sending request txn, call expect(txn); frames of
+// The firmware's side: after sending a request, call expect(request); only
+// that transaction's response is delivered, and only if it echoes the
+// request's op, bus and address and (when ack) carries its rx_len. Frames of
 // other transactions (a late answer to one that timed out) are rejected.
 class SensorResponseAssembler {
  public:
   explicit SensorResponseAssembler(uint8_t node) : node_(node) {}
-  void expect(uint8_t txn);
-  // Stop waiting (the master timed out): later frames of txn are unexpected.
+  void expect(const SensorRequest& sent);
+  // Stop waiting (the master timed out): later frames of it are unexpected.
   void cancel() { waiting_ = false; in_progress_ = false; }
   // True when response() holds the awaited response, complete.
   bool push(const CanFrame& f);
@@ -188,7 +198,9 @@ class SensorResponseAssembler {
   uint8_t node_;
   bool waiting_ = false;
   bool in_progress_ = false;
-  uint8_t txn_ = 0;
+  bool have_completed_ = false;
+  uint8_t completed_txn_ = 0;
+  SensorRequest expected_{};
   uint8_t next_segment_ = 0;
   uint8_t received_ = 0;
   SensorResponse response_{};

@@ -163,10 +163,9 @@ struct TelemetryMessage {
 bool decode_telemetry_payload(TelemetryId id, const uint8_t* p, size_t n, TelemetryMessage& out);
 
 // Decodes one radio packet (frame at the start; the radio may pad the rest
-// of its 32 bytes). FrameError::ok, or why the packet was rejected;
-// bad_field_out is set when the framing was fine but a field was not.
-FrameError decode_telemetry_packet(const uint8_t* data, size_t n, TelemetryMessage& out,
-                                   bool* bad_field_out = nullptr);
+// of its 32 bytes). FrameError::ok, or why the packet was rejected
+// (bad_field: framing fine, a field out of range); out unchanged on error.
+FrameError decode_telemetry_packet(const uint8_t* data, size_t n, TelemetryMessage& out);
 
 struct TelemetryStats {
   FrameStats framing;

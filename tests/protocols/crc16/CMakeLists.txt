@@ -1,0 +1,1 @@
+protocols_test(crc16_test)

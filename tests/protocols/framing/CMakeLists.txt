@@ -1,0 +1,1 @@
+protocols_test(framing_test)
