@@ -1,0 +1,1 @@
+protocols_test(detector_link_test)

@@ -1,0 +1,1 @@
+protocols_test(telemetry_test)
