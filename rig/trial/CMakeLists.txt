@@ -1,5 +1,5 @@
 # rig/trial: one whole-system trial: the loop, outcome, verdict, outputs.
-add_library(rig_trial STATIC src/verdict.cpp)
+add_library(rig_trial STATIC src/verdict.cpp src/timeline.cpp src/plots.cpp)
 target_include_directories(rig_trial PUBLIC include)
-target_link_libraries(rig_trial PUBLIC rig_scenario)
+target_link_libraries(rig_trial PUBLIC rig_scenario PRIVATE rig_plot ${OpenCV_LIBS})
 rig_warnings(rig_trial)
