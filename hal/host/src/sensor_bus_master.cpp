@@ -1,0 +1,106 @@
+#include "sensor_bus_master.hpp"
+
+namespace hal::host {
+
+using protocols::BusReply;
+using protocols::SensorOp;
+
+hal::Status to_status(BusReply r) {
+  switch (r) {
+    case BusReply::ack: return Status::ok;
+    case BusReply::nack_address:
+    case BusReply::nack_data: return Status::nack;
+    case BusReply::stuck:
+    case BusReply::timeout: return Status::timeout;
+    case BusReply::bad_request: return Status::bad_arg;
+  }
+  return Status::error;
+}
+
+uint32_t i2c_duration_us(size_t n_tx, size_t n_rx, uint32_t clock_hz) {
+  uint64_t bits = 2;  // start + stop
+  if (n_tx > 0 || n_rx == 0) bits += 9 * (1 + n_tx);
+  if (n_rx > 0) bits += 9 * (1 + n_rx) + (n_tx > 0 ? 1 : 0);
+  return static_cast<uint32_t>((bits * 1000000ull + clock_hz - 1) / clock_hz);
+}
+
+uint32_t spi_duration_us(size_t n, uint32_t clock_hz) {
+  return static_cast<uint32_t>((8ull * n * 1000000ull + clock_hz - 1) / clock_hz);
+}
+
+SensorBusMaster::SensorBusMaster(HostCan& can, HostClock& clock, uint8_t node,
+                                 uint32_t bus_timeout_ms)
+    : can_(can), clock_(clock), node_(node), bus_timeout_ms_(bus_timeout_ms), assembler_(node) {}
+
+BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint8_t address,
+                                   const uint8_t* tx, size_t n_tx, uint8_t* rx, size_t n_rx) {
+  if (n_tx > protocols::kSensorMaxDataBytes || n_rx > protocols::kSensorMaxDataBytes)
+    return BusReply::bad_request;
+  protocols::SensorRequest req;
+  req.node = node_;
+  req.txn = next_txn_++;
+  req.op = op;
+  req.bus = bus;
+  req.address = address;
+  req.tx_len = static_cast<uint8_t>(n_tx);
+  req.rx_len = static_cast<uint8_t>(n_rx);
+  for (size_t i = 0; i < n_tx; ++i) req.tx[i] = tx != nullptr ? tx[i] : 0;
+  protocols::CanFrame frames[protocols::kSensorMaxFrames];
+  const size_t n_frames = protocols::encode_sensor_request(req, frames, protocols::kSensorMaxFrames);
+  if (n_frames == 0) return BusReply::bad_request;
+  ++stats_.transactions;
+  clock_.stamp_bus_request();
+  for (size_t i = 0; i < n_frames; ++i)
+    if (can_.send(frames[i]) != Status::ok) return BusReply::timeout;
+  assembler_.expect(req);
+  const uint32_t rejected_before = assembler_.stats().bad_header + assembler_.stats().bad_segment;
+  for (;;) {
+    protocols::CanFrame f;
+    const LinkRecv r = can_.wait_frame(f, static_cast<int>(bus_timeout_ms_));
+    if (r == LinkRecv::rejected) continue;
+    if (r != LinkRecv::frame) {
+      assembler_.cancel();
+      ++stats_.wall_timeouts;
+      return BusReply::timeout;
+    }
+    protocols::SensorCanId id;
+    if (!protocols::parse_sensor_can_id(f, id) || id.kind != protocols::SensorFrameKind::response ||
+        id.node != node_) {
+      can_.keep_for_firmware(f);  // not ours: the firmware may read it
+      continue;
+    }
+    if (assembler_.push(f)) break;
+  }
+  stats_.bad_responses +=
+      assembler_.stats().bad_header + assembler_.stats().bad_segment - rejected_before;
+  const protocols::SensorResponse& resp = assembler_.response();
+  if (resp.status == BusReply::ack && rx != nullptr) {
+    for (size_t i = 0; i < n_rx && i < resp.rx_len; ++i) rx[i] = resp.rx[i];
+  }
+  return resp.status;
+}
+
+Status SensorBusI2c::transfer(uint8_t addr7, const uint8_t* tx, size_t n_tx, uint8_t* rx,
+                              size_t n_rx, uint32_t timeout_us) {
+  if (addr7 > 0x7F || (n_tx > 0 && tx == nullptr) || (n_rx > 0 && rx == nullptr))
+    return Status::bad_arg;
+  const BusReply r =
+      master_.transact(SensorOp::i2c_transfer, bus_, addr7, tx, n_tx, rx, n_rx);
+  if (r == BusReply::stuck || r == BusReply::timeout)
+    master_.clock().advance_us(timeout_us);
+  else if (r == BusReply::nack_address)
+    master_.clock().advance_us(i2c_duration_us(0, 0, clock_hz_));
+  else
+    master_.clock().advance_us(i2c_duration_us(n_tx, n_rx, clock_hz_));
+  return to_status(r);
+}
+
+Status SensorBusSpi::transfer(uint8_t cs, const uint8_t* tx, uint8_t* rx, size_t n) {
+  uint8_t scratch[protocols::kSensorMaxDataBytes];
+  const BusReply r = master_.transact(SensorOp::spi_transfer, bus_, cs, tx, n,
+                                      rx != nullptr ? rx : scratch, n);
+  master_.clock().advance_us(spi_duration_us(n, clock_hz_));
+  return to_status(r);
+}
+
+}  // namespace hal::host

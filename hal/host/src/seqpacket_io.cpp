@@ -1,0 +1,47 @@
+#include "seqpacket_io.hpp"
+
+#include <poll.h>
+#include <sys/socket.h>
+
+#include <cerrno>
+
+namespace hal::host {
+
+bool send_packet(int fd, const uint8_t* data, size_t n) {
+  for (;;) {
+    const ssize_t w = send(fd, data, n, MSG_NOSIGNAL);
+    if (w == static_cast<ssize_t>(n)) return true;
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0 && errno == EAGAIN) {
+      pollfd p{fd, POLLOUT, 0};
+      poll(&p, 1, 1000);
+      continue;
+    }
+    return false;
+  }
+}
+
+long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms) {
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    const int pr = poll(&p, 1, timeout_ms);
+    if (pr == 0) return -2;
+    if (pr < 0) {
+      if (errno == EINTR) continue;
+      return -1;
+    }
+    const ssize_t r = recv(fd, out, cap, MSG_DONTWAIT);
+    if (r >= 0) return static_cast<long>(r);
+    if (errno == EAGAIN || errno == EINTR) continue;
+    if (errno == ECONNRESET) return 0;
+    return -1;
+  }
+}
+
+bool is_seqpacket_socket(int fd) {
+  int type = 0;
+  socklen_t len = sizeof type;
+  return getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &len) == 0 && type == SOCK_SEQPACKET;
+}
+
+}  // namespace hal::host
