@@ -1,0 +1,88 @@
+#pragma once
+// Every tunable of the flight controller in one table: gains, rates, limits,
+// timeouts. Each entry has its unit (in the name where not SI), its allowed
+// range and where its default comes from. validate() checks a table before
+// the firmware uses it and names the first field out of range.
+//
+// The control loop runs at kLoopRateHz, paced by hal::Clock::sleep_until_us;
+// that rate is structural (task dividers depend on it), so it is a constant,
+// not a parameter.
+#include <cstddef>
+#include <cstdint>
+
+namespace fc {
+
+constexpr uint32_t kLoopRateHz = 500;
+constexpr uint32_t kLoopPeriodUs = 1000000u / kLoopRateHz;
+static_assert(kLoopPeriodUs * kLoopRateHz == 1000000u, "loop period must be whole microseconds");
+
+struct Params {
+  // --- vehicle (assumed; the rig's vehicle description should match) -------
+  float mass_kg = 1.0f;                   // [0.2, 5]  33 cm quad with FC, PX4Flow, detector: estimate
+  float arm_length_m = 0.165f;            // [0.05, 0.5] seed: 33 cm rotor-to-rotor diagonal / 2
+  float motor_thrust_max_n = 6.0f;        // [1, 30]   per motor at 2000 us; thrust/weight 2.4
+  float yaw_torque_per_thrust_m = 0.016f; // [0, 0.1]  k_Q/k_T of 8-inch propellers (typical)
+  float inertia_xx_kgm2 = 0.0080f;        // [1e-4, 0.5] roll/pitch inertia estimate
+  float inertia_zz_kgm2 = 0.0140f;        // [1e-4, 0.5] yaw inertia estimate
+  // --- estimator -----------------------------------------------------------
+  float mahony_kp = 1.0f;                 // [0, 10]   1/s, accel correction (Mahony 2008 typical 0.5-2)
+  float mahony_ki = 0.05f;                // [0, 1]    1/s^2, gyro bias learning
+  float accel_trust_band_mps2 = 1.5f;     // [0.1, 10] use accel for tilt only while | |f|-g | < band
+  float height_gain_pos = 3.0f;           // [0.1, 20] 1/s, ranger correction of height
+  float height_gain_vel = 3.0f;           // [0, 50]   1/s^2, ranger correction of climb rate
+  float flow_vel_gain = 4.0f;             // [0.1, 50] 1/s, flow correction of accel-predicted velocity
+  float flow_min_quality = 60.0f;         // [0, 255]  PX4Flow quality below this: flow not used
+  float flow_min_height_m = 0.10f;        // [0, 1]    below: flow scale meaningless (on the ground)
+  float flow_max_height_m = 4.0f;         // [0.5, 10] PX4Flow usable range indoors
+  // --- control cascade -------------------------------------------------------
+  float alt_kp = 1.5f;                    // [0, 10]   1/s, height error -> climb rate setpoint
+  float climb_rate_max_mps = 1.0f;        // [0.1, 5]
+  float climb_kp = 5.0f;                  // [0, 20]   1/s, climb rate error -> vertical accel
+  float climb_ki = 2.0f;                  // [0, 20]   1/s^2
+  float vel_kp = 1.8f;                    // [0, 10]   1/s, velocity error -> horizontal accel
+  float vel_ki = 0.3f;                    // [0, 10]   1/s^2
+  float accel_max_mps2 = 3.0f;            // [0.5, 10] horizontal accel limit
+  float tilt_max_rad = 0.35f;             // [0.05, 0.8] 20 deg
+  float att_kp = 7.0f;                    // [0, 30]   1/s, attitude error -> body rate setpoint
+  float yaw_att_kp = 3.0f;                // [0, 30]   1/s
+  float rate_max_radps = 3.0f;            // [0.5, 20]
+  float rate_kp = 18.0f;                  // [0, 100]  1/s, rate error -> angular accel (x inertia)
+  float rate_ki = 8.0f;                   // [0, 100]  1/s^2
+  float yaw_rate_kp = 6.0f;               // [0, 100]  1/s
+  float integrator_limit = 0.5f;          // [0, 5]    clamp of every integrator, in its output unit
+  // --- mission -------------------------------------------------------------
+  float takeoff_height_m = 1.0f;          // [0.3, 3]  paper's flights: ~1 m indoors
+  float cruise_speed_mps = 0.5f;          // [0, 2]    forward speed of the "hold speed" mission
+  float cruise_time_s = 20.0f;            // [0, 600]  then land
+  float waypoint_radius_m = 0.15f;        // [0.05, 1]
+  float land_speed_mps = 0.4f;            // [0.1, 1]
+  float landed_height_m = 0.08f;          // [0, 0.3]  below this while descending: motors off
+  // --- escape command (seed Algorithm 1, docs/LGMD_MODEL.md) --------------
+  float speed0_mps = 0.5f;                // [0.1, 2]  LGMD_MODEL.md default
+  float escape_min_hold_ms = 1000.0f;     // [0, 10000] keep escaping this long after the last confirm
+  float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
+  float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale
+  // --- failsafe ------------------------------------------------------------
+  float imu_fail_limit = 10.0f;           // [1, 500]  consecutive failed IMU reads -> IMU lost
+  float ranger_timeout_ms = 300.0f;       // [100, 2000] no valid range this long -> ranger lost
+  float flow_timeout_ms = 200.0f;         // [50, 2000] no valid flow this long -> flow lost
+  // --- telemetry -----------------------------------------------------------
+  float telemetry_rate_hz = 20.0f;        // [1, 100]  radio frames per second
+};
+
+struct ParamInfo {
+  const char* name;
+  const char* unit;
+  float min;
+  float max;
+  float Params::*field;
+};
+
+// The table that validate() and the debug console walk, in declaration order.
+extern const ParamInfo kParamTable[];
+extern const size_t kParamCount;
+
+// nullptr when every field is inside its range, else the first offending entry.
+const ParamInfo* validate(const Params& p);
+
+}  // namespace fc

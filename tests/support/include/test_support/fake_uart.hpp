@@ -1,0 +1,44 @@
+#pragma once
+// A hal::Uart for tests: the test queues bytes that become readable at a
+// given simulated time (as if they had arrived over the line), and every byte
+// the firmware writes is kept. Baud timing is the test's business: it chooses
+// the arrival times.
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "hal/uart.hpp"
+#include "test_support/sim_clock.hpp"
+
+namespace test_support {
+
+class FakeUart final : public hal::Uart {
+ public:
+  FakeUart(const SimClock& clock, uint32_t baud, size_t rx_capacity = 256)
+      : clock_(clock), baud_(baud), rx_capacity_(rx_capacity) {}
+
+  // Bytes become readable once the clock reaches at_us.
+  void inject(const uint8_t* data, size_t n, hal::TimeUs at_us);
+  void inject(const std::vector<uint8_t>& bytes, hal::TimeUs at_us) { inject(bytes.data(), bytes.size(), at_us); }
+  const std::vector<uint8_t>& written() const { return tx_; }
+  void set_state(hal::Status s) { state_ = s; }
+
+  size_t write(const uint8_t* data, size_t n) override;
+  size_t read(uint8_t* data, size_t n) override;
+  size_t tx_free() const override { return 1024; }
+  uint32_t baud() const override { return baud_; }
+  hal::Status state() const override { return state_; }
+  hal::UartStats stats() const override { return stats_; }
+
+ private:
+  struct Pending { uint8_t byte; hal::TimeUs at_us; };
+  const SimClock& clock_;
+  uint32_t baud_;
+  size_t rx_capacity_;
+  std::deque<Pending> pending_;  // in arrival order
+  std::vector<uint8_t> tx_;
+  hal::Status state_ = hal::Status::ok;
+  hal::UartStats stats_{};
+};
+
+}  // namespace test_support
