@@ -1,0 +1,1 @@
+protocols_test(can_record_test)

@@ -1,0 +1,1 @@
+protocols_test(socketcan_id_test)
