@@ -1,0 +1,1 @@
+protocols_test(candump_log_test)
