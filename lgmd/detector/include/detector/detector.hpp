@@ -1,0 +1,99 @@
+#pragma once
+// The detector board's firmware: camera in, C-LGMD, results out.
+//
+//   set-up   OV7670 over SCCB (ov7670_setup.hpp), then the DCMI port at
+//            160x120 YUV422; on failure: status camera_not_configured,
+//            heartbeats go on, set-up is retried every camera_retry_us.
+//   frame    newest complete frame -> Y (in place) -> box down-sampling to the
+//            model size (luma_downsample.hpp) -> lgmd::Model -> one LgmdResult
+//            frame on USART1 (protocols/detector_link.hpp).
+//   watch    no frame for stall_after_us: status camera_stalled (a heartbeat
+//            goes out at once); after camera_retry_us the camera is set up again.
+//   time     processing_time_us = HAL clock at result ready - the frame's
+//            VSYNC time. On the board the clock runs while the model computes;
+//            on the host in lockstep simulated time moves only in waits, so
+//            the figure is the poll latency alone and is the same on every
+//            run. Compute time proper is measured with hal::CycleCounter
+//            (DWT->CYCCNT on the board; on the host whatever the port
+//            defines) and kept in DetectorStats for reporting.
+//
+// The loop never blocks on the camera or the link: step() does what is due
+// and returns; run() sleeps between steps until the board stops.
+#include <cstdint>
+
+#include "detector/detector_params.hpp"
+#include "detector/luma_downsample.hpp"
+#include "detector/ov7670_setup.hpp"
+#include "detector/tx_queue.hpp"
+#include "hal/board.hpp"
+#include "lgmd/model.hpp"
+#include "protocols/detector_link.hpp"
+
+namespace detector {
+
+struct DetectorStats {
+  uint32_t frames_captured = 0;    // frames taken from the camera port
+  uint32_t frames_processed = 0;   // frames that produced a result
+  uint32_t frames_rejected = 0;    // wrong size/format from the port
+  uint32_t results_sent = 0;
+  uint32_t heartbeats_sent = 0;
+  uint32_t link_tx_dropped = 0;    // frames the TX queue could not take
+  uint32_t camera_setups = 0;      // set-up attempts
+  uint32_t camera_setup_failures = 0;
+  uint32_t stalls = 0;             // times the camera went quiet
+  CameraSetupResult last_setup{};
+  uint32_t last_compute_cycles = 0;
+  uint32_t max_compute_cycles = 0;
+};
+
+enum class DetectorInit : uint8_t {
+  ok = 0,
+  no_link,       // the result USART is not wired: nothing can be reported
+  no_camera,     // no DCMI port or SCCB bus (reported as camera_not_configured)
+  bad_params,    // model size or parameters rejected by lgmd::Model
+};
+
+class Detector {
+ public:
+  Detector(hal::Board& board, const DetectorParams& params);
+
+  DetectorInit init();
+  // One pass of the main loop at the current time.
+  void step();
+  // init(), then step() every poll_us while the board runs. Returns 0 when the
+  // board stopped, or a non-zero DetectorInit when nothing could start.
+  int run();
+
+  uint16_t status() const;
+  const DetectorStats& stats() const { return stats_; }
+  const lgmd::Model& model() const { return model_; }
+
+ private:
+  void setup_camera();
+  void process_frame(const hal::FrameView& frame);
+  void send_heartbeat();
+  void queue(const uint8_t* frame, size_t n);
+
+  hal::Board& board_;
+  DetectorParams params_;
+  hal::Uart* link_ = nullptr;
+  hal::I2cMaster* sccb_ = nullptr;
+  hal::Camera* camera_ = nullptr;
+
+  lgmd::Model model_;
+  LumaDownsampler downsampler_;
+  uint8_t model_input_[lgmd::Model::max_width * lgmd::Model::max_height] = {};
+  TxQueue tx_;
+
+  bool camera_ready_ = false;
+  bool stalled_ = false;
+  bool overrun_since_heartbeat_ = false;
+  bool tx_overflow_since_heartbeat_ = false;
+  hal::TimeUs last_frame_us_ = 0;     // VSYNC of the last frame, or stream start
+  hal::TimeUs next_setup_us_ = 0;
+  hal::TimeUs next_heartbeat_us_ = 0;
+  uint32_t camera_dropped_seen_ = 0;
+  DetectorStats stats_{};
+};
+
+}  // namespace detector

@@ -1,0 +1,172 @@
+// The detector firmware's main loop on an in-process board (detector_bench):
+// results against the model, a camera that never answers or stops, the link
+// budget over a minute of simulated time.
+#include "detector/detector.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "detector_bench.hpp"
+
+namespace detector_test {
+namespace {
+
+namespace st = protocols::detector_status;
+using emulators::camera::InjectorOptions;
+using emulators::camera::Optics;
+using emulators::camera::PushedFrameSource;
+
+// A dark square growing from the centre-left of a textured background, at the model size.
+std::vector<cv::Mat> looming_square(int frames, int w = 99, int h = 72) {
+  std::vector<cv::Mat> out;
+  for (int k = 0; k < frames; ++k) {
+    cv::Mat m(h, w, CV_8UC1);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) m.at<uint8_t>(y, x) = static_cast<uint8_t>(160 + ((x / 4 + y / 4) % 2) * 40);
+    const int half = 2 + k * k / 12;
+    cv::rectangle(m, cv::Rect(30 - half, 36 - half, 2 * half, 2 * half), cv::Scalar(20), cv::FILLED);
+    out.push_back(m);
+  }
+  return out;
+}
+
+InjectorOptions replicate() {
+  InjectorOptions o;
+  o.optics = Optics::replicate;
+  return o;
+}
+
+TEST(Detector, ResultsEqualTheModelFrameByFrame) {
+  const auto frames = looming_square(40);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.results.size(), frames.size());
+  EXPECT_EQ(out.stats.framing.frames_ok, out.results.size() + out.heartbeats.size());
+
+  lgmd::Model reference;
+  ASSERT_TRUE(reference.configure(lgmd::Params{}, 99, 72));
+  bool any_spike = false;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const lgmd::FrameResult& r = reference.process(frames[k].ptr<uint8_t>(0), 99);
+    const protocols::LgmdResult& got = out.results[k];
+    SCOPED_TRACE("frame " + std::to_string(k));
+    EXPECT_EQ(got.seq, k + 1);
+    EXPECT_EQ(got.capture_time_us, bench.frame_times()[k]);
+    EXPECT_EQ(got.u_potential, r.u);  // binary32 on the wire: exact
+    EXPECT_EQ(got.d_potential, r.d);
+    EXPECT_EQ(got.l_potential, r.l);
+    EXPECT_EQ(got.r_potential, r.r);
+    EXPECT_EQ(got.kappa, r.kappa);
+    EXPECT_EQ(got.ffi, r.ffi);
+    EXPECT_EQ(got.spike, r.spike);
+    EXPECT_EQ(got.collision, r.collision);
+    EXPECT_EQ(static_cast<int>(got.escape), static_cast<int>(r.command));
+    EXPECT_EQ(got.status & st::camera_not_configured, 0);
+    any_spike = any_spike || r.spike;
+  }
+  EXPECT_TRUE(any_spike) << "stimulus too weak to test spikes";
+  EXPECT_NE(out.results[0].status & st::model_warming_up, 0);
+  EXPECT_EQ(out.results[5].status & st::model_warming_up, 0);
+}
+
+TEST(Detector, CameraThatNeverAnswersIsReportedOnTheLink) {
+  PushedFrameSource src("none");
+  DetectorBench bench(src, {});
+  bench.sensor().set_fault(emulators::camera::Ov7670Fault::absent);
+  bench.stop_at_end_of_stimulus = false;
+  bench.stop_at_us = 3'500'000;
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);  // returned when the board stopped: no hang
+
+  const Decoded out = decode_line(bench.uart().line());
+  EXPECT_TRUE(out.results.empty());
+  ASSERT_GE(out.heartbeats.size(), 3u);
+  for (const auto& hb : out.heartbeats) {
+    EXPECT_NE(hb.status & st::camera_not_configured, 0);
+    EXPECT_EQ(hb.frames_captured, 0u);
+  }
+  EXPECT_LE(out.heartbeat_done_us.front(), 1'010'000u);
+  EXPECT_GE(det.stats().camera_setups, 3u);  // retried once a second
+  EXPECT_EQ(det.stats().last_setup.status, detector::CameraSetupStatus::no_answer);
+}
+
+TEST(Detector, StuckSccbBusIsReportedToo) {
+  PushedFrameSource src("none");
+  DetectorBench bench(src, {});
+  bench.sensor().set_fault(emulators::camera::Ov7670Fault::stuck);
+  bench.stop_at_end_of_stimulus = false;
+  bench.stop_at_us = 2'500'000;
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_GE(out.heartbeats.size(), 2u);
+  EXPECT_NE(out.heartbeats.back().status & st::camera_not_configured, 0);
+}
+
+TEST(Detector, CameraThatStopsSendingFramesIsReportedAsStalled) {
+  const auto frames = looming_square(60);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  bench.sensor().stop_streaming_after(20);
+  bench.stop_at_end_of_stimulus = false;
+  bench.stop_at_us = 3'000'000;
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.results.size(), 20u);
+  const hal::TimeUs last_frame_us = bench.frame_times().back();
+  // The first heartbeat after the last frame says stalled, within 2 frame periods and a poll.
+  size_t i = 0;
+  while (i < out.heartbeats.size() && out.heartbeat_done_us[i] <= last_frame_us) ++i;
+  ASSERT_LT(i, out.heartbeats.size());
+  EXPECT_NE(out.heartbeats[i].status & st::camera_stalled, 0);
+  EXPECT_LE(out.heartbeat_done_us[i],
+            last_frame_us + 2 * detector::kCameraFramePeriodUs + 2'000 + 5'000);
+  EXPECT_EQ(out.heartbeats[i].frames_processed, 20u);
+  EXPECT_NE(out.heartbeats.back().status & st::camera_stalled, 0);
+  EXPECT_EQ(det.stats().stalls, 1u);
+  EXPECT_GE(det.stats().camera_setups, 2u);  // tried to bring it back
+}
+
+TEST(Detector, LinkBudgetHoldsForAMinuteAt30Fps) {
+  const auto frames = looming_square(45);
+  PushedFrameSource src("looming square");
+  // 60 s of simulated time at the camera's 30.01 fps, the square looping.
+  const int total = 60 * 1'000'000 / static_cast<int>(detector::kCameraFramePeriodUs) + 1;
+  for (int k = 0; k < total; ++k) src.push(frames[size_t(k) % frames.size()]);
+  DetectorBench bench(src, replicate());
+  bench.stop_at_us = 70'000'000;  // the end of the stimulus stops it first
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+
+  const Decoded out = decode_line(bench.uart().line());
+  const auto& vsync = bench.frame_times();
+  ASSERT_EQ(vsync.size(), size_t(total));
+  ASSERT_GE(vsync.back() - vsync.front(), 60'000'000u - detector::kCameraFramePeriodUs);
+  ASSERT_EQ(out.results.size(), vsync.size()) << "a result was dropped";
+  for (size_t k = 0; k < out.results.size(); ++k) {
+    ASSERT_EQ(out.results[k].seq, k + 1) << "gap or reorder at " << k;
+    // Not late: on the line in full before the next frame completes.
+    ASSERT_LT(out.result_done_us[k], vsync[k] + detector::kCameraFramePeriodUs) << "frame " << k;
+    ASSERT_EQ(out.results[k].status & (st::frame_overrun | st::link_tx_overflow), 0) << k;
+  }
+  EXPECT_EQ(bench.camera_port().stats().dropped, 0u);
+  EXPECT_EQ(det.stats().link_tx_dropped, 0u);
+  EXPECT_EQ(out.stats.framing.frames_ok, out.results.size() + out.heartbeats.size());
+  EXPECT_GE(out.heartbeats.size(), 60u);
+  hal::TimeUs worst = 0;
+  for (size_t k = 0; k < out.results.size(); ++k) worst = std::max(worst, out.result_done_us[k] - vsync[k]);
+  std::printf("link budget: %zu results, %zu heartbeats in %.1f s; worst VSYNC-to-last-byte %llu us\n",
+              out.results.size(), out.heartbeats.size(), double(vsync.back()) / 1e6,
+              static_cast<unsigned long long>(worst));
+}
+
+}  // namespace
+}  // namespace detector_test
