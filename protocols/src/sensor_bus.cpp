@@ -62,6 +62,17 @@ SegmentVerdict take_segment(const CanFrame& f, uint8_t segment, uint8_t& next_se
   return SegmentVerdict::accepted;
 }
 
+bool same_data(const uint8_t* a, const CanFrame& f) {
+  if (f.dlc != 8) return false;
+  for (int i = 0; i < 8; ++i)
+    if (a[i] != f.data[i]) return false;
+  return true;
+}
+
+void keep_data(uint8_t* dest, const CanFrame& f) {
+  for (int i = 0; i < 8; ++i) dest[i] = f.data[i];
+}
+
 void count(SensorAssemblerStats& s, SegmentVerdict v) {
   switch (v) {
     case SegmentVerdict::duplicate: ++s.duplicate; break;
@@ -167,7 +178,8 @@ bool SensorRequestAssembler::push(const CanFrame& f) {
       return false;
     }
   } else {
-    if (same_as_current || (!in_progress_ && same_as_completed)) {
+    if ((same_as_current && same_data(header_, f)) ||
+        (!in_progress_ && same_as_completed && same_data(completed_header_, f))) {
       ++stats_.duplicate;
       return false;
     }
@@ -198,6 +210,7 @@ bool SensorRequestAssembler::push(const CanFrame& f) {
       return false;
     }
     request_ = r;
+    keep_data(header_, f);
     received_ = static_cast<uint8_t>(first);
     next_segment_ = 1;
     in_progress_ = true;
@@ -208,6 +221,7 @@ bool SensorRequestAssembler::push(const CanFrame& f) {
   have_completed_ = true;
   completed_node_ = request_.node;
   completed_txn_ = request_.txn;
+  for (int i = 0; i < 8; ++i) completed_header_[i] = header_[i];
   ++stats_.completed;
   return true;
 }
@@ -246,8 +260,12 @@ bool SensorResponseAssembler::push(const CanFrame& f) {
     }
   } else {
     if (in_progress_) {
-      ++stats_.duplicate;
-      return false;
+      if (same_data(header_, f)) {
+        ++stats_.duplicate;
+        return false;
+      }
+      ++stats_.aborted;  // a different header for the same transaction: start over
+      in_progress_ = false;
     }
     SensorResponse r;
     r.node = id.node;
@@ -276,6 +294,7 @@ bool SensorResponseAssembler::push(const CanFrame& f) {
       return false;
     }
     response_ = r;
+    keep_data(header_, f);
     received_ = static_cast<uint8_t>(first);
     next_segment_ = 1;
     in_progress_ = true;

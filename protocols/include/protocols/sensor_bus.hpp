@@ -152,8 +152,10 @@ struct SensorAssemblerStats {
 
 // The rig's side: assembles requests from one node (the server keeps one
 // per node; node_filter 0 accepts any node, one transaction at a time). A
-// header repeating the last completed (node, txn) is a duplicate and is not
-// delivered again, so a doubled frame never runs a register read twice.
+// header identical to the current one, or to the last completed one of the
+// same (node, txn), is a duplicate and is not delivered again, so a doubled
+// frame never runs a register read twice; a different header with the same
+// ids starts over (counted as aborted).
 class SensorRequestAssembler {
  public:
   explicit SensorRequestAssembler(uint8_t node_filter = 0) : node_filter_(node_filter) {}
@@ -172,6 +174,8 @@ class SensorRequestAssembler {
   bool have_completed_ = false;
   uint8_t completed_node_ = 0;
   uint8_t completed_txn_ = 0;
+  uint8_t header_[8] = {};            // data of the current request's header
+  uint8_t completed_header_[8] = {};  // data of the last completed request's header
   uint8_t next_segment_ = 0;
   uint8_t received_ = 0;
   SensorRequest request_{};
@@ -200,6 +204,7 @@ class SensorResponseAssembler {
   bool in_progress_ = false;
   bool have_completed_ = false;
   uint8_t completed_txn_ = 0;
+  uint8_t header_[8] = {};  // data of the response header being assembled
   SensorRequest expected_{};
   uint8_t next_segment_ = 0;
   uint8_t received_ = 0;

@@ -308,6 +308,23 @@ TEST(SensorRequestAssembler, NewHeaderAbortsAnIncompleteRequest) {
   EXPECT_EQ(server.stats().out_of_order, 1u);
 }
 
+TEST(SensorRequestAssembler, ADifferentHeaderWithTheSameIdsStartsOver) {
+  // Not a duplicate: a stray header that happens to reuse the txn must not
+  // swallow the real request.
+  SensorRequestAssembler server;
+  auto stray = encode(nrf_write(9));
+  stray[0].data[5] = 0x55;
+  const auto real = encode(nrf_write(9));
+  EXPECT_FALSE(server.push(stray[0]));
+  EXPECT_FALSE(server.push(stray[1]));
+  bool done = false;
+  for (const auto& f : real) done = server.push(f);
+  EXPECT_TRUE(done);
+  EXPECT_EQ(server.request().tx[0], 0xA0);
+  EXPECT_EQ(server.stats().aborted, 1u);
+  EXPECT_EQ(server.stats().duplicate, 0u);
+}
+
 TEST(SensorRequestAssembler, BadHeadersAndSegmentsAreCounted) {
   SensorRequestAssembler server;
   auto frames = encode(nrf_write(1));
@@ -379,6 +396,21 @@ TEST(SensorResponseAssembler, OnlyTheAwaitedTransactionIsDelivered) {
   EXPECT_FALSE(fc.push(reply[2]));  // after completion
   EXPECT_EQ(fc.stats().duplicate, 3u);
   EXPECT_EQ(fc.stats().completed, 1u);
+}
+
+TEST(SensorResponseAssembler, ADifferentHeaderForTheAwaitedTxnStartsOver) {
+  SensorResponseAssembler fc(1);
+  const auto req = i2c_read(4, 0x68, 0x3B, 14);
+  fc.expect(req);
+  auto stray = encode(ack(req, kMpuBurst));
+  stray[0].data[5] ^= 0xFF;
+  const auto real = encode(ack(req, kMpuBurst));
+  EXPECT_FALSE(fc.push(stray[0]));
+  bool done = false;
+  for (const auto& f : real) done = fc.push(f);
+  EXPECT_TRUE(done);
+  EXPECT_EQ(fc.response().rx[0], kMpuBurst[0]);
+  EXPECT_EQ(fc.stats().aborted, 1u);
 }
 
 TEST(SensorResponseAssembler, ResponsesMustEchoTheRequest) {

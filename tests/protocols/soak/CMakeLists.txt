@@ -1,0 +1,1 @@
+protocols_test(soak_test)
