@@ -1,0 +1,108 @@
+# hal/stm32f4: the STM32F407VG port of hal::Board (board build only).
+#
+#   hal_stm32f4                       drivers and the Board (static library)
+#   hal_stm32f4_entry                 vector table, reset, main(), interrupt handlers
+#   hal_stm32f4_runtime_bare          for a real board
+#   hal_stm32f4_runtime_semihosting   for QEMU / a debug probe (stdio, exit status)
+#
+# rig_board_image(<target> [SEMIHOSTING] [STACK_BYTES n] [HEAP_BYTES n]
+#                 [FRAME_BUFFER_BYTES n])
+#   turns an executable that defines firmware_main() into a board image:
+#   links the port, the startup code and stm32f407vg.ld; writes <name>.elf
+#   (".elf" is appended unless the target name already ends in it),
+#   <name>.bin and <name>.map into the runtime output folder (build-arm/bin/);
+#   after each build prints flash and RAM use against 1 MiB / 192 KiB.
+#   Defaults: STACK_BYTES 8192, HEAP_BYTES 0 (4096 with SEMIHOSTING, for
+#   stdio), FRAME_BUFFER_BYTES 0 (the camera needs >= 2 frames, e.g. 76800
+#   for two 160x120 YUV422 frames). See docs/board.md.
+file(GLOB _stm32f4_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hal_stm32f4 STATIC ${_stm32f4_sources})
+target_include_directories(hal_stm32f4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hal_stm32f4 PUBLIC hal)
+rig_firmware_flags(hal_stm32f4)
+
+# Object libraries: their objects go into every image whole (the vector table
+# and the handlers are reached from nowhere but the hardware).
+add_library(hal_stm32f4_entry OBJECT
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/startup.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/interrupts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/main.cpp)
+target_link_libraries(hal_stm32f4_entry PUBLIC hal_stm32f4)
+rig_firmware_flags(hal_stm32f4_entry)
+
+foreach(_runtime bare semihosting)
+  add_library(hal_stm32f4_runtime_${_runtime} OBJECT
+    ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_runtime}.cpp)
+  target_link_libraries(hal_stm32f4_runtime_${_runtime} PUBLIC hal_stm32f4)
+  rig_firmware_flags(hal_stm32f4_runtime_${_runtime})
+endforeach()
+
+set(RIG_STM32F4_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407vg.ld
+    CACHE INTERNAL "Linker script of the STM32F407VG board images")
+set(RIG_STM32F4_IMAGE_USAGE ${CMAKE_CURRENT_SOURCE_DIR}/tools/image-usage.sh
+    CACHE INTERNAL "Prints a board image's flash and RAM use")
+
+function(rig_board_image target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SEMIHOSTING"
+                        "STACK_BYTES;HEAP_BYTES;FRAME_BUFFER_BYTES" "")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "rig_board_image(${target}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT TARGET ${target})
+    message(FATAL_ERROR "rig_board_image(${target}): no such target; call add_executable first")
+  endif()
+  get_target_property(_type ${target} TYPE)
+  if(NOT _type STREQUAL "EXECUTABLE")
+    message(FATAL_ERROR "rig_board_image(${target}): is a ${_type}, not an executable")
+  endif()
+  if(NOT DEFINED arg_STACK_BYTES)
+    set(arg_STACK_BYTES 8192)
+  endif()
+  if(NOT DEFINED arg_HEAP_BYTES)
+    if(arg_SEMIHOSTING)
+      set(arg_HEAP_BYTES 4096)
+    else()
+      set(arg_HEAP_BYTES 0)
+    endif()
+  endif()
+  if(NOT DEFINED arg_FRAME_BUFFER_BYTES)
+    set(arg_FRAME_BUFFER_BYTES 0)
+  endif()
+  foreach(_n STACK_BYTES HEAP_BYTES FRAME_BUFFER_BYTES)
+    if(NOT arg_${_n} MATCHES "^[0-9]+$")
+      message(FATAL_ERROR "rig_board_image(${target}): ${_n} must be a byte count, got '${arg_${_n}}'")
+    endif()
+  endforeach()
+
+  if(arg_SEMIHOSTING)
+    set(_runtime hal_stm32f4_runtime_semihosting)
+    set(_specs --specs=rdimon.specs)
+  else()
+    set(_runtime hal_stm32f4_runtime_bare)
+    set(_specs --specs=nosys.specs)
+  endif()
+  string(REGEX REPLACE "\\.elf$" "" _name ${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${_name} SUFFIX ".elf")
+  target_link_libraries(${target} PRIVATE hal_stm32f4_entry ${_runtime} hal_stm32f4)
+  target_link_options(${target} PRIVATE
+    -T${RIG_STM32F4_LINKER_SCRIPT} -nostartfiles ${_specs}
+    -Wl,--defsym=RIG_STACK_BYTES=${arg_STACK_BYTES}
+    -Wl,--defsym=RIG_HEAP_BYTES=${arg_HEAP_BYTES}
+    -Wl,--defsym=RIG_FRAME_BUFFER_BYTES=${arg_FRAME_BUFFER_BYTES}
+    -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${_name}.map)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${RIG_STM32F4_LINKER_SCRIPT})
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${target}>
+            $<TARGET_FILE_DIR:${target}>/${_name}.bin
+    COMMAND sh ${RIG_STM32F4_IMAGE_USAGE} --objdump ${CMAKE_OBJDUMP} --header
+            $<TARGET_FILE:${target}>
+    VERBATIM)
+  # scripts/board-size.sh finds every image here.
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/board-images/${target}.txt
+       CONTENT "$<TARGET_FILE:${target}>\n")
+endfunction()
+
+# The QEMU smoke firmware lives with the board tests (tests/ is host-only).
+if(EXISTS ${CMAKE_SOURCE_DIR}/tests/board/CMakeLists.txt)
+  add_subdirectory(${CMAKE_SOURCE_DIR}/tests/board ${CMAKE_BINARY_DIR}/tests/board)
+endif()
