@@ -1,0 +1,218 @@
+#include "rig/render/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "ray_shapes.hpp"
+#include "rig/render/texture.hpp"
+
+namespace rig::render {
+namespace {
+
+using world::ShapeKind;
+
+constexpr double kNearPlane_m = 1e-3;
+constexpr double kPi = 3.14159265358979323846;
+
+// One scene object prepared for one frame: everything per ray is affine in
+// the image coordinates (u, v), so the ray direction in the object's frame
+// is d0 + u du + v dv.
+struct Prepared {
+  const world::SceneObject* object = nullptr;
+  Eigen::Vector3d half{0, 0, 0};  // box half extents; cylinder (r, r, h/2)
+  Eigen::Matrix3d to_world = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin{0, 0, 0};  // camera centre in the object's frame
+  Eigen::Vector3d d0{0, 0, 0}, du{0, 0, 0}, dv{0, 0, 0};
+  double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;  // image rectangle the object can cover
+  double shade_by_face[6] = {};  // box: light factor of faces -x, +x, -y, +y, -z, +z
+};
+
+double light_factor(const CameraParams& cam, const Eigen::Vector3d& light, const Eigen::Vector3d& n_world) {
+  return cam.ambient + (1.0 - cam.ambient) * (0.5 + 0.5 * n_world.dot(light));
+}
+
+// The image rectangle covered by the object's bounding box, clipped to the
+// part in front of the camera; false when nothing of it is in front.
+bool image_bounds(const Prepared& p, const Eigen::Matrix3d& object_to_camera, const Eigen::Vector3d& center_camera,
+                  const CameraParams& cam, double& u_lo, double& u_hi, double& v_lo, double& v_hi) {
+  Eigen::Vector3d corner[8];
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d local((i & 1) ? p.half.x() : -p.half.x(), (i & 2) ? p.half.y() : -p.half.y(),
+                                (i & 4) ? p.half.z() : -p.half.z());
+    corner[i] = center_camera + object_to_camera * local;
+  }
+  const double f = cam.focal_px(), cx = 0.5 * cam.width_px, cy = 0.5 * cam.height_px;
+  u_lo = v_lo = std::numeric_limits<double>::infinity();
+  u_hi = v_hi = -std::numeric_limits<double>::infinity();
+  bool any = false;
+  auto add = [&](const Eigen::Vector3d& q) {
+    const double u = cx - f * q.y() / q.x(), v = cy - f * q.z() / q.x();
+    u_lo = std::min(u_lo, u), u_hi = std::max(u_hi, u);
+    v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+    any = true;
+  };
+  for (int i = 0; i < 8; ++i) {
+    if (corner[i].x() >= kNearPlane_m) add(corner[i]);
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int j = i | bit;
+      if (j == i) continue;  // each edge once: from the corner without the bit
+      const Eigen::Vector3d& a = corner[i];
+      const Eigen::Vector3d& b = corner[j];
+      if ((a.x() >= kNearPlane_m) != (b.x() >= kNearPlane_m)) {
+        const double s = (kNearPlane_m - a.x()) / (b.x() - a.x());
+        add(a + s * (b - a));
+      }
+    }
+  }
+  // One pixel of slack against rounding at the silhouette.
+  u_lo -= 1.0, v_lo -= 1.0, u_hi += 1.0, v_hi += 1.0;
+  return any && u_hi >= 0.0 && v_hi >= 0.0 && u_lo <= cam.width_px && v_lo <= cam.height_px;
+}
+
+std::vector<Prepared> prepare(const world::Scene& scene, const Pose& cam_pose, const CameraParams& cam) {
+  const Eigen::Matrix3d r_cam = cam_pose.orientation.toRotationMatrix();
+  const double f = cam.focal_px();
+  const Eigen::Vector3d d0_cam(1.0, 0.5 * cam.width_px / f, 0.5 * cam.height_px / f);
+  const Eigen::Vector3d du_cam(0.0, -1.0 / f, 0.0), dv_cam(0.0, 0.0, -1.0 / f);
+  const Eigen::Vector3d light = cam.light_towards.normalized();
+  std::vector<Prepared> out;
+  out.reserve(scene.objects.size());
+  for (const auto& o : scene.objects) {
+    Prepared p;
+    p.object = &o;
+    p.half = o.size_m / 2.0;
+    p.to_world = o.orientation.toRotationMatrix();
+    const Eigen::Matrix3d to_object = p.to_world.transpose();
+    p.origin = to_object * (cam_pose.position_m - o.position_m);
+    const Eigen::Matrix3d cam_to_object = to_object * r_cam;
+    p.d0 = cam_to_object * d0_cam;
+    p.du = cam_to_object * du_cam;
+    p.dv = cam_to_object * dv_cam;
+    const Eigen::Matrix3d object_to_camera = cam_to_object.transpose();
+    if (!image_bounds(p, object_to_camera, -(object_to_camera * p.origin), cam, p.u_lo, p.u_hi, p.v_lo, p.v_hi)) {
+      continue;
+    }
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[k / 2] = (k % 2) ? 1.0 : -1.0;
+      p.shade_by_face[k] = light_factor(cam, light, p.to_world * n);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// Grey level in [0, 1] of the hit at t on object p along direction d.
+double shade(const Prepared& p, const Eigen::Vector3d& d, double t, const CameraParams& cam,
+             const Eigen::Vector3d& light) {
+  const Eigen::Vector3d q = p.origin + t * d;
+  const auto& tex = p.object->texture;
+  if (p.object->shape == ShapeKind::box) {
+    // The face hit is the axis where the point is nearest its bound.
+    int axis = 0;
+    double best = std::abs(q.x()) / p.half.x();
+    for (int i = 1; i < 3; ++i) {
+      const double r = std::abs(q[i]) / p.half[i];
+      if (r > best) best = r, axis = i;
+    }
+    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+    const double g = albedo(tex, q[a1] + p.half[a1], q[a2] + p.half[a2]);
+    return g * p.shade_by_face[2 * axis + (q[axis] > 0.0 ? 1 : 0)];
+  }
+  const double r = p.half.x(), hh = p.half.z();
+  Eigen::Vector3d n_local;
+  double g = 0.0;
+  if (std::abs(q.z()) >= hh * (1.0 - 1e-9) && q.x() * q.x() + q.y() * q.y() < r * r * (1.0 - 1e-9)) {
+    n_local = {0.0, 0.0, q.z() > 0.0 ? 1.0 : -1.0};
+    g = albedo(tex, q.x() + r, q.y() + r);
+  } else {
+    n_local = Eigen::Vector3d(q.x(), q.y(), 0.0) / r;
+    g = albedo(tex, (std::atan2(q.y(), q.x()) + kPi) * r, q.z() + hh);
+  }
+  return g * light_factor(cam, light, p.to_world * n_local);
+}
+
+}  // namespace
+
+void validate(const CameraParams& c) {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("camera." + what);
+  };
+  check(c.width_px >= 8 && c.width_px <= 2048, "width_px: must be in [8, 2048]");
+  check(c.height_px >= 8 && c.height_px <= 2048, "height_px: must be in [8, 2048]");
+  check(c.horizontal_fov_rad > 0.0 && c.horizontal_fov_rad < 3.0, "horizontal_fov_rad: must be in (0, 3)");
+  check(c.supersampling >= 1 && c.supersampling <= 8, "supersampling: must be in [1, 8]");
+  check(c.ambient >= 0.0 && c.ambient <= 1.0, "ambient: must be in [0, 1]");
+  check(c.light_towards.norm() > 0.0, "light_towards: must not be zero");
+  check(std::abs(c.mount_pitch_rad) <= 1.5, "mount_pitch_rad: must be in [-1.5, 1.5]");
+}
+
+void render_scene(const world::Scene& scene, const Pose& camera_pose_world, const CameraParams& cam,
+                  cv::Mat& gray_out) {
+  gray_out.create(cam.height_px, cam.width_px, CV_8UC1);
+  const std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
+  const Eigen::Vector3d light = cam.light_towards.normalized();
+  const int s = cam.supersampling;
+  const double step = 1.0 / s;
+  const double scale = 255.0 / (s * s);
+  std::vector<double> row_sum(cam.width_px);
+  std::vector<const Prepared*> active;
+  active.reserve(objects.size());
+  for (int row = 0; row < cam.height_px; ++row) {
+    std::fill(row_sum.begin(), row_sum.end(), 0.0);
+    for (int sy = 0; sy < s; ++sy) {
+      const double v = row + (sy + 0.5) * step;
+      active.clear();
+      for (const auto& p : objects)
+        if (v >= p.v_lo && v <= p.v_hi) active.push_back(&p);
+      for (int col = 0; col < cam.width_px; ++col) {
+        for (int sx = 0; sx < s; ++sx) {
+          const double u = col + (sx + 0.5) * step;
+          double best_t = std::numeric_limits<double>::infinity();
+          const Prepared* hit = nullptr;
+          Eigen::Vector3d hit_d;
+          for (const Prepared* p : active) {
+            if (u < p->u_lo || u > p->u_hi) continue;
+            const Eigen::Vector3d d = p->d0 + u * p->du + v * p->dv;
+            const double t = p->object->shape == ShapeKind::box ? detail::ray_box(p->origin, d, p->half)
+                                                                 : detail::ray_cylinder(p->origin, d, p->half.x(), p->half.z());
+            // t is comparable across objects: every frame maps the same
+            // camera ray with the same length.
+            if (t > 0.0 && t < best_t) best_t = t, hit = p, hit_d = d;
+          }
+          row_sum[col] += hit ? shade(*hit, hit_d, best_t, cam, light) : 0.0;
+        }
+      }
+    }
+    auto* out = gray_out.ptr<uint8_t>(row);
+    for (int col = 0; col < cam.width_px; ++col) {
+      const double g = row_sum[col] * scale + 0.5;
+      out[col] = static_cast<uint8_t>(g < 0.0 ? 0.0 : (g > 255.0 ? 255.0 : g));
+    }
+  }
+}
+
+Renderer::Renderer(const world::World& world, CameraParams camera) : world_(&world), camera_(std::move(camera)) {
+  validate(camera_);
+}
+
+cv::Mat Renderer::render(const Pose& vehicle_pose) const { return render_from_camera(camera_pose(vehicle_pose, camera_)); }
+
+cv::Mat Renderer::render(const world::TrueState& state) const {
+  return render(Pose{state.position_m, state.attitude});
+}
+
+cv::Mat Renderer::render_from_camera(const Pose& camera_pose_world) const {
+  cv::Mat out;
+  render_scene(world_->scene(), camera_pose_world, camera_, out);
+  return out;
+}
+
+void Renderer::render_into(const Pose& vehicle_pose, cv::Mat& gray_out) const {
+  render_scene(world_->scene(), camera_pose(vehicle_pose, camera_), camera_, gray_out);
+}
+
+}  // namespace rig::render

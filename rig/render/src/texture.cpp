@@ -1,0 +1,57 @@
+#include "rig/render/texture.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace rig::render {
+namespace {
+
+// A 32-bit integer hash (Chris Wellons' "lowbias32") of a lattice cell:
+// deterministic value noise without any generator state.
+uint32_t hash_cell(int64_t x, int64_t y, uint32_t seed) {
+  uint32_t h = seed * 0x9E3779B9u ^ static_cast<uint32_t>(x) * 0x85EBCA6Bu ^ static_cast<uint32_t>(y) * 0xC2B2AE35u;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return h;
+}
+
+double cell_value(int64_t x, int64_t y, uint32_t seed) { return (hash_cell(x, y, seed) >> 8) * (1.0 / 16777216.0); }
+
+double smooth(double t) { return t * t * (3.0 - 2.0 * t); }
+
+double value_noise(double a, double b, uint32_t seed) {
+  const double fa = std::floor(a), fb = std::floor(b);
+  const auto ia = static_cast<int64_t>(fa), ib = static_cast<int64_t>(fb);
+  const double sa = smooth(a - fa), sb = smooth(b - fb);
+  const double v00 = cell_value(ia, ib, seed), v10 = cell_value(ia + 1, ib, seed);
+  const double v01 = cell_value(ia, ib + 1, seed), v11 = cell_value(ia + 1, ib + 1, seed);
+  return (v00 + (v10 - v00) * sa) + ((v01 + (v11 - v01) * sa) - (v00 + (v10 - v00) * sa)) * sb;
+}
+
+bool odd(double x) { return (static_cast<int64_t>(std::floor(x)) & 1) != 0; }
+
+}  // namespace
+
+double albedo(const world::TextureSpec& t, double u_m, double v_m) {
+  const double a = u_m / t.scale_m, b = v_m / t.scale_m;
+  using world::TexturePattern;
+  switch (t.pattern) {
+    case TexturePattern::plain: return t.light_albedo;
+    case TexturePattern::checker: return odd(a) != odd(b) ? t.dark_albedo : t.light_albedo;
+    case TexturePattern::stripes: return odd(a) ? t.dark_albedo : t.light_albedo;
+    case TexturePattern::noise: return t.dark_albedo + (t.light_albedo - t.dark_albedo) * value_noise(a, b, t.seed);
+    case TexturePattern::bricks: {
+      // Bricks 2 x 1 scale units, every other row shifted by half a brick; mortar is the dark part.
+      const double row = std::floor(b);
+      const double along = a / 2.0 + (odd(row) ? 0.5 : 0.0);
+      const bool mortar = (b - row) < 0.12 || (along - std::floor(along)) < 0.06;
+      return mortar ? t.dark_albedo : t.light_albedo;
+    }
+  }
+  return t.light_albedo;
+}
+
+}  // namespace rig::render
