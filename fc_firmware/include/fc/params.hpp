@@ -30,11 +30,15 @@ struct Params {
   float accel_trust_band_mps2 = 1.5f;     // [0.1, 10] use accel for tilt only while | |f|-g | < band
   float height_gain_pos = 3.0f;           // [0.1, 20] 1/s, ranger correction of height
   float height_gain_vel = 3.0f;           // [0, 50]   1/s^2, ranger correction of climb rate
+  float height_gain_bias = 0.5f;          // [0, 20]   1/s^3, ranger correction of vertical accel bias
+  float ranger_min_m = 0.17f;             // [0, 1]    SRF02 minimum range (datasheet ~16 cm): readings at
+                                          //           or below it mean "this close or closer"
   float flow_vel_gain = 4.0f;             // [0.1, 50] 1/s, flow correction of accel-predicted velocity
   float flow_min_quality = 60.0f;         // [0, 255]  PX4Flow quality below this: flow not used
-  float flow_min_height_m = 0.10f;        // [0, 1]    below: flow scale meaningless (on the ground)
+  float flow_min_height_m = 0.25f;        // [0, 1]    below: flow out of focus / on the floor, velocity taken as 0
   float flow_max_height_m = 4.0f;         // [0.5, 10] PX4Flow usable range indoors
   // --- control cascade -------------------------------------------------------
+  float pos_kp = 1.0f;                    // [0, 10]   1/s, waypoint position error -> velocity setpoint
   float alt_kp = 1.5f;                    // [0, 10]   1/s, height error -> climb rate setpoint
   float climb_rate_max_mps = 1.0f;        // [0.1, 5]
   float climb_kp = 5.0f;                  // [0, 20]   1/s, climb rate error -> vertical accel
@@ -56,7 +60,10 @@ struct Params {
   float cruise_time_s = 20.0f;            // [0, 600]  then land
   float waypoint_radius_m = 0.15f;        // [0.05, 1]
   float land_speed_mps = 0.4f;            // [0.1, 1]
-  float landed_height_m = 0.08f;          // [0, 0.3]  below this while descending: motors off
+  float landed_height_m = 0.30f;          // [0, 1]    land detector: below this, not descending, thrust low
+  float landed_time_s = 0.5f;             // [0.1, 5]  ... for this long -> motors off
+  float arm_settle_s = 2.0f;              // [0.5, 10] ESC arming pulses and still-on-the-ground time before arming
+  float idle_throttle = 0.10f;            // [0.05, 0.3] armed motors spin at this throttle (ESC start 0.05)
   // --- escape command (seed Algorithm 1, docs/LGMD_MODEL.md) --------------
   float speed0_mps = 0.5f;                // [0.1, 2]  LGMD_MODEL.md default
   float escape_min_hold_ms = 1000.0f;     // [0, 10000] keep escaping this long after the last confirm
@@ -67,7 +74,7 @@ struct Params {
   float ranger_timeout_ms = 300.0f;       // [100, 2000] no valid range this long -> ranger lost
   float flow_timeout_ms = 200.0f;         // [50, 2000] no valid flow this long -> flow lost
   // --- telemetry -----------------------------------------------------------
-  float telemetry_rate_hz = 20.0f;        // [1, 100]  radio frames per second
+  float telemetry_rate_hz = 60.0f;        // [6, 300]  radio packets per second (6 messages in turn: 10 Hz each)
 };
 
 struct ParamInfo {

@@ -1,0 +1,71 @@
+#include "fc/estimation/estimator.hpp"
+
+namespace fc::estimation {
+
+using math::Vec3;
+
+Estimator::Estimator(const Params& p)
+    : params_(p),
+      attitude_({p.mahony_kp, p.mahony_ki, p.accel_trust_band_mps2}),
+      height_({p.height_gain_pos, p.height_gain_vel, p.height_gain_bias}) {}
+
+void Estimator::reset(const drivers::ImuSample& s) {
+  attitude_.reset_from_accel(s.accel_mps2);
+  height_.reset(0.0f);
+  state_ = StateEstimate{};
+  state_.attitude = attitude_.attitude();
+  have_range_ = have_flow_ = false;
+}
+
+void Estimator::on_imu(const drivers::ImuSample& s, float dt) {
+  attitude_.update(s.gyro_radps, s.accel_mps2, dt);
+  const math::Quat& q = attitude_.attitude();
+  Vec3 a_world = q.rotate(s.accel_mps2);
+  a_world.z -= math::kGravity;
+  height_.predict(a_world.z, dt);
+
+  state_.velocity_mps.x += a_world.x * dt;
+  state_.velocity_mps.y += a_world.y * dt;
+  state_.attitude = q;
+  state_.rate_radps = attitude_.rate();
+  state_.accel_world_mps2 = a_world;
+  state_.height_m = height_.height_m();
+  state_.climb_rate_mps = height_.climb_rate_mps();
+  state_.velocity_mps.z = state_.climb_rate_mps;
+  state_.position_m.x += state_.velocity_mps.x * dt;
+  state_.position_m.y += state_.velocity_mps.y * dt;
+  state_.position_m.z = state_.height_m;
+}
+
+void Estimator::on_range(const drivers::RangeSample& s) {
+  const float cos_tilt = attitude_.attitude().rotate({0.0f, 0.0f, 1.0f}).z;
+  if (cos_tilt < 0.5f) return;  // tilted past 60 degrees: the beam misses the floor below
+  const float dt = have_range_ ? static_cast<float>(s.measured_us - last_range_us_) * 1e-6f : 0.2f;
+  if (!have_range_) height_.reset(s.range_m * cos_tilt);
+  height_.correct(s.range_m * cos_tilt, dt);
+  last_range_us_ = s.measured_us;
+  have_range_ = true;
+  state_.height_m = height_.height_m();
+  state_.climb_rate_mps = height_.climb_rate_mps();
+}
+
+void Estimator::on_flow(const drivers::FlowSample& s, hal::TimeUs now_us) {
+  const FlowLimits limits{params_.flow_min_quality, params_.flow_min_height_m, params_.flow_max_height_m};
+  last_flow_ = flow_velocity(s, attitude_.attitude(), state_.height_m, state_.climb_rate_mps, limits);
+  Vec3 measured;
+  if (last_flow_.valid) {
+    measured = last_flow_.world_mps;
+  } else if (have_range_ && state_.height_m < params_.flow_min_height_m) {
+    measured = {};  // on or just above the floor (take-off, landing): taken as not moving
+  } else {
+    return;
+  }
+  float k = params_.flow_vel_gain * s.dt_s;
+  if (k > 1.0f) k = 1.0f;
+  state_.velocity_mps.x += k * (measured.x - state_.velocity_mps.x);
+  state_.velocity_mps.y += k * (measured.y - state_.velocity_mps.y);
+  last_flow_us_ = now_us;
+  have_flow_ = true;
+}
+
+}  // namespace fc::estimation
