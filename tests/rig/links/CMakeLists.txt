@@ -5,7 +5,8 @@ add_executable(rig_links_test
   determinism_test.cpp
   link_log_test.cpp
   config_test.cpp
-  real_time_clock_test.cpp)
+  real_time_clock_test.cpp
+  byte_runs_test.cpp)
 target_link_libraries(rig_links_test PRIVATE rig_links GTest::gtest_main)
 rig_warnings(rig_links_test)
 gtest_discover_tests(rig_links_test PROPERTIES LABELS unit)
