@@ -175,10 +175,12 @@ struct CanTiming {
 
 // Exact bit rate only; among the splits, the sample point closest to the
 // target (CiA 301 recommends 87.5 %), with more quanta preferred on a tie.
+constexpr uint32_t kCanMaxBitrate = 1'000'000u;  // ISO 11898-1 classic CAN
+
 constexpr CanTiming can_timing(uint32_t pclk1_hz, uint32_t bitrate,
                                uint32_t target_sample_permille = 875) {
   CanTiming best;
-  if (bitrate == 0) return best;
+  if (bitrate == 0 || bitrate > kCanMaxBitrate) return best;
   uint32_t best_err = 0xFFFFFFFFu;
   for (uint32_t quanta = 25; quanta >= 8; --quanta) {
     const uint64_t per_bit = uint64_t{bitrate} * quanta;
