@@ -7,19 +7,44 @@
 
 namespace rig::render::detail {
 
-// Nearest entry t > 0 into the box [-h, h], or a negative value for a miss
-// (also when o is inside the box).
-inline double ray_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h) {
-  double t_near = -1e300, t_far = 1e300;
+// The faces of a box [-h, h] that face a camera at o (at most three; none
+// when o is inside the box). A ray from o can enter only through these.
+struct BoxFaces {
+  int count = 0;
+  int axis[3] = {};
+  double value[3] = {};  // +h or -h along axis
+};
+
+inline BoxFaces faces_towards(const Eigen::Vector3d& o, const Eigen::Vector3d& h) {
+  BoxFaces f;
   for (int i = 0; i < 3; ++i) {
-    const double inv = 1.0 / d[i];
-    double t0 = (-h[i] - o[i]) * inv;
-    double t1 = (h[i] - o[i]) * inv;
-    if (t0 > t1) std::swap(t0, t1);
-    t_near = t0 > t_near ? t0 : t_near;
-    t_far = t1 < t_far ? t1 : t_far;
+    if (o[i] > h[i] || o[i] < -h[i]) {
+      f.axis[f.count] = i;
+      f.value[f.count] = o[i] > h[i] ? h[i] : -h[i];
+      ++f.count;
+    }
   }
-  return (t_near <= t_far && t_near > 0.0) ? t_near : -1.0;
+  return f;
+}
+
+// Entry t > 0 through one of `faces`, and which face (index into faces), or
+// a negative t for a miss. A ray enters a convex box through one face only,
+// so the first face whose rectangle contains the crossing is the answer.
+inline double ray_box_faces(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                            const BoxFaces& faces, int& face) {
+  for (int k = 0; k < faces.count; ++k) {
+    const int i = faces.axis[k];
+    const double gap = faces.value[k] - o[i];
+    if (gap * d[i] <= 0.0) continue;  // moving away from this face
+    const double t = gap / d[i];
+    const int a1 = i == 0 ? 1 : 0, a2 = i == 2 ? 1 : 2;
+    const double p1 = o[a1] + t * d[a1], p2 = o[a2] + t * d[a2];
+    if (p1 >= -h[a1] && p1 <= h[a1] && p2 >= -h[a2] && p2 <= h[a2]) {
+      face = k;
+      return t;
+    }
+  }
+  return -1.0;
 }
 
 // Nearest t > 0 onto the cylinder x^2 + y^2 <= r^2, |z| <= half_h (caps

@@ -28,6 +28,16 @@ struct Prepared {
   Eigen::Vector3d d0{0, 0, 0}, du{0, 0, 0}, dv{0, 0, 0};
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;  // image rectangle the object can cover
   double shade_by_face[6] = {};  // box: light factor of faces -x, +x, -y, +y, -z, +z
+  detail::BoxFaces faces;        // box: the faces turned towards the camera
+  Eigen::Vector3d row_d{0, 0, 0};  // d0 + v dv for the sample row being drawn
+};
+
+// What a sample's ray hit first.
+struct Hit {
+  const Prepared* object = nullptr;
+  double t = 0.0;
+  Eigen::Vector3d d{0, 0, 0};
+  int face = -1;  // boxes: index into object->faces
 };
 
 double light_factor(const CameraParams& cam, const Eigen::Vector3d& light, const Eigen::Vector3d& n_world) {
@@ -95,6 +105,10 @@ std::vector<Prepared> prepare(const world::Scene& scene, const Pose& cam_pose, c
     if (!image_bounds(p, object_to_camera, -(object_to_camera * p.origin), cam, p.u_lo, p.u_hi, p.v_lo, p.v_hi)) {
       continue;
     }
+    if (o.shape == ShapeKind::box) {
+      p.faces = detail::faces_towards(p.origin, p.half);
+      if (p.faces.count == 0) continue;  // the camera is inside it
+    }
     for (int k = 0; k < 6; ++k) {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       n[k / 2] = (k % 2) ? 1.0 : -1.0;
@@ -105,22 +119,16 @@ std::vector<Prepared> prepare(const world::Scene& scene, const Pose& cam_pose, c
   return out;
 }
 
-// Grey level in [0, 1] of the hit at t on object p along direction d.
-double shade(const Prepared& p, const Eigen::Vector3d& d, double t, const CameraParams& cam,
-             const Eigen::Vector3d& light) {
-  const Eigen::Vector3d q = p.origin + t * d;
+// Grey level in [0, 1] of a hit.
+double shade(const Hit& hit, const CameraParams& cam, const Eigen::Vector3d& light) {
+  const Prepared& p = *hit.object;
+  const Eigen::Vector3d q = p.origin + hit.t * hit.d;
   const auto& tex = p.object->texture;
   if (p.object->shape == ShapeKind::box) {
-    // The face hit is the axis where the point is nearest its bound.
-    int axis = 0;
-    double best = std::abs(q.x()) / p.half.x();
-    for (int i = 1; i < 3; ++i) {
-      const double r = std::abs(q[i]) / p.half[i];
-      if (r > best) best = r, axis = i;
-    }
+    const int axis = p.faces.axis[hit.face];
     const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
     const double g = albedo(tex, q[a1] + p.half[a1], q[a2] + p.half[a2]);
-    return g * p.shade_by_face[2 * axis + (q[axis] > 0.0 ? 1 : 0)];
+    return g * p.shade_by_face[2 * axis + (p.faces.value[hit.face] > 0.0 ? 1 : 0)];
   }
   const double r = p.half.x(), hh = p.half.z();
   Eigen::Vector3d n_local;
@@ -153,37 +161,41 @@ void validate(const CameraParams& c) {
 void render_scene(const world::Scene& scene, const Pose& camera_pose_world, const CameraParams& cam,
                   cv::Mat& gray_out) {
   gray_out.create(cam.height_px, cam.width_px, CV_8UC1);
-  const std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
+  std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
   const Eigen::Vector3d light = cam.light_towards.normalized();
   const int s = cam.supersampling;
   const double step = 1.0 / s;
   const double scale = 255.0 / (s * s);
   std::vector<double> row_sum(cam.width_px);
-  std::vector<const Prepared*> active;
+  std::vector<Prepared*> active;
   active.reserve(objects.size());
   for (int row = 0; row < cam.height_px; ++row) {
     std::fill(row_sum.begin(), row_sum.end(), 0.0);
     for (int sy = 0; sy < s; ++sy) {
       const double v = row + (sy + 0.5) * step;
       active.clear();
-      for (const auto& p : objects)
-        if (v >= p.v_lo && v <= p.v_hi) active.push_back(&p);
+      for (auto& p : objects) {
+        if (v < p.v_lo || v > p.v_hi) continue;
+        p.row_d = p.d0 + v * p.dv;
+        active.push_back(&p);
+      }
       for (int col = 0; col < cam.width_px; ++col) {
         for (int sx = 0; sx < s; ++sx) {
           const double u = col + (sx + 0.5) * step;
-          double best_t = std::numeric_limits<double>::infinity();
-          const Prepared* hit = nullptr;
-          Eigen::Vector3d hit_d;
+          // t is comparable across objects: every frame maps the same
+          // camera ray with the same length.
+          Hit hit;
+          hit.t = std::numeric_limits<double>::infinity();
           for (const Prepared* p : active) {
             if (u < p->u_lo || u > p->u_hi) continue;
-            const Eigen::Vector3d d = p->d0 + u * p->du + v * p->dv;
-            const double t = p->object->shape == ShapeKind::box ? detail::ray_box(p->origin, d, p->half)
-                                                                 : detail::ray_cylinder(p->origin, d, p->half.x(), p->half.z());
-            // t is comparable across objects: every frame maps the same
-            // camera ray with the same length.
-            if (t > 0.0 && t < best_t) best_t = t, hit = p, hit_d = d;
+            const Eigen::Vector3d d = p->row_d + u * p->du;
+            int face = -1;
+            const double t = p->object->shape == ShapeKind::box
+                                 ? detail::ray_box_faces(p->origin, d, p->half, p->faces, face)
+                                 : detail::ray_cylinder(p->origin, d, p->half.x(), p->half.z());
+            if (t > 0.0 && t < hit.t) hit = {p, t, d, face};
           }
-          row_sum[col] += hit ? shade(*hit, hit_d, best_t, cam, light) : 0.0;
+          row_sum[col] += hit.object ? shade(hit, cam, light) : 0.0;
         }
       }
     }

@@ -198,11 +198,14 @@ int growing_frames(int supersampling) {
 
 TEST(Renderer, ApproachingBoxGrowsSmoothly) {
   // Point sampling moves an edge only when it crosses a sample: 1 px steps
-  // without supersampling, 1/3 px with 3 x 3, so more frames show growth.
+  // without supersampling, 1/2 px with the default 2 x 2, 1/3 px with 3 x 3,
+  // so more frames show growth.
   const int plain = growing_frames(1);
-  const int supersampled = growing_frames(3);
-  EXPECT_GT(supersampled, plain + 5);
-  EXPECT_GE(supersampled, 15);
+  const int supersampled = growing_frames(CameraParams{}.supersampling);
+  const int fine = growing_frames(3);
+  EXPECT_GT(supersampled, plain + 3);
+  EXPECT_GT(fine, supersampled);
+  EXPECT_GE(fine, 15);
 }
 
 TEST(Renderer, BadCameraIsRefusedByName) {

@@ -25,10 +25,11 @@ struct CameraParams {
   double horizontal_fov_rad = 60.0 * 3.14159265358979323846 / 180.0;
   Eigen::Vector3d mount_position_body_m{0.10, 0.0, 0.0};  // optical centre, body frame
   double mount_pitch_rad = 0.0;  // optical axis above body x (positive = looking up), [-1.5, 1.5]
-  // Samples per pixel along each axis (s x s, regular grid), [1, 8]: edges
-  // then move in steps of 1/s^2 of a pixel's grey range instead of jumping a
-  // whole pixel, so an approaching object grows smoothly for the LGMD.
-  int supersampling = 3;
+  // Samples per pixel along each axis (s x s, regular grid), [1, 8]: an
+  // edge then moves in steps of 1/s pixel instead of jumping a whole pixel,
+  // so an approaching object grows smoothly for the LGMD. 2 keeps a 99x72
+  // frame under a millisecond (rig-render-bench); 3 costs about twice that.
+  int supersampling = 2;
   // Shading: grey = albedo * (ambient + (1 - ambient) * (0.5 + 0.5 n.l)), a
   // "half-Lambert" light so that every face orientation has its own
   // brightness (edges between faces are visible) and nothing is black.
