@@ -7,14 +7,18 @@
 #
 # rig_board_image(<target> [SEMIHOSTING] [STACK_BYTES n] [HEAP_BYTES n]
 #                 [FRAME_BUFFER_BYTES n])
-#   turns an executable that defines firmware_main() into a board image:
+#   turns an executable that defines firmware_main() into a board image
+#   (creating the executable if it does not exist yet; link the library that
+#   defines firmware_main to it afterwards):
 #   links the port, the startup code and stm32f407vg.ld; writes <name>.elf
 #   (".elf" is appended unless the target name already ends in it),
 #   <name>.bin and <name>.map into the runtime output folder (build-arm/bin/);
 #   after each build prints flash and RAM use against 1 MiB / 192 KiB.
 #   Defaults: STACK_BYTES 8192, HEAP_BYTES 0 (4096 with SEMIHOSTING, for
 #   stdio), FRAME_BUFFER_BYTES 0 (the camera needs >= 2 frames, e.g. 76800
-#   for two 160x120 YUV422 frames). See docs/board.md.
+#   for two 160x120 YUV422 frames). CCM_BSS_FROM <ld file patterns...> moves
+#   the .bss of matching input files into CCM, e.g. "*firmware_main.cpp.obj"
+#   or "*liblgmd.a:*". See docs/board.md.
 file(GLOB _stm32f4_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hal_stm32f4 STATIC ${_stm32f4_sources})
 target_include_directories(hal_stm32f4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -44,16 +48,15 @@ set(RIG_STM32F4_IMAGE_USAGE ${CMAKE_CURRENT_SOURCE_DIR}/tools/image-usage.sh
 
 function(rig_board_image target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "SEMIHOSTING"
-                        "STACK_BYTES;HEAP_BYTES;FRAME_BUFFER_BYTES" "")
+                        "STACK_BYTES;HEAP_BYTES;FRAME_BUFFER_BYTES" "CCM_BSS_FROM")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "rig_board_image(${target}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
   endif()
-  if(NOT TARGET ${target})
-    message(FATAL_ERROR "rig_board_image(${target}): no such target; call add_executable first")
-  endif()
-  get_target_property(_type ${target} TYPE)
-  if(NOT _type STREQUAL "EXECUTABLE")
-    message(FATAL_ERROR "rig_board_image(${target}): is a ${_type}, not an executable")
+  if(TARGET ${target})
+    get_target_property(_type ${target} TYPE)
+    if(NOT _type STREQUAL "EXECUTABLE")
+      message(FATAL_ERROR "rig_board_image(${target}): is a ${_type}, not an executable")
+    endif()
   endif()
   if(NOT DEFINED arg_STACK_BYTES)
     set(arg_STACK_BYTES 8192)
@@ -81,16 +84,37 @@ function(rig_board_image target)
     set(_runtime hal_stm32f4_runtime_bare)
     set(_specs --specs=nosys.specs)
   endif()
+  # The port's objects are sources of the image, so that an image may also be
+  # created here with nothing but libraries (firmware_main in a static library).
+  set(_port_objects $<TARGET_OBJECTS:hal_stm32f4_entry> $<TARGET_OBJECTS:${_runtime}>)
+  if(TARGET ${target})
+    target_sources(${target} PRIVATE ${_port_objects})
+  else()
+    add_executable(${target} ${_port_objects})
+  endif()
   string(REGEX REPLACE "\\.elf$" "" _name ${target})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${_name} SUFFIX ".elf")
-  target_link_libraries(${target} PRIVATE hal_stm32f4_entry ${_runtime} hal_stm32f4)
+
+  # Zeroed state of the named input files goes to the 64 KiB CCM (CPU only,
+  # never a DMA target), leaving SRAM to the frame buffers.
+  set(_ld_dir ${CMAKE_CURRENT_BINARY_DIR}/${_name}.ld)
+  set(_ccm_inputs "/* rig_board_image(${target} CCM_BSS_FROM ...) */\n")
+  foreach(_pattern IN LISTS arg_CCM_BSS_FROM)
+    if(_pattern MATCHES "[() ;]")
+      message(FATAL_ERROR "rig_board_image(${target}): CCM_BSS_FROM '${_pattern}' is not a file pattern")
+    endif()
+    string(APPEND _ccm_inputs "${_pattern}(.bss .bss.* COMMON)\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${_ld_dir}/rig_ccm_inputs.ld CONTENT "${_ccm_inputs}")
+  target_link_libraries(${target} PRIVATE hal_stm32f4)
   target_link_options(${target} PRIVATE
-    -T${RIG_STM32F4_LINKER_SCRIPT} -nostartfiles ${_specs}
+    -L${_ld_dir} -T${RIG_STM32F4_LINKER_SCRIPT} -nostartfiles ${_specs}
     -Wl,--defsym=RIG_STACK_BYTES=${arg_STACK_BYTES}
     -Wl,--defsym=RIG_HEAP_BYTES=${arg_HEAP_BYTES}
     -Wl,--defsym=RIG_FRAME_BUFFER_BYTES=${arg_FRAME_BUFFER_BYTES}
     -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${_name}.map)
-  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${RIG_STM32F4_LINKER_SCRIPT})
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${RIG_STM32F4_LINKER_SCRIPT}
+                                                      ${_ld_dir}/rig_ccm_inputs.ld)
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${target}>
             $<TARGET_FILE_DIR:${target}>/${_name}.bin

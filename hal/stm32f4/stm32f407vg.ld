@@ -7,6 +7,8 @@
  *   RIG_STACK_BYTES         main stack (top of SRAM, grows down)
  *   RIG_HEAP_BYTES          newlib heap (0 for firmware; semihosting stdio needs some)
  *   RIG_FRAME_BUFFER_BYTES  DCMI frame-buffer pool (0 when there is no camera)
+ * and rig_ccm_inputs.ld (found through -L) lists the input files whose .bss
+ * goes to CCM.
  * The link fails when everything does not fit, naming the region.
  */
 ENTRY(Reset_Handler)
@@ -84,6 +86,19 @@ SECTIONS
   } > CCM AT > FLASH
   _siccm_data = LOADADDR(.ccm_data);
 
+  /* Zeroed data in CCM: section ".ccm_bss" (large CPU-only tables, model
+   * state), and the .bss of the input files an image names with
+   * rig_board_image(... CCM_BSS_FROM patterns): rig_ccm_inputs.ld, written
+   * per image. Placed before .bss so that those inputs match here first. */
+  .ccm_bss (NOLOAD) : ALIGN(4)
+  {
+    _sccm_bss = .;
+    *(.ccm_bss .ccm_bss.*)
+    INCLUDE rig_ccm_inputs.ld
+    . = ALIGN(4);
+    _eccm_bss = .;
+  } > CCM
+
   .bss (NOLOAD) : ALIGN(4)
   {
     _sbss = .;
@@ -94,15 +109,6 @@ SECTIONS
     _ebss = .;
     __bss_end__ = _ebss;
   } > SRAM
-
-  /* Zeroed data in CCM: section ".ccm_bss" (large CPU-only tables, model state). */
-  .ccm_bss (NOLOAD) : ALIGN(4)
-  {
-    _sccm_bss = .;
-    *(.ccm_bss .ccm_bss.*)
-    . = ALIGN(4);
-    _eccm_bss = .;
-  } > CCM
 
   .frame_buffers (NOLOAD) : ALIGN(16)
   {

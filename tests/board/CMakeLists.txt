@@ -7,6 +7,7 @@ if(RIG_BOARD_BUILD)
   add_executable(board-smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smoke_main.cpp)
   target_link_libraries(board-smoke PRIVATE hal_stm32f4)
   rig_firmware_flags(board-smoke)
+  # Nothing in CCM: QEMU 7.2's netduinoplus2 maps no memory at 0x10000000.
   rig_board_image(board-smoke SEMIHOSTING)
   return()
 endif()
