@@ -49,12 +49,15 @@ class Writer {
   size_t n_ = 0;
 };
 
+// Interface names are printable ASCII without spaces (Linux also forbids
+// '/' and ':', which candump logs never contain either).
+bool iface_char_ok(char c) { return c > ' ' && c <= '~'; }
+
 bool iface_ok(const char* iface, size_t& len) {
   if (iface == nullptr) return false;
   len = 0;
   while (iface[len] != '\0') {
-    const char c = iface[len];
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '(' || c == ')') return false;
+    if (!iface_char_ok(iface[len])) return false;
     if (++len > kCandumpMaxIfaceBytes) return false;
   }
   return len > 0;
@@ -141,7 +144,7 @@ CandumpParse parse_candump_line(const char* line, size_t n, CandumpRecord& out) 
   ++i;
   size_t iface_len = 0;
   while (i < n && line[i] != ' ') {
-    if (iface_len == kCandumpMaxIfaceBytes) return fail(CandumpError::bad_iface);
+    if (iface_len == kCandumpMaxIfaceBytes || !iface_char_ok(line[i])) return fail(CandumpError::bad_iface);
     r.iface[iface_len++] = line[i++];
   }
   r.iface[iface_len] = '\0';

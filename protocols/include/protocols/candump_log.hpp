@@ -18,7 +18,7 @@ constexpr size_t kCandumpMaxLineBytes = 1 + 20 + 1 + 6 + 2 + kCandumpMaxIfaceByt
 
 // Writes the line without a newline, NUL-terminated; returns its length
 // (excluding the NUL), or 0 when cap is too small, iface is empty / longer
-// than 15 characters / holds a space, or f is not valid.
+// than 15 characters / not printable ASCII without spaces, or f is not valid.
 size_t format_candump_line(const CanFrame& f, uint64_t time_us, const char* iface, char* out,
                            size_t cap);
 
@@ -31,7 +31,7 @@ struct CandumpRecord {
 enum class CandumpError : uint8_t {
   ok = 0,
   bad_timestamp,    // not "(seconds.micro)" with 1..20 digits and exactly 6 decimals
-  bad_iface,        // missing, or longer than 15 characters
+  bad_iface,        // missing, longer than 15 characters, or not printable ASCII
   bad_id,           // not 3 or 8 hex digits, or an extended id above 0x1FFFFFFF
   error_frame,      // 8-digit id with CAN_ERR_FLAG (candump logs controller errors so)
   fd_frame,         // "##": CAN FD, which CanFrame does not carry

@@ -1,0 +1,70 @@
+// Fuzzes the FC's detector-link stream decoder with arbitrary bytes.
+// Properties: no crash or UB; every delivered message re-encodes to a valid
+// frame that decodes to the same bytes; the counters add up.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_check.hpp"
+#include "protocols/detector_link.hpp"
+
+using namespace protocols;
+
+namespace {
+
+void check_result(const LgmdResult& r) {
+  uint8_t a[kDetectorLinkMaxFrameBytes];
+  const size_t n = encode_lgmd_result(r, a, sizeof a);
+  FUZZ_CHECK(n == kLgmdResultFrameBytes);
+  RawFrame f;
+  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
+  LgmdResult back;
+  FUZZ_CHECK(decode_lgmd_result_payload(f.payload, f.length, back));
+  uint8_t b[kDetectorLinkMaxFrameBytes];
+  FUZZ_CHECK(encode_lgmd_result(back, b, sizeof b) == n);
+  for (size_t i = 0; i < n; ++i) FUZZ_CHECK(a[i] == b[i]);
+}
+
+void check_heartbeat(const Heartbeat& h) {
+  uint8_t a[kDetectorLinkMaxFrameBytes];
+  const size_t n = encode_heartbeat(h, a, sizeof a);
+  FUZZ_CHECK(n == kHeartbeatFrameBytes);
+  RawFrame f;
+  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
+  Heartbeat back;
+  FUZZ_CHECK(decode_heartbeat_payload(f.payload, f.length, back));
+  FUZZ_CHECK(back.uptime_us == h.uptime_us && back.frames_dropped == h.frames_dropped);
+}
+
+bool take(DetectorLinkDecoder& d, DetectorLinkDecoder::Event e) {
+  if (e == DetectorLinkDecoder::Event::lgmd_result) check_result(d.lgmd_result());
+  if (e == DetectorLinkDecoder::Event::heartbeat) check_heartbeat(d.heartbeat());
+  return e != DetectorLinkDecoder::Event::none;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  DetectorLinkDecoder d;
+  for (size_t i = 0; i < size; ++i)
+    if (take(d, d.push(data[i])))
+      while (take(d, d.poll())) {
+      }
+  const DetectorLinkStats s = d.stats();
+  FUZZ_CHECK(s.framing.frames_ok == s.lgmd_results + s.heartbeats + s.bad_field);
+
+  // The framing layer loses no byte: each is in a frame, dropped as garbage,
+  // or still pending.
+  FrameDecoder raw(detector_link_framing());
+  uint64_t in_frames = 0;
+  for (size_t i = 0; i < size; ++i)
+    for (bool got = raw.push(data[i]); got; got = raw.poll()) in_frames += frame_bytes(raw.frame().length);
+  FUZZ_CHECK(in_frames + raw.stats().garbage_bytes + raw.pending_bytes() == size);
+  FUZZ_CHECK(raw.pending_bytes() < kFrameMaxBytes);
+  FUZZ_CHECK(raw.stats().frames_ok == s.framing.frames_ok);
+  raw.abort();
+  FUZZ_CHECK(raw.stats().truncated <= 1 && raw.pending_bytes() == 0);
+  // One packet through the single-frame decoder as well.
+  RawFrame f;
+  (void)decode_frame(detector_link_framing(), data, size, f, true);
+  return 0;
+}

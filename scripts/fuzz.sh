@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of protocols/ (clang++, -fsanitize=fuzzer,
+# address,undefined; one per decoder) into build-fuzz/ and runs each for
+# FUZZ_SECONDS (default 30), seeded from the golden vectors in
+# fixtures/golden/. Fails on the first crash, sanitizer report, timeout or
+# violated property; the reproducer is left in build-fuzz/crashes/<fuzzer>/
+# (replay it with: build-fuzz/bin/<fuzzer> <file>).
+#   FUZZ_SECONDS   run time per fuzzer (default 30)
+#   FUZZ_BUILD_DIR build folder (default build-fuzz)
+#   FUZZ_ONLY      run only the fuzzers whose name contains this
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-30}
+build=${FUZZ_BUILD_DIR:-build-fuzz}
+jobs=${RIG_JOBS:-$(nproc)}
+
+generator=()
+if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+cmake -S . -B "$build" "${generator[@]}" -DRIG_FUZZ=ON \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" --target fuzzers -j "$jobs"
+
+# Seeds: each golden frame alone, and all of a link's frames back to back.
+seeds="$build/seeds"
+rm -rf "$seeds"
+hex_seeds() {  # <golden .hex file> <fuzzer name>
+  local file=$1 dir="$seeds/$2" name bytes
+  mkdir -p "$dir"
+  while read -r name bytes; do
+    case "$name" in ''|'#'*) continue ;; esac
+    printf '%b' "$(printf '%s' "$bytes" | sed -E 's/([0-9a-fA-F]{2}) ?/\\x\1/g')" >"$dir/$name"
+    cat "$dir/$name" >>"$dir/all"
+  done <"$file"
+}
+candump_seeds() {  # sensor-bus frames as the fuzzer's 14-byte records; log lines for the parser
+  local file=$1 rec="$seeds/fuzz_sensor_bus" lines="$seeds/fuzz_candump_log"
+  local n=0 ts iface frame id data dlc hex pad
+  mkdir -p "$rec" "$lines"
+  while read -r ts iface frame; do
+    case "$ts" in '('*) ;; *) continue ;; esac
+    id=${frame%%#*}
+    data=${frame#*#}
+    dlc=$((${#data} / 2))
+    # flags (bit0 extended), id little-endian, dlc, 8 data bytes
+    pad=$(printf '%*s' $((16 - 2 * dlc)) '' | tr ' ' 0)
+    hex="01${id:6:2}${id:4:2}${id:2:2}${id:0:2}$(printf '%02x' "$dlc")${data}${pad}"
+    printf '%b' "$(printf '%s' "$hex" | sed -E 's/([0-9a-fA-F]{2})/\\x\1/g')" >>"$rec/all"
+    printf '%s %s %s' "$ts" "$iface" "$frame" >"$lines/line$((n += 1))"
+  done <"$file"
+}
+hex_seeds fixtures/golden/detector_link.hex fuzz_detector_link
+hex_seeds fixtures/golden/telemetry.hex fuzz_telemetry
+hex_seeds fixtures/golden/can_record.hex fuzz_can_record
+candump_seeds fixtures/golden/sensor_bus.candump
+
+status=0
+for fuzzer in "$build"/bin/fuzz_*; do
+  name=$(basename "$fuzzer")
+  if [ -n "${FUZZ_ONLY:-}" ] && [[ "$name" != *"$FUZZ_ONLY"* ]]; then continue; fi
+  corpus="$build/corpus/$name"
+  crashes="$build/crashes/$name"
+  mkdir -p "$corpus" "$crashes" "$seeds/$name"
+  log="$build/$name.log"
+  if "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+       -artifact_prefix="$crashes/" "$corpus" "$seeds/$name" >"$log" 2>&1; then
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
+    echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, ${cov:-cov: ?}, no crash"
+  else
+    echo "fuzz: $name FAILED (log: $log, reproducer in $crashes/):" >&2
+    grep -E 'ERROR|SUMMARY|Test unit written|runtime error' "$log" >&2 || tail -20 "$log" >&2
+    status=1
+  fi
+done
+exit $status
