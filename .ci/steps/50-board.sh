@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The STM32F407 board build: every board image links against the STM32F4
+# port (arm-none-eabi), their flash and RAM use is printed against the chip's
+# 1 MiB / 192 KiB, and the smoke firmware runs under QEMU (netduinoplus2):
+# twice with identical output and exit status 0, then once echoing a line
+# through USART1. Fails on any build error, non-zero status or wrong output.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${RIG_BOARD_BUILD_DIR:-build-arm}
+export RIG_BOARD_BUILD_DIR=$build
+
+echo "-- board images and their size (scripts/board-size.sh)"
+scripts/board-size.sh
+
+echo "-- QEMU smoke test (tests/board/run-qemu-smoke.sh)"
+tests/board/run-qemu-smoke.sh "$build/bin/board-smoke.elf"
