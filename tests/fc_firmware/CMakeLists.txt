@@ -5,7 +5,7 @@ file(GLOB_RECURSE _fc_test_helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(fc_firmware_tests ${_fc_test_sources} ${_fc_test_helpers})
 target_include_directories(fc_firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fc_firmware_tests PRIVATE
-  fc_core test_support
+  fc_app fc_core test_support
   emulator_mpu6050 emulator_px4flow emulator_ranger emulator_nrf24l01 emulator_esc_motor
   GTest::gtest_main)
 rig_warnings(fc_firmware_tests)

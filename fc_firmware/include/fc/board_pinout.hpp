@@ -11,13 +11,10 @@
 //
 // Motor channels, X frame seen from above (x forward, y left, z up):
 //
-//        front
-//     ch0 (FL)  ch1 (FR)        ch0, ch2 spin clockwise seen from above
-//          \    /               ch1, ch3 spin counter-clockwise
-//           \  /
-//           /  \
-//          /    \
-//     ch3 (RL)  ch2 (RR)
+//            front
+//     ch0 FL  x   x  ch1 FR      ch0 and ch2 spin clockwise seen from above,
+//               X                ch1 and ch3 counter-clockwise
+//     ch3 RL  x   x  ch2 RR
 #include <cstdint>
 
 #include "hal/gpio.hpp"

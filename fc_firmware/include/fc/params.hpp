@@ -43,17 +43,18 @@ struct Params {
   float climb_rate_max_mps = 1.0f;        // [0.1, 5]
   float climb_kp = 5.0f;                  // [0, 20]   1/s, climb rate error -> vertical accel
   float climb_ki = 2.0f;                  // [0, 20]   1/s^2
-  float vel_kp = 1.8f;                    // [0, 10]   1/s, velocity error -> horizontal accel
+  float vel_kp = 1.5f;                    // [0, 10]   1/s, velocity error -> horizontal accel
   float vel_ki = 0.3f;                    // [0, 10]   1/s^2
   float accel_max_mps2 = 3.0f;            // [0.5, 10] horizontal accel limit
   float tilt_max_rad = 0.35f;             // [0.05, 0.8] 20 deg
-  float att_kp = 7.0f;                    // [0, 30]   1/s, attitude error -> body rate setpoint
+  float att_kp = 5.0f;                    // [0, 30]   1/s, attitude error -> body rate setpoint (~1/3 of rate_kp)
   float yaw_att_kp = 3.0f;                // [0, 30]   1/s
   float rate_max_radps = 3.0f;            // [0.5, 20]
-  float rate_kp = 18.0f;                  // [0, 100]  1/s, rate error -> angular accel (x inertia)
-  float rate_ki = 8.0f;                   // [0, 100]  1/s^2
-  float yaw_rate_kp = 6.0f;               // [0, 100]  1/s
-  float integrator_limit = 0.5f;          // [0, 5]    clamp of every integrator, in its output unit
+  float rate_kp = 12.0f;                  // [0, 100]  1/s, rate error -> angular accel (x inertia); below the
+                                          //           motor lag's 25 rad/s for 60 deg phase margin
+  float rate_ki = 6.0f;                   // [0, 100]  1/s^2
+  float yaw_rate_kp = 5.0f;               // [0, 100]  1/s
+  float integrator_limit = 2.0f;          // [0, 5]    clamp of every integrator, in its output unit
   // --- mission -------------------------------------------------------------
   float takeoff_height_m = 1.0f;          // [0.3, 3]  paper's flights: ~1 m indoors
   float cruise_speed_mps = 0.5f;          // [0, 2]    forward speed of the "hold speed" mission

@@ -56,3 +56,39 @@ struct Quat {
 };
 
 }  // namespace fc::math
+
+namespace fc::math {
+
+// The attitude whose body z axis points along thrust_dir (world, need not be
+// unit) and whose heading is yaw: how a multirotor turns an acceleration
+// demand into an attitude demand.
+inline Quat attitude_from_thrust_and_yaw(const Vec3& thrust_dir, float yaw) {
+  const float n = norm(thrust_dir);
+  const Vec3 zb = n > 1e-6f ? thrust_dir / n : Vec3{0.0f, 0.0f, 1.0f};
+  const Vec3 xc{std::cos(yaw), std::sin(yaw), 0.0f};
+  Vec3 yb = cross(zb, xc);
+  const float ny = norm(yb);
+  yb = ny > 1e-6f ? yb / ny : Vec3{0.0f, 1.0f, 0.0f};
+  const Vec3 xb = cross(yb, zb);
+  // rotation matrix columns xb, yb, zb -> quaternion (Shepperd's method)
+  const float m00 = xb.x, m11 = yb.y, m22 = zb.z;
+  const float tr = m00 + m11 + m22;
+  Quat q;
+  if (tr > 0.0f) {
+    const float s = std::sqrt(tr + 1.0f) * 2.0f;
+    q = {0.25f * s, (yb.z - zb.y) / s, (zb.x - xb.z) / s, (xb.y - yb.x) / s};
+  } else if (m00 > m11 && m00 > m22) {
+    const float s = std::sqrt(1.0f + m00 - m11 - m22) * 2.0f;
+    q = {(yb.z - zb.y) / s, 0.25f * s, (yb.x + xb.y) / s, (zb.x + xb.z) / s};
+  } else if (m11 > m22) {
+    const float s = std::sqrt(1.0f + m11 - m00 - m22) * 2.0f;
+    q = {(zb.x - xb.z) / s, (yb.x + xb.y) / s, 0.25f * s, (zb.y + yb.z) / s};
+  } else {
+    const float s = std::sqrt(1.0f + m22 - m00 - m11) * 2.0f;
+    q = {(xb.y - yb.x) / s, (zb.x + xb.z) / s, (zb.y + yb.z) / s, 0.25f * s};
+  }
+  q.normalize();
+  return q;
+}
+
+}  // namespace fc::math

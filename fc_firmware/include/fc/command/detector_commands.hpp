@@ -1,0 +1,92 @@
+#pragma once
+// The detector link, FC side: every byte from USART2 goes through the
+// protocols::DetectorLinkDecoder (sync, length, version, id and CRC checked
+// there, bad candidates dropped and counted). On top of that this module
+// accepts an LgmdResult only if it is
+//   - new: its sequence number is after the last accepted one (serial-number
+//     arithmetic); the same number again is a duplicate, an earlier one stale;
+//   - fresh: it did not arrive more than frame_max_age_ms later than the
+//     freshest frames do. The two boards' clocks are not synchronised, so the
+//     age is measured against the smallest (arrival - capture) offset seen:
+//     that offset is the link's transport delay plus the clock offset;
+//   - consistent: collision set iff an escape direction is given.
+// Rejected results change nothing and are counted by reason.
+//
+// While a confirmed collision arrives (collision flag, escape direction) the
+// demand is the expected body velocity of seed Algorithm 1: up/down -> z =
+// +/-speed0, left/right -> y = +/-speed0, the other components 0. It is held
+// for escape_min_hold_ms after the last confirming result, then released.
+//
+// The link counts as alive while accepted results keep coming within
+// link_timeout_ms (heartbeats alone do not carry detections, so they do not
+// keep it alive). A partial frame left hanging for kIdleAbortUs is dropped
+// and counted as truncated.
+#include <cstdint>
+
+#include "fc/math/vec3.hpp"
+#include "fc/params.hpp"
+#include "hal/clock.hpp"
+#include "hal/uart.hpp"
+#include "protocols/detector_link.hpp"
+
+namespace fc::command {
+
+struct EscapeDemand {
+  bool active = false;
+  protocols::EscapeCommand command = protocols::EscapeCommand::none;
+  math::Vec3 body_velocity_mps;  // body frame: x forward, y left, z up
+};
+
+struct CommandStats {
+  uint32_t accepted = 0;
+  uint32_t duplicates = 0;
+  uint32_t stale = 0;
+  uint32_t inconsistent = 0;
+  uint32_t sequence_gaps = 0;   // results missing between two accepted ones (not an error of the frame)
+  uint32_t escapes_started = 0;
+  uint32_t link_timeouts = 0;   // times the link went silent
+  uint32_t rx_overruns = 0;     // from the USART
+};
+
+class DetectorCommands {
+ public:
+  static constexpr hal::TimeUs kIdleAbortUs = 10000;  // > one 51-byte frame (4.4 ms) + one loop period
+
+  explicit DetectorCommands(const Params& p) : p_(p) {}
+
+  // Reads whatever the USART holds and decodes it.
+  void poll(hal::Uart& uart, hal::TimeUs now_us);
+  // Feeds bytes that arrived at now_us (poll() uses this; tests may too).
+  void feed(const uint8_t* data, size_t n, hal::TimeUs now_us);
+  void update(hal::TimeUs now_us);  // timeouts; call once per cycle after poll()
+
+  const EscapeDemand& demand() const { return demand_; }
+  bool link_alive() const { return alive_; }
+  const CommandStats& stats() const { return stats_; }
+  protocols::DetectorLinkStats link_stats() const { return decoder_.stats(); }
+  const protocols::LgmdResult& last_result() const { return last_; }
+  bool has_result() const { return have_last_; }
+  uint16_t detector_status() const { return detector_status_; }
+  // Errors of every kind, for telemetry: CRC, and everything else rejected.
+  uint32_t crc_errors() const;
+  uint32_t framing_errors() const;
+
+ private:
+  void on_result(const protocols::LgmdResult& r, hal::TimeUs now_us);
+
+  Params p_;
+  protocols::DetectorLinkDecoder decoder_;
+  CommandStats stats_{};
+  EscapeDemand demand_{};
+  protocols::LgmdResult last_{};
+  bool have_last_ = false;
+  bool alive_ = false;
+  bool have_offset_ = false;
+  int64_t min_offset_us_ = 0;
+  hal::TimeUs last_accept_us_ = 0;
+  hal::TimeUs last_byte_us_ = 0;
+  hal::TimeUs hold_until_us_ = 0;
+  uint16_t detector_status_ = 0;
+};
+
+}  // namespace fc::command

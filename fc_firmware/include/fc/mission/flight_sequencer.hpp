@@ -1,0 +1,63 @@
+#pragma once
+// The flight's phases and the setpoint of every cycle:
+//   idle -> esc_arming (minimum pulses for arm_settle_s, standing still) ->
+//   takeoff (height setpoint rising at half the climb limit) -> the mission's
+//   legs -> land (descend at land_speed_mps until the land detector fires)
+//   -> landed (disarmed).
+// Overrides, in order: failsafe disarm; an active escape demand (seed
+// Algorithm 1's expected velocity, body frame, turned into the world frame
+// with the current heading; a leg's clock stops meanwhile); failsafe hover /
+// climb-rate hold / level hold. When an escape ends the leg resumes: a hover
+// leg flies back to its spot, a waypoint leg on to its waypoint.
+#include <cstdint>
+
+#include "fc/command/detector_commands.hpp"
+#include "fc/control/setpoint.hpp"
+#include "fc/estimation/estimator.hpp"
+#include "fc/failsafe/failsafe.hpp"
+#include "fc/mission/mission.hpp"
+#include "fc/params.hpp"
+#include "protocols/telemetry.hpp"
+
+namespace fc::mission {
+
+enum class Phase : uint8_t { idle, esc_arming, takeoff, legs, land, landed, failsafe_disarmed };
+
+struct SequencerOutput {
+  bool armed = false;
+  control::Setpoint setpoint;
+  protocols::FlightMode mode = protocols::FlightMode::disarmed;
+};
+
+class FlightSequencer {
+ public:
+  FlightSequencer(const Params& p, const Mission& m) : p_(p), mission_(m) {}
+
+  SequencerOutput step(hal::TimeUs now_us, float dt_s, const estimation::StateEstimate& est,
+                       const command::EscapeDemand& escape, const failsafe::Decision& fs,
+                       float last_thrust_n);
+
+  Phase phase() const { return phase_; }
+  uint8_t leg_index() const { return leg_; }
+  float leg_elapsed_s() const { return leg_elapsed_s_; }
+
+ private:
+  void begin_leg(const estimation::StateEstimate& est);
+  bool leg_done(const estimation::StateEstimate& est) const;
+  control::Setpoint leg_setpoint() const;
+
+  Params p_;
+  Mission mission_;
+  Phase phase_ = Phase::idle;
+  hal::TimeUs phase_start_us_ = 0;
+  uint8_t leg_ = 0;
+  float leg_elapsed_s_ = 0.0f;
+  math::Vec3 hold_point_{};      // hover leg / land / failsafe hover spot
+  bool failsafe_hold_ = false;
+  math::Vec3 failsafe_point_{};
+  float yaw0_ = 0.0f;            // heading at arming: the odometry frame's x axis
+  float height_sp_ = 0.0f;
+  float landed_for_s_ = 0.0f;
+};
+
+}  // namespace fc::mission

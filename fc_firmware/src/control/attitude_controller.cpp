@@ -1,0 +1,25 @@
+#include "fc/control/attitude_controller.hpp"
+
+namespace fc::control {
+
+using math::clamp;
+using math::Vec3;
+
+Vec3 AttitudeController::update(const math::Quat& target, const math::Quat& attitude, const Vec3& rate,
+                                float dt) {
+  math::Quat e = attitude.conjugate() * target;  // rotation from current to target, body frame
+  if (e.w < 0.0f) e = {-e.w, -e.x, -e.y, -e.z};
+  const float rmax = p_.rate_max_radps;
+  rate_sp_ = {clamp(2.0f * p_.att_kp * e.x, -rmax, rmax), clamp(2.0f * p_.att_kp * e.y, -rmax, rmax),
+              clamp(2.0f * p_.yaw_att_kp * e.z, -rmax, rmax)};
+  const Vec3 err = rate_sp_ - rate;
+  const float lim = p_.integrator_limit;
+  rate_integral_.x = clamp(rate_integral_.x + p_.rate_ki * err.x * dt, -lim, lim);
+  rate_integral_.y = clamp(rate_integral_.y + p_.rate_ki * err.y * dt, -lim, lim);
+  rate_integral_.z = clamp(rate_integral_.z + p_.rate_ki * err.z * dt, -lim, lim);
+  const Vec3 alpha{p_.rate_kp * err.x + rate_integral_.x, p_.rate_kp * err.y + rate_integral_.y,
+                   p_.yaw_rate_kp * err.z + rate_integral_.z};
+  return {p_.inertia_xx_kgm2 * alpha.x, p_.inertia_xx_kgm2 * alpha.y, p_.inertia_zz_kgm2 * alpha.z};
+}
+
+}  // namespace fc::control

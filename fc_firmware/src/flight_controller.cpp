@@ -1,0 +1,241 @@
+#include "fc/flight_controller.hpp"
+
+#include "fc/board_pinout.hpp"
+
+namespace fc {
+namespace {
+
+const char* state_name(drivers::DeviceState s) {
+  switch (s) {
+    case drivers::DeviceState::not_started: return "not_started";
+    case drivers::DeviceState::absent: return "absent";
+    case drivers::DeviceState::wrong_identity: return "wrong_identity";
+    case drivers::DeviceState::config_failed: return "config_failed";
+    case drivers::DeviceState::ok: return "ok";
+    case drivers::DeviceState::failing: return "failing";
+    case drivers::DeviceState::lost: return "lost";
+  }
+  return "?";
+}
+
+const char* mode_name(protocols::FlightMode m) {
+  switch (m) {
+    case protocols::FlightMode::disarmed: return "disarmed";
+    case protocols::FlightMode::takeoff: return "takeoff";
+    case protocols::FlightMode::hover: return "hover";
+    case protocols::FlightMode::cruise: return "cruise";
+    case protocols::FlightMode::escape: return "escape";
+    case protocols::FlightMode::land: return "land";
+    case protocols::FlightMode::failsafe: return "failsafe";
+  }
+  return "?";
+}
+
+uint32_t errors_of(const drivers::DeviceHealth& h) {
+  return h.nacks + h.timeouts + h.other_errors + h.stuck_events + h.invalid_data;
+}
+
+}  // namespace
+
+FlightController::FlightController(hal::Board& board, const Params& params, const mission::Mission& mission)
+    : board_(board),
+      params_(params),
+      params_valid_(validate(params) == nullptr),
+      i2c_(board.i2c(pinout::kSensorI2c) ? *board.i2c(pinout::kSensorI2c) : static_cast<hal::I2cMaster&>(null_i2c_)),
+      spi_(board.spi(pinout::kRadioSpi) ? *board.spi(pinout::kRadioSpi) : static_cast<hal::SpiMaster&>(null_spi_)),
+      gpio_(board.gpio() ? *board.gpio() : static_cast<hal::Gpio&>(null_gpio_)),
+      detector_uart_(board.usart(pinout::kDetectorUsart)),
+      console_uart_(board.usart(pinout::kDebugUsart)),
+      pwm_(board.pwm()),
+      imu_(i2c_, pinout::kMpu6050Addr7),
+      flow_(i2c_, pinout::kPx4FlowAddr7),
+      ranger_(i2c_, pinout::kSrf02Addr7),
+      radio_(spi_, pinout::kRadioCs, gpio_, pinout::kRadioCe),
+      estimator_(params),
+      commands_(params),
+      sequencer_(params, mission),
+      position_ctrl_(params),
+      attitude_ctrl_(params),
+      mixer_(params) {}
+
+void FlightController::init() {
+  hal::Clock& clock = board_.clock();
+  // ESCs first: they must see the minimum pulse from power-up to arm safely.
+  motors_ = control::Mixer::stopped();
+  bool pwm_ok = pwm_ != nullptr && pwm_->configure(pinout::kEscFrameRateHz) == hal::Status::ok &&
+                pwm_->channels() >= pinout::kMotorCount;
+  if (pwm_ok)
+    for (uint8_t i = 0; i < pinout::kMotorCount; ++i) pwm_->set_pulse_us(i, motors_.pulse_us[i]);
+
+  radio_.init(clock);
+  imu_.init(clock);
+  flow_.init();
+  ranger_.init(clock.now_us());
+  drivers::ImuSample first;
+  if (imu_.read(first)) estimator_.reset(first);
+
+  boot_ok_ = pwm_ok && imu_.health().state == drivers::DeviceState::ok &&
+             flow_.health().state == drivers::DeviceState::ok && ranger_.health().state == drivers::DeviceState::ok;
+  console_.text("fc: boot imu=").text(state_name(imu_.health().state))
+      .text(" flow=").text(state_name(flow_.health().state))
+      .text(" ranger=").text(state_name(ranger_.health().state))
+      .text(" radio=").text(state_name(radio_.health().state))
+      .text(" pwm=").text(pwm_ok ? "ok" : "missing")
+      .text(" detector_link=").text(detector_uart_ ? "wired" : "missing");
+  console_.send(console_uart_);
+  if (!params_valid_) {
+    const ParamInfo* bad = validate(params_);
+    console_.text("fc: parameter ").text(bad->name).text(" out of range [").number(static_cast<int64_t>(bad->min))
+        .text(", ").number(static_cast<int64_t>(bad->max)).text("] ").text(bad->unit).text(": not armable");
+    console_.send(console_uart_);
+  }
+  const hal::TimeUs now = clock.now_us();
+  next_tick_us_ = now;
+  last_imu_us_ = now;
+  next_telemetry_us_ = now;
+  initialised_ = true;
+}
+
+void FlightController::cycle() {
+  hal::Clock& clock = board_.clock();
+  next_tick_us_ += kLoopPeriodUs;
+  const hal::TimeUs now = clock.now_us();
+  if (now > next_tick_us_) {
+    ++overruns_;
+    next_tick_us_ = now;  // restart the schedule; never a burst of catch-up cycles
+  }
+  clock.sleep_until_us(next_tick_us_);
+  step();
+}
+
+void FlightController::read_sensors(hal::TimeUs now) {
+  drivers::ImuSample imu;
+  if (imu_.read(imu)) {
+    float dt = static_cast<float>(now - last_imu_us_) * 1e-6f;
+    const float nominal = static_cast<float>(kLoopPeriodUs) * 1e-6f;
+    if (dt < 0.5f * nominal || dt > 5.0f * nominal) dt = nominal;  // first sample or after a gap
+    estimator_.on_imu(imu, dt);
+    last_imu_us_ = now;
+  }
+  drivers::RangeSample range;
+  if (ranger_.update(now, range)) estimator_.on_range(range);
+  if (cycles_ % kFlowDivider == 0) {
+    drivers::FlowSample flow;
+    if (flow_.read(flow)) estimator_.on_flow(flow, now);
+  }
+}
+
+void FlightController::step() {
+  if (!initialised_) init();
+  const uint32_t c0 = board_.cycles().cycles();
+  const hal::TimeUs now = board_.clock().now_us();
+  read_sensors(now);
+  if (detector_uart_ != nullptr) commands_.poll(*detector_uart_, now);
+  commands_.update(now);
+
+  failsafe::Inputs in;
+  in.imu = imu_.health().state;
+  in.flow = flow_.health().state;
+  in.ranger = ranger_.health().state;
+  in.radio = radio_.health().state;
+  in.link_alive = commands_.link_alive();
+  in.range_fresh = estimator_.have_range() &&
+                   now - estimator_.last_range_us() <= static_cast<hal::TimeUs>(params_.ranger_timeout_ms * 1000.0f);
+  in.flow_fresh = estimator_.have_flow() &&
+                  now - estimator_.last_flow_us() <= static_cast<hal::TimeUs>(params_.flow_timeout_ms * 1000.0f);
+  in.params_valid = params_valid_;
+  in.boot_ok = boot_ok_;
+  decision_ = failsafe::decide(in);
+
+  const float dt = static_cast<float>(kLoopPeriodUs) * 1e-6f;
+  const mission::SequencerOutput out =
+      sequencer_.step(now, dt, estimator_.state(), commands_.demand(), decision_, last_thrust_n_);
+  armed_ = out.armed;
+  mode_ = out.mode;
+  setpoint_ = out.setpoint;
+  if (armed_) {
+    const control::AttitudeTarget target = position_ctrl_.update(setpoint_, estimator_.state(), dt);
+    const math::Vec3 torque =
+        attitude_ctrl_.update(target.attitude, estimator_.state().attitude, estimator_.state().rate_radps, dt);
+    motors_ = mixer_.mix(target.thrust_n, torque);
+    last_thrust_n_ = target.thrust_n;
+    if (motors_.saturated) ++saturations_;
+  } else {
+    position_ctrl_.reset();
+    attitude_ctrl_.reset();
+    motors_ = control::Mixer::stopped();
+    last_thrust_n_ = 0.0f;
+  }
+  if (pwm_ != nullptr)
+    for (uint8_t i = 0; i < pinout::kMotorCount; ++i) pwm_->set_pulse_us(i, motors_.pulse_us[i]);
+
+  if (now >= next_telemetry_us_) {
+    send_telemetry(now);
+    next_telemetry_us_ += static_cast<hal::TimeUs>(1e6f / params_.telemetry_rate_hz);
+    if (next_telemetry_us_ <= now) next_telemetry_us_ = now + 1;
+  }
+  report_changes(now);
+  ++cycles_;
+  const uint32_t used = board_.cycles().cycles() - c0;
+  const uint32_t per_us = board_.cycles().cycles_per_second() / 1000000u;
+  loop_time_us_ = static_cast<uint16_t>(per_us > 0 ? (used / per_us > 65535u ? 65535u : used / per_us) : 0u);
+}
+
+telemetry::Snapshot FlightController::snapshot() const {
+  telemetry::Snapshot s;
+  s.time_ms = static_cast<uint32_t>(board_.clock().now_us() / 1000u);
+  s.estimate = estimator_.state();
+  s.motors = motors_;
+  s.thrust_fraction = last_thrust_n_ / (4.0f * params_.motor_thrust_max_n);
+  s.mode = mode_;
+  s.armed = armed_;
+  s.failsafe_flags = decision_.flags;
+  if (overruns_ > 0) s.failsafe_flags |= failsafe::flags::control_overrun;
+  if (motors_.saturated) s.failsafe_flags |= failsafe::flags::motor_saturation;
+  s.loop_time_us = loop_time_us_;
+  if (commands_.has_result()) {
+    const auto& r = commands_.last_result();
+    s.last_command = commands_.demand().active ? commands_.demand().command : protocols::EscapeCommand::none;
+    s.lgmd_flags = static_cast<uint8_t>((r.spike ? protocols::lgmd_flags::spike : 0) |
+                                        (r.collision ? protocols::lgmd_flags::collision : 0) |
+                                        (r.ffi_active ? protocols::lgmd_flags::ffi_active : 0));
+    s.potentials[0] = r.u_potential;
+    s.potentials[1] = r.d_potential;
+    s.potentials[2] = r.l_potential;
+    s.potentials[3] = r.r_potential;
+  }
+  s.detector_status = commands_.detector_status();
+  s.link_crc_errors = commands_.crc_errors();
+  s.link_framing_errors = commands_.framing_errors();
+  s.link_timeouts = commands_.stats().link_timeouts;
+  s.imu_errors = errors_of(imu_.health());
+  s.flow_errors = errors_of(flow_.health());
+  s.ranger_errors = errors_of(ranger_.health());
+  s.radio_tx_failures = radio_.stats().lost + radio_.stats().fifo_full + errors_of(radio_.health());
+  s.bus_timeouts = imu_.health().timeouts + flow_.health().timeouts + ranger_.health().timeouts;
+  s.control_overruns = overruns_;
+  s.escape_commands = commands_.stats().escapes_started;
+  return s;
+}
+
+void FlightController::send_telemetry(hal::TimeUs) {
+  uint8_t frame[protocols::kNrf24MaxPayloadBytes];
+  const size_t n = telemetry_.next(snapshot(), frame, sizeof frame);
+  if (n > 0 && radio_.send(frame, n)) ++telemetry_sent_;
+}
+
+void FlightController::report_changes(hal::TimeUs now) {
+  const uint16_t flags = decision_.flags;
+  if (mode_ != reported_mode_) {
+    console_.text("fc: t=").number(static_cast<int64_t>(now / 1000u)).text("ms mode ").text(mode_name(mode_));
+    console_.send(console_uart_);
+    reported_mode_ = mode_;
+  }
+  if (flags != reported_flags_) {
+    console_.text("fc: t=").number(static_cast<int64_t>(now / 1000u)).text("ms failsafe flags ").hex16(flags);
+    console_.send(console_uart_);
+    reported_flags_ = flags;
+  }
+}
+
+}  // namespace fc

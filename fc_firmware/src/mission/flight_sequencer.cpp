@@ -1,0 +1,177 @@
+#include "fc/mission/flight_sequencer.hpp"
+
+#include <cmath>
+
+namespace fc::mission {
+
+using control::HorizontalMode;
+using control::Setpoint;
+using control::VerticalMode;
+using math::Vec3;
+using protocols::FlightMode;
+
+namespace {
+
+Vec3 heading_to_world(float yaw, float x, float y) {
+  const float c = std::cos(yaw), s = std::sin(yaw);
+  return {c * x - s * y, s * x + c * y, 0.0f};
+}
+
+}  // namespace
+
+void FlightSequencer::begin_leg(const estimation::StateEstimate& est) {
+  leg_elapsed_s_ = 0.0f;
+  hold_point_ = {est.position_m.x, est.position_m.y, p_.takeoff_height_m};
+}
+
+bool FlightSequencer::leg_done(const estimation::StateEstimate& est) const {
+  const Leg& leg = mission_.legs[leg_];
+  if (leg.kind == LegKind::waypoint) {
+    const float dx = leg.x - est.position_m.x, dy = leg.y - est.position_m.y;
+    return std::sqrt(dx * dx + dy * dy) < p_.waypoint_radius_m;
+  }
+  return leg_elapsed_s_ >= leg.duration_s;
+}
+
+Setpoint FlightSequencer::leg_setpoint() const {
+  Setpoint sp;
+  sp.yaw_rad = yaw0_;
+  sp.position_m = hold_point_;
+  sp.max_speed_mps = p_.cruise_speed_mps > 0.1f ? p_.cruise_speed_mps : 0.1f;
+  const Leg& leg = mission_.legs[leg_];
+  switch (leg.kind) {
+    case LegKind::hover: sp.horizontal = HorizontalMode::position; break;
+    case LegKind::hold_velocity:
+      sp.horizontal = HorizontalMode::velocity;
+      sp.velocity_mps = heading_to_world(yaw0_, leg.x, leg.y);
+      break;
+    case LegKind::waypoint:
+      sp.horizontal = HorizontalMode::position;
+      sp.position_m.x = leg.x;
+      sp.position_m.y = leg.y;
+      break;
+  }
+  sp.vertical = VerticalMode::height;
+  sp.position_m.z = p_.takeoff_height_m;
+  return sp;
+}
+
+SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estimation::StateEstimate& est,
+                                      const command::EscapeDemand& escape, const failsafe::Decision& fs,
+                                      float last_thrust_n) {
+  SequencerOutput out;
+  const float in_phase_s = static_cast<float>(now_us - phase_start_us_) * 1e-6f;
+  auto enter = [&](Phase ph) { phase_ = ph; phase_start_us_ = now_us; };
+
+  if (fs.disarm && phase_ != Phase::idle && phase_ != Phase::landed) enter(Phase::failsafe_disarmed);
+
+  switch (phase_) {
+    case Phase::idle:
+      if (fs.armable) enter(Phase::esc_arming);
+      return out;
+    case Phase::esc_arming: {
+      const bool still = math::norm(est.rate_radps) < 0.1f;
+      if (!fs.armable || !still) { enter(Phase::idle); return out; }
+      if (in_phase_s >= p_.arm_settle_s) {
+        yaw0_ = est.attitude.yaw();
+        hold_point_ = {est.position_m.x, est.position_m.y, 0.0f};
+        height_sp_ = est.height_m;
+        enter(Phase::takeoff);
+      }
+      return out;
+    }
+    case Phase::landed:
+    case Phase::failsafe_disarmed:
+      out.mode = phase_ == Phase::landed ? FlightMode::disarmed : FlightMode::failsafe;
+      return out;
+    default: break;
+  }
+
+  out.armed = true;
+  Setpoint sp;
+  sp.yaw_rad = yaw0_;
+  sp.max_speed_mps = p_.cruise_speed_mps > 0.1f ? p_.cruise_speed_mps : 0.1f;
+  if (phase_ == Phase::takeoff) {
+    out.mode = FlightMode::takeoff;
+    const float rise = 0.5f * p_.climb_rate_max_mps * dt;
+    height_sp_ = height_sp_ + rise < p_.takeoff_height_m ? height_sp_ + rise : p_.takeoff_height_m;
+    sp.horizontal = HorizontalMode::position;
+    sp.position_m = {hold_point_.x, hold_point_.y, height_sp_};
+    if (height_sp_ >= p_.takeoff_height_m && std::fabs(est.height_m - p_.takeoff_height_m) < 0.1f) {
+      leg_ = 0;
+      if (mission_.count == 0) enter(Phase::land);
+      else { enter(Phase::legs); begin_leg(est); }
+    }
+  } else if (phase_ == Phase::legs) {
+    out.mode = mission_.legs[leg_].kind == LegKind::hover ? FlightMode::hover : FlightMode::cruise;
+    sp = leg_setpoint();
+  } else {  // land
+    out.mode = FlightMode::land;
+    sp.horizontal = HorizontalMode::position;
+    sp.position_m = hold_point_;
+    sp.vertical = VerticalMode::climb_rate;
+    sp.velocity_mps = {0.0f, 0.0f, -p_.land_speed_mps};
+    const float hover_thrust = p_.mass_kg * math::kGravity;
+    const bool down = est.height_m < p_.landed_height_m && std::fabs(est.climb_rate_mps) < 0.15f &&
+                      last_thrust_n < 0.7f * hover_thrust;
+    landed_for_s_ = down ? landed_for_s_ + dt : 0.0f;
+    if (landed_for_s_ >= p_.landed_time_s) {
+      enter(Phase::landed);
+      out.armed = false;
+      out.mode = FlightMode::disarmed;
+      return out;
+    }
+  }
+
+  // --- overrides: escape, then failsafe holds ---
+  const bool flying = phase_ == Phase::legs;
+  bool paused = false;
+  if (flying && escape.active) {
+    out.mode = FlightMode::escape;
+    paused = true;
+    const float yaw = est.attitude.yaw();
+    sp.horizontal = HorizontalMode::velocity;
+    sp.velocity_mps = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
+    if (escape.body_velocity_mps.z != 0.0f) {
+      sp.vertical = VerticalMode::climb_rate;
+      sp.velocity_mps.z = escape.body_velocity_mps.z;
+    }
+  }
+  if (flying && fs.hover && !escape.active) {
+    if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, p_.takeoff_height_m};
+    failsafe_hold_ = true;
+    paused = true;
+    out.mode = FlightMode::failsafe;
+    sp.horizontal = HorizontalMode::position;
+    sp.position_m = failsafe_point_;
+    sp.velocity_mps = {};
+  } else {
+    failsafe_hold_ = false;
+  }
+  if (fs.hold_climb_rate && phase_ != Phase::land) {
+    sp.vertical = VerticalMode::climb_rate;
+    sp.velocity_mps.z = 0.0f;
+    if (flying) { out.mode = FlightMode::failsafe; paused = true; }
+  }
+  if (fs.hold_level && phase_ != Phase::takeoff) {
+    sp.horizontal = HorizontalMode::level;
+    if (flying) { out.mode = FlightMode::failsafe; paused = true; }
+  }
+  out.setpoint = sp;
+
+  if (flying && !paused) {
+    leg_elapsed_s_ += dt;
+    if (leg_done(est)) {
+      if (++leg_ >= mission_.count) {
+        hold_point_ = {est.position_m.x, est.position_m.y, 0.0f};
+        landed_for_s_ = 0.0f;
+        enter(Phase::land);
+      } else {
+        begin_leg(est);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace fc::mission
