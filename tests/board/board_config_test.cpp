@@ -54,7 +54,7 @@ std::vector<Use> wired_pins() {
 
 }  // namespace
 
-TEST(BoardConfig, NoPinServesTwoPeripherals) {
+TEST(Stm32f4BoardConfig, NoPinServesTwoPeripherals) {
   std::vector<std::string> owner(5 * 16);
   for (const Use& u : wired_pins()) {
     ASSERT_LT(u.pin.port, 5) << u.who << ": the LQFP100 package has ports A..E";
@@ -66,11 +66,11 @@ TEST(BoardConfig, NoPinServesTwoPeripherals) {
   }
 }
 
-TEST(BoardConfig, HalPinTableCoversEveryPin) {
+TEST(Stm32f4BoardConfig, HalPinTableCoversEveryPin) {
   EXPECT_EQ(sizeof(cfg::kGpio) / sizeof(cfg::kGpio[0]), static_cast<size_t>(hal::Pin::count));
 }
 
-TEST(BoardConfig, RatesReachableOnPllAndHsiClocks) {
+TEST(Stm32f4BoardConfig, RatesReachableOnPllAndHsiClocks) {
   struct Tree {
     uint32_t pclk1, pclk2, tim_apb2;
   };

@@ -8,7 +8,7 @@
 
 using hal::stm32f4::SpscRing;
 
-TEST(SpscRing, FifoOrderFullAndEmpty) {
+TEST(Stm32f4SpscRing, FifoOrderFullAndEmpty) {
   SpscRing<uint8_t, 4> r;
   EXPECT_TRUE(r.empty());
   EXPECT_EQ(r.free(), 4u);
@@ -24,7 +24,7 @@ TEST(SpscRing, FifoOrderFullAndEmpty) {
   EXPECT_EQ(v, 3);  // a failed pop leaves the output alone
 }
 
-TEST(SpscRing, WrapsAroundItsSlotsManyTimes) {
+TEST(Stm32f4SpscRing, WrapsAroundItsSlotsManyTimes) {
   SpscRing<uint32_t, 8> r;
   uint32_t next_in = 0, next_out = 0;
   for (int round = 0; round < 1000; ++round) {
@@ -38,7 +38,7 @@ TEST(SpscRing, WrapsAroundItsSlotsManyTimes) {
   EXPECT_TRUE(r.empty());
 }
 
-TEST(SpscRing, ProducerAndConsumerThreadsLoseNothing) {
+TEST(Stm32f4SpscRing, ProducerAndConsumerThreadsLoseNothing) {
   SpscRing<uint32_t, 64> r;
   constexpr uint32_t kCount = 200'000;
   std::thread producer([&r] {

@@ -6,7 +6,7 @@
 
 namespace t = hal::stm32f4::timing;
 
-TEST(UsartBaud, MatchesRm0090TableAt42And84MHz) {
+TEST(Stm32f4UsartBaud, MatchesRm0090TableAt42And84MHz) {
   // RM0090 table 136 (fPCLK = 42 MHz, 115.2 kbit/s): USARTDIV 22.8125 -> 0x16D.
   const t::UsartBaud a = t::usart_baud(42'000'000, 115'200);
   ASSERT_TRUE(a.ok);
@@ -19,14 +19,14 @@ TEST(UsartBaud, MatchesRm0090TableAt42And84MHz) {
   EXPECT_EQ(b.actual_baud, 115'226u);
 }
 
-TEST(UsartBaud, RejectsUnreachableRates) {
+TEST(Stm32f4UsartBaud, RejectsUnreachableRates) {
   EXPECT_FALSE(t::usart_baud(16'000'000, 0).ok);
   EXPECT_FALSE(t::usart_baud(16'000'000, 2'000'000).ok);  // USARTDIV < 1
   EXPECT_FALSE(t::usart_baud(1'000'000, 57'600).ok);      // 2.1 % off
   EXPECT_FALSE(t::usart_baud(84'000'000, 1'000).ok);      // BRR > 0xFFFF
 }
 
-TEST(I2cTiming, StandardModeAt42MHz) {
+TEST(Stm32f4I2cTiming, StandardModeAt42MHz) {
   const t::I2cTiming s = t::i2c_timing(42'000'000, 100'000);
   ASSERT_TRUE(s.ok);
   EXPECT_EQ(s.freq_mhz, 42u);
@@ -35,7 +35,7 @@ TEST(I2cTiming, StandardModeAt42MHz) {
   EXPECT_EQ(s.actual_hz, 100'000u);
 }
 
-TEST(I2cTiming, FastModeRoundsCcrUpNeverFaster) {
+TEST(Stm32f4I2cTiming, FastModeRoundsCcrUpNeverFaster) {
   const t::I2cTiming f = t::i2c_timing(42'000'000, 400'000);
   ASSERT_TRUE(f.ok);
   EXPECT_EQ(f.ccr, 0x8000u | 35u);  // F/S set, DUTY 0: 42 MHz / (3 * 35) = 400 kHz
@@ -48,14 +48,14 @@ TEST(I2cTiming, FastModeRoundsCcrUpNeverFaster) {
   EXPECT_GT(h.actual_hz, 370'000u);
 }
 
-TEST(I2cTiming, RejectsOutOfRange) {
+TEST(Stm32f4I2cTiming, RejectsOutOfRange) {
   EXPECT_FALSE(t::i2c_timing(42'000'000, 1'000'000).ok);  // beyond fast mode
   EXPECT_FALSE(t::i2c_timing(3'000'000, 400'000).ok);     // FREQ < 4 MHz in fast mode
   EXPECT_FALSE(t::i2c_timing(1'000'000, 100'000).ok);     // FREQ < 2 MHz
   EXPECT_FALSE(t::i2c_timing(42'000'000, 0).ok);
 }
 
-TEST(SpiPrescaler, FastestNotAboveLimit) {
+TEST(Stm32f4SpiPrescaler, FastestNotAboveLimit) {
   const t::SpiPrescaler a = t::spi_prescaler(84'000'000, 10'000'000);
   ASSERT_TRUE(a.ok);
   EXPECT_EQ(a.br, 3u);  // /16
@@ -66,7 +66,7 @@ TEST(SpiPrescaler, FastestNotAboveLimit) {
   EXPECT_FALSE(t::spi_prescaler(84'000'000, 100'000).ok);  // /256 is still 328 kHz
 }
 
-TEST(PwmTiming, EscRatesGiveMicrosecondTicks) {
+TEST(Stm32f4PwmTiming, EscRatesGiveMicrosecondTicks) {
   const t::PwmTiming a = t::pwm_timing(168'000'000, 400);
   ASSERT_TRUE(a.ok);
   EXPECT_EQ(a.psc, 167u);
@@ -83,14 +83,14 @@ TEST(PwmTiming, EscRatesGiveMicrosecondTicks) {
   EXPECT_EQ(h.arr, 19'999u);
 }
 
-TEST(PwmTiming, RejectsWhatA16BitCounterCannotDo) {
+TEST(Stm32f4PwmTiming, RejectsWhatA16BitCounterCannotDo) {
   EXPECT_FALSE(t::pwm_timing(168'000'000, 10).ok);         // 100 ms > 65536 us
   EXPECT_FALSE(t::pwm_timing(168'000'000, 1'000'000).ok);  // one tick per frame
   EXPECT_FALSE(t::pwm_timing(16'500'000, 400).ok);         // no whole-MHz prescaler
   EXPECT_FALSE(t::pwm_timing(168'000'000, 0).ok);
 }
 
-TEST(CanTiming, OneMbitAt42MHzIsStsReferenceSplit) {
+TEST(Stm32f4CanTiming, OneMbitAt42MHzIsStsReferenceSplit) {
   const t::CanTiming c = t::can_timing(42'000'000, 1'000'000);
   ASSERT_TRUE(c.ok);
   EXPECT_EQ(c.prescaler, 3u);
@@ -101,7 +101,7 @@ TEST(CanTiming, OneMbitAt42MHzIsStsReferenceSplit) {
   EXPECT_EQ(c.sample_point_permille, 857u);
 }
 
-TEST(CanTiming, EveryResultGivesTheExactBitRate) {
+TEST(Stm32f4CanTiming, EveryResultGivesTheExactBitRate) {
   for (uint32_t pclk : {16'000'000u, 42'000'000u, 48'000'000u}) {
     for (uint32_t rate : {125'000u, 250'000u, 500'000u, 1'000'000u}) {
       const t::CanTiming c = t::can_timing(pclk, rate);
@@ -118,7 +118,7 @@ TEST(CanTiming, EveryResultGivesTheExactBitRate) {
   EXPECT_FALSE(t::can_timing(42'000'000, 333'333).ok);    // no exact prescaler
 }
 
-TEST(Pll, DiscoveryCrystalTo168MHz) {
+TEST(Stm32f4Pll, DiscoveryCrystalTo168MHz) {
   const t::PllResult p = t::pll(8'000'000, {4, 168, 2, 7});
   ASSERT_TRUE(p.ok);
   EXPECT_EQ(p.sysclk_hz, 168'000'000u);
@@ -127,7 +127,7 @@ TEST(Pll, DiscoveryCrystalTo168MHz) {
   EXPECT_EQ(t::pll(16'000'000, {8, 168, 4, 7}).pllcfgr >> 16 & 3u, 1u);  // P = 4 -> 01
 }
 
-TEST(Pll, RejectsOutOfSpec) {
+TEST(Stm32f4Pll, RejectsOutOfSpec) {
   EXPECT_FALSE(t::pll(8'000'000, {2, 168, 2, 7}).ok);   // VCO input 4 MHz
   EXPECT_FALSE(t::pll(8'000'000, {4, 168, 3, 7}).ok);   // P must be 2, 4, 6, 8
   EXPECT_FALSE(t::pll(8'000'000, {4, 180, 2, 7}).ok);   // 180 MHz > 168
@@ -135,7 +135,7 @@ TEST(Pll, RejectsOutOfSpec) {
   EXPECT_FALSE(t::pll(8'000'000, {4, 168, 2, 1}).ok);   // Q < 2
 }
 
-TEST(Buses, PrescalerCodesTimerClocksWaitStates) {
+TEST(Stm32f4Buses, PrescalerCodesTimerClocksWaitStates) {
   EXPECT_EQ(t::ppre_bits(1), 0b000u);
   EXPECT_EQ(t::ppre_bits(2), 0b100u);
   EXPECT_EQ(t::ppre_bits(4), 0b101u);

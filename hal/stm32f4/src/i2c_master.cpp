@@ -90,6 +90,7 @@ Status I2cMasterPort::start_and_address(uint8_t address_byte, hal::TimeUs deadli
 
 Status I2cMasterPort::write_phase(const uint8_t* tx, size_t n, hal::TimeUs deadline) {
   clear_addr();
+  if (n == 0) return Status::ok;  // an address-only probe: no byte, so no BTF
   for (size_t i = 0; i < n; ++i) {
     if (const Status s = wait_sr1(i2c::sr1::TXE, deadline); s != Status::ok) return s;
     reg(base_, Reg::DR) = tx[i];
