@@ -8,7 +8,8 @@ if(RIG_BOARD_BUILD)
   target_link_libraries(board-smoke PRIVATE hal_stm32f4)
   rig_firmware_flags(board-smoke)
   # Nothing in CCM: QEMU 7.2's netduinoplus2 maps no memory at 0x10000000.
-  rig_board_image(board-smoke SEMIHOSTING)
+  # Frame buffers for two 32x24 YUV422 frames (the camera checks).
+  rig_board_image(board-smoke SEMIHOSTING FRAME_BUFFER_BYTES 3072)
   return()
 endif()
 

@@ -5,8 +5,10 @@
 #   1. twice with -serial null, exactly as docs/board.md gives the command;
 #      both runs must pass every check and print identical output, SysTick
 #      readings included (-icount shift=0 makes virtual time instruction-exact);
-#      QEMU has no RCC, so the clock bring-up must have fallen back to the HSI
-#      with its timeouts counted;
+#      QEMU has no RCC, I2C or CAN models, so the clock bring-up must have
+#      fallen back to the HSI with its timeouts counted, an I2C read must time
+#      out within its bound, and CAN1 must report closed after its bounded
+#      initialisation wait;
 #   2. once with serial0 on stdio: when the firmware says it listens, a line
 #      goes into USART1, and its RXNE interrupt path must echo it back.
 # Usage: tests/board/run-qemu-smoke.sh build-arm/bin/board-smoke.elf
@@ -41,12 +43,14 @@ for n in 1 2; do
   expect_line "$tmp/run$n.txt" "clock faults: hse_timeouts 1, pll_timeouts 1"
   expect_line "$tmp/run$n.txt" "uart rx: 0 byte(s)"
   expect_line "$tmp/run$n.txt" "reading: "
+  expect_line "$tmp/run$n.txt" "i2c: read without a peripheral model -> timeout"
+  expect_line "$tmp/run$n.txt" "can: init failures 1, send -> closed"
 done
 if ! diff -u "$tmp/run1.txt" "$tmp/run2.txt" >&2; then
   fail "the two runs printed different output (SysTick readings must be identical)"
 fi
 echo "run-qemu-smoke: two runs, identical output, exit status 0:"
-grep -aE '^(clock|reading|cycles|fpu|uart)' "$tmp/run1.txt" | sed 's/^/  /'
+grep -aE '^(clock|reading|cycles|fpu|uart|spi|i2c|can)' "$tmp/run1.txt" | sed 's/^/  /'
 
 # USART1 receive path: type a line once the firmware listens.
 coproc QEMU_RUN { timeout "$wall_limit_s" "${qemu[@]}" -serial stdio 2>&1; }

@@ -12,6 +12,7 @@
 #include "hal/board.hpp"
 #include "hal/stm32f4/board.hpp"
 #include "hal/stm32f4/regs/core.hpp"
+#include "hal/stm32f4/spi_master.hpp"
 
 namespace {
 
@@ -156,6 +157,78 @@ void check_fpu() {
               std::lround(series * 1e6f));
 }
 
+
+// QEMU models SPI1 (no device on it: every byte reads back 0) but not I2C or
+// bxCAN: there the drivers must give up within their bounds and say so.
+void check_buses(hal::Board& board, hal::Clock& clock, const hal::stm32f4::Board& port) {
+  hal::SpiMaster* spi = board.spi(1);
+  check(spi != nullptr && board.spi(3) == nullptr, "spi(1) wired, spi(3) not");
+  if (spi != nullptr) {
+    const uint8_t tx[4] = {0x01, 0x02, 0x03, 0x04};
+    uint8_t rx[4] = {0xAA, 0xAA, 0xAA, 0xAA};
+    check(spi->transfer(0, tx, rx, sizeof tx) == hal::Status::ok, "spi(1) transfer of 4 bytes");
+    check(spi->transfer(2, tx, rx, 1) == hal::Status::bad_arg, "spi(1) chip select 2 is bad_arg");
+    const auto st = static_cast<hal::stm32f4::SpiMasterPort*>(spi)->stats();
+    std::printf("spi: clock %lu Hz, bytes %lu, rx %02x %02x %02x %02x\n",
+                static_cast<unsigned long>(spi->clock_hz()), static_cast<unsigned long>(st.bytes),
+                rx[0], rx[1], rx[2], rx[3]);
+  }
+
+  hal::I2cMaster* i2c = board.i2c(1);
+  check(i2c != nullptr && board.i2c(3) == nullptr, "i2c(1) wired, i2c(3) not");
+  if (i2c != nullptr) {
+    uint8_t who = 0;
+    check(i2c->read_regs(0x80, 0x75, &who, 1, 1000) == hal::Status::bad_arg,
+          "i2c address 0x80 is bad_arg");
+    const hal::TimeUs t0 = clock.now_us();
+    const hal::Status st = i2c->read_regs(0x68, 0x75, &who, 1, 2000);
+    const hal::TimeUs spent = clock.now_us() - t0;
+    std::printf("i2c: read without a peripheral model -> %s after %lu us\n", hal::to_string(st),
+                static_cast<unsigned long>(spent));
+    check(st == hal::Status::timeout, "i2c(1) with no peripheral model times out");
+    check(spent >= 2000 && spent < 10'000, "i2c(1) gives up within its 2 ms timeout plus bus recovery");
+  }
+
+  check(board.can(2) == nullptr, "can(2) is not wired");
+  hal::CanBus* can = board.can(1);
+  check(can != nullptr, "can(1) is returned even when it cannot start");
+  if (can != nullptr) {
+    hal::CanFrame f;
+    f.id = 0x123;
+    f.dlc = 1;
+    const bool no_model = port.faults().can_init_failures == 1;
+    std::printf("can: init failures %lu, send -> %s\n",
+                static_cast<unsigned long>(port.faults().can_init_failures),
+                hal::to_string(can->send(f)));
+    check(!no_model || can->send(f) == hal::Status::closed,
+          "can(1) that failed to start reports closed, after a bounded INAK wait");
+  }
+
+  hal::PwmOut* pwm = board.pwm();
+  check(pwm != nullptr && pwm->channels() == 4, "pwm() has 4 ESC channels");
+  if (pwm != nullptr) {
+    check(pwm->configure(400) == hal::Status::ok, "pwm at 400 Hz");
+    check(pwm->pulse_us(0) == 1000, "ESC outputs start at the 1000 us idle pulse");
+    pwm->set_pulse_us(1, 1500);
+    pwm->set_pulse_us(2, 3000);
+    check(pwm->pulse_us(1) == 1500 && pwm->pulse_us(2) == 2499,
+          "pulses are kept, and cut to the 2500 us frame");
+    check(pwm->configure(5) == hal::Status::bad_arg, "5 Hz does not fit the 16-bit counter");
+  }
+
+  hal::Camera* camera = board.camera();
+  if (camera != nullptr) {
+    check(camera->start({160, 120, hal::PixelFormat::yuv422}) == hal::Status::bad_arg,
+          "camera: two QQVGA frames do not fit this image's frame-buffer pool");
+    check(camera->start({32, 24, hal::PixelFormat::yuv422}) == hal::Status::ok,
+          "camera: 32x24 frames fit the pool");
+    hal::FrameView v;
+    check(!camera->acquire(v) && camera->stats().frames == 0,
+          "camera: no frame without a DCMI (QEMU has none)");
+    camera->stop();
+  }
+}
+
 }  // namespace
 
 int firmware_main(hal::Board& board) {
@@ -166,6 +239,7 @@ int firmware_main(hal::Board& board) {
   check_uart(board, board.clock());
   check_cycles(board, port);
   check_fpu();
+  check_buses(board, board.clock(), port);
   check(board.gpio() != nullptr, "gpio() is available");
   std::printf("board-smoke: %d failure(s)\n", failures);
   return failures;
