@@ -35,6 +35,7 @@ Status CameraShmPort::start(const CameraFormat& format) {
       static_cast<uint8_t>(format.format) != layout_.pixel_format)
     return Status::bad_arg;
   started_ = true;
+  started_us_ = clock_.now_us();
   return Status::ok;
 }
 
@@ -73,7 +74,7 @@ bool CameraShmPort::on_grant(const ls::Grant& grant, std::string& error) {
               std::to_string(h.sequence) + ", grant names " + std::to_string(f.sequence);
       return false;
     }
-    if (started_) store(f.slot, f.sequence, f.captured_us);
+    store(f.slot, f.sequence, f.captured_us);
   }
   return true;
 }
@@ -92,7 +93,7 @@ bool CameraShmPort::acquire(FrameView& out) {
   int newest = -1;
   for (size_t i = 0; i < kBuffers; ++i) {
     const Buffer& b = buffers_[i];
-    if (!b.full || b.captured_us > now) continue;
+    if (!b.full || b.captured_us > now || b.captured_us < started_us_) continue;
     if (newest < 0 || b.sequence > buffers_[static_cast<size_t>(newest)].sequence)
       newest = static_cast<int>(i);
   }

@@ -3,7 +3,8 @@
 // (protocols/camera_shm.hpp). In lockstep a Grant's FrameEvents name the
 // slots the rig filled; the port copies each frame out when the grant
 // arrives and makes it available at its captured_us. In free-running mode it
-// takes the shm's latest_sequence whenever the firmware asks.
+// takes the shm's latest_sequence whenever the firmware asks. Frames are
+// copied as they arrive; acquire() offers only those captured since start().
 #include <array>
 #include <memory>
 #include <string>
@@ -53,6 +54,7 @@ class CameraShmPort final : public hal::Camera, public QuantumParticipant {
   const hal::Clock& clock_;
   bool lockstep_;
   bool started_ = false;
+  TimeUs started_us_ = 0;  // frames captured before start() are not the firmware's
   int held_ = -1;
   uint32_t last_sequence_ = 0;
   std::array<Buffer, kBuffers> buffers_;

@@ -1,15 +1,21 @@
 // The rig-internal CAN bus: 16-byte records (protocols/can_record.hpp) on an
 // inherited SOCK_SEQPACKET socket.
-#include "can_link.hpp"
+#include "hal/host/can_link.hpp"
 #include "protocols/can_record.hpp"
 #include "seqpacket_io.hpp"
+#include "tty_io.hpp"
 
 namespace hal::host {
 namespace {
 
 class FdCanLink final : public CanLink {
  public:
-  explicit FdCanLink(int fd) : fd_(fd) {}
+  FdCanLink(int fd, bool owns) : fd_(fd), owns_(owns) {}
+  ~FdCanLink() override {
+    if (owns_) close_fd(fd_);
+  }
+  FdCanLink(const FdCanLink&) = delete;
+  FdCanLink& operator=(const FdCanLink&) = delete;
 
   bool send(const protocols::CanFrame& f) override {
     uint8_t rec[protocols::kCanRecordBytes];
@@ -29,18 +35,21 @@ class FdCanLink final : public CanLink {
     return LinkRecv::frame;
   }
 
+  int poll_fd() const override { return fd_; }
+
  private:
   int fd_;
+  bool owns_;
 };
 
 }  // namespace
 
-std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error) {
+std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error, bool owns_fd) {
   if (!is_seqpacket_socket(fd)) {
     error = "fd:" + std::to_string(fd) + " is not an open SOCK_SEQPACKET socket";
     return nullptr;
   }
-  return std::make_unique<FdCanLink>(fd);
+  return std::make_unique<FdCanLink>(fd, owns_fd);
 }
 
 }  // namespace hal::host

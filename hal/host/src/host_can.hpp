@@ -6,7 +6,7 @@
 #include <deque>
 #include <memory>
 
-#include "can_link.hpp"
+#include "hal/host/can_link.hpp"
 #include "hal/can.hpp"
 #include "quantum_participant.hpp"
 

@@ -11,7 +11,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "can_link.hpp"
+#include "hal/host/can_link.hpp"
 #include "protocols/socketcan_id.hpp"
 
 namespace hal::host {
@@ -65,6 +65,8 @@ class SocketCanLink final : public CanLink {
     out = f;
     return LinkRecv::frame;
   }
+
+  int poll_fd() const override { return fd_; }
 
  private:
   int fd_;

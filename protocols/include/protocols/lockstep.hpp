@@ -28,7 +28,7 @@ constexpr size_t kMaxPacketBytes = 8192;
 
 constexpr uint8_t kMaxUsarts = 6;    // USART1..6
 constexpr uint8_t kMaxCanBuses = 2;  // CAN1..2
-constexpr size_t kMaxByteRuns = 64;     // per Grant (rx) and per Done (tx)
+constexpr size_t kMaxByteRuns = 255;    // per Grant (rx) and per Done (tx); u8 count
 constexpr size_t kMaxFrameEvents = 4;   // camera frames completing in one quantum
 constexpr size_t kMaxPinEvents = 64;    // GPIO edges per Grant / Done
 constexpr size_t kMaxPwmEvents = 128;   // PWM pulse changes per Done
@@ -144,6 +144,14 @@ struct Done {
   uint16_t can_tx[kMaxCanBuses] = {};
 };
 constexpr size_t kDoneFixedBytes = 24;
+
+static_assert(kHeaderBytes + kGrantFixedBytes + kMaxByteRuns * kByteRunBytes +
+                  kMaxFrameEvents * kFrameEventBytes + kMaxPinEvents * kPinEventBytes <=
+              kMaxPacketBytes);
+static_assert(kHeaderBytes + kDoneFixedBytes + kMaxByteRuns * kByteRunBytes +
+                  kMaxPinEvents * kPinEventBytes + kMaxPwmEvents * kPwmEventBytes <=
+              kMaxPacketBytes);
+static_assert(kMaxByteRuns <= 255 && kMaxFrameEvents <= 255 && kMaxPinEvents <= 255);
 
 // Shutdown, empty body.
 

@@ -74,10 +74,10 @@ TEST(Lockstep, GrantRoundTripsAtTheLimits) {
   EXPECT_EQ(back.sequence, 9u);
   EXPECT_EQ(back.end_us, 123456789u);
   ASSERT_EQ(back.n_rx_runs, ls::kMaxByteRuns);
-  EXPECT_EQ(back.rx_runs[63].usart, 1 + 63 % 6);
-  EXPECT_EQ(back.rx_runs[63].count, 64);
-  EXPECT_EQ(back.rx_runs[63].spacing_ns, 86806u + 63);
-  EXPECT_EQ(back.rx_runs[63].first_us, 1063u);
+  EXPECT_EQ(back.rx_runs[254].usart, 1 + 254 % 6);
+  EXPECT_EQ(back.rx_runs[254].count, 255);
+  EXPECT_EQ(back.rx_runs[254].spacing_ns, 86806u + 254);
+  EXPECT_EQ(back.rx_runs[254].first_us, 1254u);
   EXPECT_EQ(back.frames[3].slot, 3);
   EXPECT_EQ(back.frames[3].captured_us, 103u);
   EXPECT_EQ(back.pin_events[63].time_us, 630u);

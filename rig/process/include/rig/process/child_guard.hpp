@@ -1,0 +1,19 @@
+#pragma once
+// No firmware process outlives the rig: every child runs in its own process
+// group, registered here; SIGINT/SIGTERM to the rig kill every registered
+// group before the rig's previous handler (or the default action) runs, and
+// each child asks the kernel to SIGKILL it if the rig dies (PR_SET_PDEATHSIG).
+//
+// The registry is process-global because a signal handler can reach nothing
+// else; it is a fixed array of atomics, safe to touch from the handler.
+#include <sys/types.h>
+
+namespace rig::process {
+
+void install_termination_handlers();  // idempotent
+void register_child_group(pid_t pgid);
+void unregister_child_group(pid_t pgid);
+// Kills every registered group (SIGKILL); for the rig's own error paths.
+void kill_all_child_groups();
+
+}  // namespace rig::process

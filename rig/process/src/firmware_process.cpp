@@ -1,0 +1,566 @@
+#include "rig/process/firmware_process.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+
+#include "hal/host/can_link.hpp"
+#include "rig/process/child_guard.hpp"
+#include "rig/process/pty_pair.hpp"
+#include "spawn.hpp"
+
+namespace rig::process {
+
+namespace ls = protocols::lockstep;
+
+namespace {
+
+constexpr int kLockstepChildFd = 10;
+constexpr int kFirstBusChildFd = 11;
+constexpr size_t kStderrKeepBytes = 4096;
+
+uint64_t now_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000u + static_cast<uint64_t>(ts.tv_nsec) / 1000000u;
+}
+
+bool send_packet(int fd, const uint8_t* data, size_t n) {
+  for (;;) {
+    const ssize_t w = send(fd, data, n, MSG_NOSIGNAL);
+    if (w == static_cast<ssize_t>(n)) return true;
+    if (w < 0 && errno == EINTR) continue;
+    return false;
+  }
+}
+
+// Packet length, 0 when the peer closed, -1 when nothing is there (or error).
+long recv_now(int fd, uint8_t* out, size_t cap) {
+  for (;;) {
+    const ssize_t r = recv(fd, out, cap, MSG_DONTWAIT);
+    if (r >= 0) return static_cast<long>(r);
+    if (errno == EINTR) continue;
+    if (errno == ECONNRESET) return 0;
+    return -1;
+  }
+}
+
+}  // namespace
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::done: return "done";
+    case Outcome::hung: return "hung";
+    case Outcome::crashed: return "crashed";
+    case Outcome::exited: return "exited";
+    case Outcome::faulted: return "faulted";
+    case Outcome::protocol_error: return "protocol error";
+    case Outcome::io_error: return "i/o error";
+  }
+  return "?";
+}
+
+FirmwareProcess::FirmwareProcess(FirmwareSpec spec)
+    : spec_(std::move(spec)), packet_(ls::kMaxPacketBytes) {}
+
+FirmwareProcess::~FirmwareProcess() {
+  if (pid_ > 0) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    unregister_child_group(pid_);
+  }
+  if (lockstep_fd_ >= 0) close(lockstep_fd_);
+  if (stderr_fd_ >= 0) close(stderr_fd_);
+}
+
+std::string FirmwareProcess::who() const {
+  return "firmware '" + spec_.name + "' (pid " + std::to_string(pid_) + ")";
+}
+
+std::string FirmwareProcess::slave_path(uint8_t usart) const {
+  if (usart < 1 || usart > 6 || !ptys_[usart - 1]) return "";
+  return ptys_[usart - 1]->slave_path();
+}
+
+const std::string& FirmwareProcess::stderr_text() {
+  if (stderr_fd_ >= 0) {
+    struct stat st {};
+    if (fstat(stderr_fd_, &st) == 0 && st.st_size > 0) {
+      const auto size = static_cast<size_t>(st.st_size);
+      const size_t from = size > kStderrKeepBytes ? size - kStderrKeepBytes : 0;
+      stderr_text_.assign(size - from, '\0');
+      const ssize_t r = pread(stderr_fd_, stderr_text_.data(), size - from, static_cast<off_t>(from));
+      stderr_text_.resize(r > 0 ? static_cast<size_t>(r) : 0);
+    }
+  }
+  return stderr_text_;
+}
+
+std::unique_ptr<FirmwareProcess> FirmwareProcess::launch(const FirmwareSpec& spec,
+                                                         std::string& error) {
+  std::unique_ptr<FirmwareProcess> p(new FirmwareProcess(spec));
+  if (!p->start(error)) return nullptr;
+  return p;
+}
+
+bool FirmwareProcess::start(std::string& error) {
+  install_termination_handlers();
+  const std::string prefix = "firmware '" + spec_.name + "': ";
+  std::vector<std::string> argv{spec_.executable};
+  std::vector<FdMapping> fds;
+  std::vector<int> child_ends;  // closed in the parent after the spawn
+  auto close_child_ends = [&] {
+    for (int fd : child_ends) close(fd);
+  };
+
+  for (const UsartSpec& u : spec_.usarts) {
+    if (u.usart < 1 || u.usart > 6 || ptys_[u.usart - 1]) {
+      error = prefix + "USART " + std::to_string(u.usart) + " is out of range or given twice";
+      return false;
+    }
+    std::string why;
+    ptys_[u.usart - 1] = PtyPair::open(why);
+    if (!ptys_[u.usart - 1]) {
+      error = prefix + why;
+      return false;
+    }
+    argv.push_back("--usart" + std::to_string(u.usart) + "=" + ptys_[u.usart - 1]->slave_path() +
+                   ":" + std::to_string(u.baud));
+  }
+
+  int ls_pair[2];
+  if (socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, ls_pair) != 0) {
+    error = prefix + "socketpair: " + std::strerror(errno);
+    return false;
+  }
+  lockstep_fd_ = ls_pair[0];
+  child_ends.push_back(ls_pair[1]);
+  fds.push_back({ls_pair[1], kLockstepChildFd});
+  argv.push_back("--lockstep-fd=" + std::to_string(kLockstepChildFd));
+
+  int next_child_fd = kFirstBusChildFd;
+  for (const CanSpec& c : spec_.cans) {
+    if (c.bus < 1 || c.bus > 2) {
+      error = prefix + "CAN bus " + std::to_string(c.bus) + " is out of range";
+      close_child_ends();
+      return false;
+    }
+    Bus bus;
+    bus.number = c.bus;
+    std::string why;
+    if (c.socketcan_interface.empty()) {
+      int pair[2];
+      if (socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, pair) != 0) {
+        error = prefix + "socketpair: " + std::strerror(errno);
+        close_child_ends();
+        return false;
+      }
+      bus.link = hal::host::open_fd_can(pair[0], why, true);
+      child_ends.push_back(pair[1]);
+      fds.push_back({pair[1], next_child_fd});
+      argv.push_back("--can" + std::to_string(c.bus) + "=fd:" + std::to_string(next_child_fd));
+      ++next_child_fd;
+    } else {
+      bus.link = hal::host::open_socketcan(c.socketcan_interface, why);
+      argv.push_back("--can" + std::to_string(c.bus) + "=" + c.socketcan_interface);
+    }
+    if (!bus.link) {
+      error = prefix + why;
+      close_child_ends();
+      return false;
+    }
+    buses_.push_back(std::move(bus));
+  }
+  if (!spec_.camera_shm.empty()) argv.push_back("--camera-shm=" + spec_.camera_shm);
+  argv.push_back("--node-id=" + std::to_string(spec_.node_id));
+  argv.push_back("--seed=" + std::to_string(spec_.seed));
+  for (const std::string& a : spec_.extra_args) argv.push_back(a);
+
+  stderr_fd_ = memfd_create("firmware-stderr", MFD_CLOEXEC);
+  pid_ = spawn_in_own_group(argv, fds, stderr_fd_, error);
+  close_child_ends();
+  if (pid_ < 0) {
+    error = prefix + error;
+    return false;
+  }
+  register_child_group(pid_);
+
+  // Hello, within the reply bound; an early exit (bad arguments) is named.
+  pollfd p{lockstep_fd_, POLLIN, 0};
+  const int pr = poll(&p, 1, static_cast<int>(spec_.reply_timeout_ms));
+  const long n = pr > 0 ? recv_now(lockstep_fd_, packet_.data(), packet_.size()) : -1;
+  if (n <= 0) {
+    if (pr == 0) {
+      fail(Outcome::hung, "sent no Hello within " + std::to_string(spec_.reply_timeout_ms) + " ms");
+    } else {
+      ended("start-up");
+    }
+    error = result_.message;
+    return false;
+  }
+  ls::Hello hello;
+  const ls::DecodeResult r = ls::decode(packet_.data(), static_cast<size_t>(n), hello);
+  if (!r.ok()) {
+    error = who() + ": bad Hello: " + ls::to_string(r.error) + " at byte " + std::to_string(r.offset);
+    return false;
+  }
+  for (auto& pty : ptys_)
+    if (pty) pty->release_slave();
+  return true;
+}
+
+bool FirmwareProcess::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
+                                    uint32_t spacing_ns, std::string& error) {
+  if (usart < 1 || usart > 6 || !ptys_[usart - 1]) {
+    error = who() + ": has no USART " + std::to_string(usart);
+    return false;
+  }
+  if (n == 0) return true;
+  if (!ptys_[usart - 1]->write(data, n, spec_.reply_timeout_ms)) {
+    error = who() + ": usart" + std::to_string(usart) + " PTY refused " + std::to_string(n) + " bytes";
+    return false;
+  }
+  for (size_t done = 0; done < n;) {
+    const size_t count = n - done > 0xFFFF ? 0xFFFF : n - done;
+    ls::ByteRun run{usart, static_cast<uint16_t>(count), spacing_ns,
+                    first_us + (static_cast<uint64_t>(done) * spacing_ns) / 1000u};
+    runs_.push_back(run);
+    done += count;
+  }
+  return true;
+}
+
+bool FirmwareProcess::deliver_can(uint8_t bus, const protocols::CanFrame& frame, std::string& error) {
+  for (Bus& b : buses_) {
+    if (b.number != bus) continue;
+    if (!b.link->send(frame)) {
+      error = who() + ": can" + std::to_string(bus) + " refused a frame";
+      return false;
+    }
+    ++b.pending_due;
+    return true;
+  }
+  error = who() + ": has no CAN bus " + std::to_string(bus);
+  return false;
+}
+
+size_t FirmwareProcess::unclaimed_usart_bytes(uint8_t usart) const {
+  if (usart < 1 || usart > 6 || !ptys_[usart - 1]) return 0;
+  return ptys_[usart - 1]->readable();
+}
+
+void FirmwareProcess::hang_up(uint8_t usart) {
+  if (usart >= 1 && usart <= 6 && ptys_[usart - 1]) ptys_[usart - 1]->hang_up();
+}
+
+void FirmwareProcess::fail(Outcome o, const std::string& what) {
+  result_.outcome = o;
+  result_.message = who() + " " + what;
+  waiting_ = false;
+}
+
+void FirmwareProcess::ended(const std::string& during) {
+  // The lockstep socket closed: the process is ending. Reap it, bounded.
+  int status = 0;
+  pid_t r = 0;
+  const uint64_t deadline = now_ms() + 2000;
+  while ((r = waitpid(pid_, &status, WNOHANG)) == 0 && now_ms() < deadline) {
+    timespec ts{0, 1000000};
+    nanosleep(&ts, nullptr);
+  }
+  if (r == 0) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, &status, 0);
+  }
+  unregister_child_group(pid_);
+  kill(-pid_, SIGKILL);  // anything it left in its group
+  const pid_t was = pid_;
+  const std::string tail = stderr_text();
+  std::string detail;
+  if (WIFSIGNALED(status)) {
+    result_.signal = WTERMSIG(status);
+    detail = "crashed: signal " + std::to_string(result_.signal) + " (" +
+             strsignal(result_.signal) + ") during " + during;
+    result_.outcome = Outcome::crashed;
+  } else {
+    result_.exit_status = WEXITSTATUS(status);
+    detail = "exited with status " + std::to_string(result_.exit_status) + " during " + during;
+    if (result_.outcome != Outcome::faulted) result_.outcome = Outcome::exited;
+  }
+  const std::string prior = result_.outcome == Outcome::faulted ? result_.message + "; " : "";
+  result_.message = prior + "firmware '" + spec_.name + "' (pid " + std::to_string(was) + ") " +
+                    detail + (tail.empty() ? "" : "; its stderr: " + tail);
+  pid_ = -1;
+  waiting_ = false;
+}
+
+bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
+  result_ = QuantumResult{};
+  auto refuse = [&](Outcome o, const std::string& what) {
+    failure = QuantumResult{};
+    failure.outcome = o;
+    failure.message = who() + " " + what;
+    return false;
+  };
+  if (pid_ <= 0) return refuse(Outcome::exited, "is not running");
+  if (runs_.size() > ls::kMaxByteRuns || frames_.size() > ls::kMaxFrameEvents ||
+      pins_.size() > ls::kMaxPinEvents)
+    return refuse(Outcome::protocol_error,
+                  "has more deliveries than one grant carries (" + std::to_string(runs_.size()) +
+                      " byte runs, " + std::to_string(frames_.size()) + " frames, " +
+                      std::to_string(pins_.size()) + " pin edges)");
+  ls::Grant g;
+  g.sequence = ++sequence_;
+  g.end_us = end_us;
+  g.n_rx_runs = static_cast<uint8_t>(runs_.size());
+  for (size_t i = 0; i < runs_.size(); ++i) g.rx_runs[i] = runs_[i];
+  g.n_frames = static_cast<uint8_t>(frames_.size());
+  for (size_t i = 0; i < frames_.size(); ++i) g.frames[i] = frames_[i];
+  g.n_pin_events = static_cast<uint8_t>(pins_.size());
+  for (size_t i = 0; i < pins_.size(); ++i) g.pin_events[i] = pins_[i];
+  for (Bus& b : buses_) {
+    g.can_rx_due[b.number - 1] = b.pending_due;
+    b.pending_due = 0;
+    b.received = 0;
+  }
+  runs_.clear();
+  frames_.clear();
+  pins_.clear();
+  const size_t n = ls::encode(g, packet_.data(), packet_.size());
+  if (n == 0 || !send_packet(lockstep_fd_, packet_.data(), n)) {
+    result_ = QuantumResult{};
+    ended("grant #" + std::to_string(g.sequence));
+    failure = std::move(result_);
+    return false;
+  }
+  end_us_ = end_us;
+  bus_now_us_ = end_us;  // until a BusTime says otherwise
+  waiting_ = true;
+  have_done_ = false;
+  return true;
+}
+
+void FirmwareProcess::poll_fds(std::vector<pollfd>& out) const {
+  out.push_back({lockstep_fd_, POLLIN, 0});
+  for (const Bus& b : buses_) out.push_back({b.link->poll_fd(), POLLIN, 0});
+}
+
+bool FirmwareProcess::handle_lockstep_packet() {
+  const long n = recv_now(lockstep_fd_, packet_.data(), packet_.size());
+  if (n < 0) return false;  // nothing there
+  const std::string during = "grant #" + std::to_string(sequence_) + " (to " + std::to_string(end_us_) + " us)";
+  if (n == 0) {
+    ended(during);
+    return false;
+  }
+  const auto len = static_cast<size_t>(n);
+  ls::MessageType type{};
+  ls::peek_type(packet_.data(), len, type);
+  ls::DecodeResult r;
+  switch (type) {
+    case ls::MessageType::bus_time: {
+      ls::BusTime bt;
+      r = ls::decode(packet_.data(), len, bt);
+      if (r.ok()) bus_now_us_ = bt.now_us;
+      break;
+    }
+    case ls::MessageType::done:
+      r = ls::decode(packet_.data(), len, result_.done);
+      if (r.ok()) {
+        if (result_.done.sequence != sequence_) {
+          fail(Outcome::protocol_error, "answered grant #" + std::to_string(sequence_) +
+                                            " with Done #" + std::to_string(result_.done.sequence));
+          return false;
+        }
+        const uint8_t overflow = ls::kDoneTxOverflow | ls::kDonePinOverflow | ls::kDonePwmOverflow;
+        if (result_.done.flags & overflow) {
+          fail(Outcome::protocol_error, "put out more in " + during + " than a Done carries (flags 0x" +
+                                            std::to_string(result_.done.flags) + ")");
+          return false;
+        }
+        have_done_ = true;
+      }
+      break;
+    case ls::MessageType::fault: {
+      ls::Fault f;
+      r = ls::decode(packet_.data(), len, f);
+      if (r.ok()) {
+        result_.outcome = Outcome::faulted;
+        result_.message = who() + " faulted: " + std::string(f.text, f.text_bytes);
+        waiting_ = false;
+        ended(during);
+        result_.outcome = Outcome::faulted;
+        return false;
+      }
+      break;
+    }
+    default:
+      fail(Outcome::protocol_error, "sent message type " + std::to_string(static_cast<int>(type)) +
+                                        " during " + during);
+      return false;
+  }
+  if (!r.ok()) {
+    fail(Outcome::protocol_error, "sent a message that does not decode during " + during + ": " +
+                                      ls::to_string(r.error) + " at byte " + std::to_string(r.offset));
+    return false;
+  }
+  return true;
+}
+
+void FirmwareProcess::serve_bus(size_t index) {
+  Bus& b = buses_[index];
+  // BusTime precedes the request on the other socket: take it first.
+  while (waiting_ && handle_lockstep_packet() && !have_done_) {
+  }
+  if (!waiting_) return;
+  protocols::CanFrame f;
+  const hal::host::LinkRecv r = b.link->receive(f, 0);
+  if (r != hal::host::LinkRecv::frame) return;
+  ++b.received;
+  std::vector<protocols::CanFrame> replies;
+  if (handler_) handler_(b.number, bus_now_us_, f, replies);
+  for (const auto& reply : replies) {
+    if (!b.link->send(reply)) {
+      fail(Outcome::io_error, "can" + std::to_string(b.number) + ": the rig could not send a reply");
+      return;
+    }
+  }
+}
+
+void FirmwareProcess::finish_done() {
+  // Done says how many frames and bytes the firmware put out; all of them
+  // must be taken before the quantum counts as complete.
+  const uint64_t deadline = now_ms() + spec_.reply_timeout_ms;
+  for (size_t i = 0; i < buses_.size(); ++i) {
+    Bus& b = buses_[i];
+    const uint16_t want = result_.done.can_tx[b.number - 1];
+    while (waiting_ && b.received < want) {
+      pollfd p{b.link->poll_fd(), POLLIN, 0};
+      const uint64_t t = now_ms();
+      if (t >= deadline || poll(&p, 1, static_cast<int>(deadline - t)) <= 0) {
+        fail(Outcome::io_error, "named " + std::to_string(want) + " frames on can" +
+                                    std::to_string(b.number) + ", " + std::to_string(b.received) +
+                                    " arrived");
+        return;
+      }
+      serve_bus(i);
+    }
+  }
+  std::array<size_t, 6> want{};
+  for (size_t i = 0; i < result_.done.n_tx_runs; ++i)
+    want[result_.done.tx_runs[i].usart - 1] += result_.done.tx_runs[i].count;
+  for (size_t u = 0; u < 6; ++u) {
+    if (want[u] == 0) continue;
+    result_.tx[u].resize(want[u]);
+    size_t got = 0;
+    if (!ptys_[u] || !ptys_[u]->read_exact(result_.tx[u].data(), want[u], spec_.reply_timeout_ms, got)) {
+      fail(Outcome::io_error, "named " + std::to_string(want[u]) + " bytes on usart" +
+                                  std::to_string(u + 1) + ", " + std::to_string(got) + " arrived");
+      return;
+    }
+  }
+  result_.outcome = Outcome::done;
+  waiting_ = false;
+}
+
+void FirmwareProcess::service(const pollfd* fds) {
+  if (!waiting_) return;
+  if (fds[0].revents != 0) {
+    while (waiting_ && handle_lockstep_packet() && !have_done_) {
+    }
+  }
+  for (size_t i = 0; i < buses_.size() && waiting_; ++i)
+    if (fds[1 + i].revents != 0) serve_bus(i);
+  if (waiting_ && have_done_) finish_done();
+}
+
+void FirmwareProcess::on_deadline() {
+  if (!waiting_) return;
+  fail(Outcome::hung, "hung: no Done for grant #" + std::to_string(sequence_) + " (to " +
+                          std::to_string(end_us_) + " us) within " +
+                          std::to_string(spec_.reply_timeout_ms) + " ms of wall time");
+  kill(-pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+  unregister_child_group(pid_);
+  pid_ = -1;
+}
+
+QuantumResult FirmwareProcess::run_until(TimeUs end_us) {
+  Lockstep one;
+  one.add(*this);
+  return std::move(one.run_until(end_us)[0]);
+}
+
+QuantumResult FirmwareProcess::shutdown() {
+  result_ = QuantumResult{};
+  if (pid_ <= 0) {
+    result_.outcome = Outcome::exited;
+    result_.message = "firmware '" + spec_.name + "' had already ended";
+    return result_;
+  }
+  const size_t n = ls::encode_shutdown(packet_.data(), packet_.size());
+  send_packet(lockstep_fd_, packet_.data(), n);
+  // Wait for the socket to close (the process ends), bounded.
+  waiting_ = true;
+  const uint64_t deadline = now_ms() + spec_.reply_timeout_ms;
+  while (waiting_) {
+    const uint64_t t = now_ms();
+    pollfd p{lockstep_fd_, POLLIN, 0};
+    if (t >= deadline || poll(&p, 1, static_cast<int>(deadline - t)) <= 0) {
+      fail(Outcome::hung, "did not exit within " + std::to_string(spec_.reply_timeout_ms) +
+                              " ms of Shutdown");
+      kill(-pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      unregister_child_group(pid_);
+      pid_ = -1;
+      break;
+    }
+    const long r = recv_now(lockstep_fd_, packet_.data(), packet_.size());
+    if (r == 0) ended("shutdown");
+  }
+  return std::move(result_);
+}
+
+std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
+  std::vector<QuantumResult> results(processes_.size());
+  uint32_t timeout_ms = 0;
+  for (size_t i = 0; i < processes_.size(); ++i) {
+    if (!processes_[i]->begin_quantum(end_us, results[i])) continue;
+    if (processes_[i]->reply_timeout_ms() > timeout_ms) timeout_ms = processes_[i]->reply_timeout_ms();
+  }
+  const uint64_t deadline = now_ms() + timeout_ms;
+  std::vector<pollfd> fds;
+  std::vector<size_t> first;
+  for (;;) {
+    fds.clear();
+    first.clear();
+    for (FirmwareProcess* p : processes_) {
+      first.push_back(fds.size());
+      if (p->waiting()) p->poll_fds(fds);
+    }
+    if (fds.empty()) break;
+    const uint64_t t = now_ms();
+    if (t >= deadline) {
+      for (FirmwareProcess* p : processes_) p->on_deadline();
+      break;
+    }
+    const int pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
+    if (pr < 0 && errno != EINTR) break;
+    for (size_t i = 0; i < processes_.size(); ++i)
+      if (processes_[i]->waiting()) processes_[i]->service(&fds[first[i]]);
+  }
+  for (size_t i = 0; i < processes_.size(); ++i)
+    if (results[i].message.empty() && results[i].outcome == Outcome::done)
+      results[i] = processes_[i]->take_result();
+  return results;
+}
+
+}  // namespace rig::process

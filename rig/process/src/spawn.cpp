@@ -1,0 +1,70 @@
+#include "spawn.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace rig::process {
+
+pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector<FdMapping>& fds,
+                         int stderr_fd, std::string& error) {
+  int report[2];
+  if (pipe2(report, O_CLOEXEC) != 0) {
+    error = std::string("pipe: ") + std::strerror(errno);
+    return -1;
+  }
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t rig_pid = getpid();
+
+  const pid_t pid = fork();
+  if (pid < 0) {
+    error = std::string("fork: ") + std::strerror(errno);
+    close(report[0]);
+    close(report[1]);
+    return -1;
+  }
+  if (pid == 0) {
+    // Child: only async-signal-safe calls until exec.
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != rig_pid) _exit(127);  // the rig died before the prctl
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    // Move sources out of the way first so that no dup2 clobbers another.
+    int temp[32];
+    const size_t n = fds.size() < 32 ? fds.size() : 32;
+    for (size_t i = 0; i < n; ++i) temp[i] = fcntl(fds[i].parent_fd, F_DUPFD_CLOEXEC, 300);
+    for (size_t i = 0; i < n; ++i) dup2(temp[i], fds[i].child_fd);
+    if (stderr_fd >= 0) dup2(stderr_fd, 2);
+    execv(args[0], args.data());
+    const int e = errno;
+    (void)!write(report[1], &e, sizeof e);
+    _exit(127);
+  }
+  setpgid(pid, pid);  // also from the parent, so the group exists before we signal it
+  close(report[1]);
+  int child_errno = 0;
+  ssize_t r;
+  do r = read(report[0], &child_errno, sizeof child_errno);
+  while (r < 0 && errno == EINTR);
+  close(report[0]);
+  if (r == static_cast<ssize_t>(sizeof child_errno)) {
+    error = "cannot execute '" + argv[0] + "': " + std::strerror(child_errno);
+    waitpid(pid, nullptr, 0);
+    return -1;
+  }
+  return pid;
+}
+
+}  // namespace rig::process

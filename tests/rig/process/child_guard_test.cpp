@@ -1,0 +1,86 @@
+// No firmware process or PTY outlives the rig: a stand-in rig
+// (guard_helper.cpp) launches the echo firmware and is then killed; the
+// firmware must die with it. This test process is a child subreaper, so the
+// orphaned firmware is reparented to it and its end can be observed.
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <string>
+
+namespace {
+
+struct Launched {
+  pid_t helper = -1;
+  pid_t firmware = -1;
+  std::string pty;
+};
+
+Launched launch_helper() {
+  Launched out;
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) return out;
+  out.helper = fork();
+  if (out.helper == 0) {
+    dup2(pipe_fds[1], 1);
+    close(pipe_fds[0]);
+    execl(GUARD_HELPER, GUARD_HELPER, ECHO_FIRMWARE, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipe_fds[1]);
+  FILE* f = fdopen(pipe_fds[0], "r");
+  int pid = -1;
+  char path[256] = {};
+  if (f != nullptr && std::fscanf(f, "%d %255s", &pid, path) == 2) {
+    out.firmware = pid;
+    out.pty = path;
+  }
+  if (f != nullptr) fclose(f);
+  return out;
+}
+
+// Waits (bounded by 5 s of wall time) for pid to end; returns its wait status or -1.
+int reap_within_5s(pid_t pid) {
+  for (int i = 0; i < 5000; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;
+    timespec ts{0, 1000000};
+    nanosleep(&ts, nullptr);
+  }
+  return -1;
+}
+
+void expect_rig_death_takes_firmware(int signal_to_rig) {
+  ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  const Launched l = launch_helper();
+  ASSERT_GT(l.helper, 0);
+  ASSERT_GT(l.firmware, 0) << "the helper did not report its firmware";
+  ASSERT_EQ(kill(l.firmware, 0), 0) << "firmware not running";
+  struct stat st {};
+  ASSERT_EQ(stat(l.pty.c_str(), &st), 0) << l.pty;
+
+  ASSERT_EQ(kill(l.helper, signal_to_rig), 0);
+  const int helper_status = reap_within_5s(l.helper);
+  ASSERT_NE(helper_status, -1);
+  EXPECT_TRUE(WIFSIGNALED(helper_status));
+  EXPECT_EQ(WTERMSIG(helper_status), signal_to_rig);
+
+  const int fw_status = reap_within_5s(l.firmware);
+  ASSERT_NE(fw_status, -1) << "firmware " << l.firmware << " outlived the rig";
+  EXPECT_TRUE(WIFSIGNALED(fw_status));
+  EXPECT_EQ(WTERMSIG(fw_status), SIGKILL);
+  EXPECT_NE(stat(l.pty.c_str(), &st), 0) << l.pty << " outlived the rig";
+}
+
+}  // namespace
+
+TEST(ChildGuard, SigtermToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGTERM); }
+TEST(ChildGuard, SigintToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGINT); }
+TEST(ChildGuard, SigkillOfTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGKILL); }

@@ -1,0 +1,415 @@
+// Real firmware processes (the tiny test firmwares beside this file) run in
+// lockstep through rig::process: bytes both ways at the baud in simulated
+// time, raw PTYs, an I2C round trip over the rig-internal sensor bus to an
+// emulators::bus::I2cTarget, hang-up, hang, crash, exit, bad arguments,
+// camera frames through shared memory, two processes in one quantum, and
+// determinism.
+#include "rig/process/firmware_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "emulators/bus/i2c_bus.hpp"
+#include "hal/status.hpp"
+#include "protocols/sensor_bus.hpp"
+#include "rig/process/camera_writer.hpp"
+
+namespace rp = rig::process;
+namespace ls = protocols::lockstep;
+
+namespace {
+
+constexpr uint32_t kBaud = 115200;
+constexpr uint32_t kSpacingNs = 10'000'000'000ull / kBaud;  // 86805 ns per byte
+
+struct TimedByte {
+  uint64_t time_us;
+  uint8_t value;
+};
+
+// Bytes of one USART in a Done, each with its completion time.
+std::vector<TimedByte> timed_tx(const rp::QuantumResult& r, uint8_t usart) {
+  std::vector<TimedByte> out;
+  size_t k = 0;
+  for (size_t i = 0; i < r.done.n_tx_runs; ++i) {
+    const ls::ByteRun& run = r.done.tx_runs[i];
+    if (run.usart != usart) continue;
+    for (uint32_t j = 0; j < run.count; ++j) out.push_back({ls::byte_time_us(run, j), r.tx[usart - 1][k++]});
+  }
+  return out;
+}
+
+uint64_t le64(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+  return v;
+}
+
+// An MPU6050-like register file at 0x68: WHO_AM_I (0x75) reads 0x68; writes land in regs.
+class RegisterTarget final : public emulators::bus::I2cTarget {
+ public:
+  uint8_t address7() const override { return 0x68; }
+  emulators::bus::Reply transfer(emulators::bus::TimeUs now_us, const uint8_t* tx, size_t n_tx,
+                                 uint8_t* rx, size_t n_rx) override {
+    last_time_us = now_us;
+    if (n_tx == 0) return emulators::bus::Reply::nack_data;
+    uint8_t reg = tx[0];
+    for (size_t i = 1; i < n_tx; ++i) regs[reg++] = tx[i];
+    for (size_t i = 0; i < n_rx; ++i) rx[i] = regs[reg++];
+    return emulators::bus::Reply::ack;
+  }
+  uint8_t regs[256] = {};
+  uint64_t last_time_us = 0;
+  RegisterTarget() { regs[0x75] = 0x68; }
+};
+
+// The sensor-bus server side for the test: frames in -> I2cBus -> frames out.
+struct SensorServer {
+  emulators::bus::I2cBus bus;
+  RegisterTarget target;
+  protocols::SensorRequestAssembler assembler{1};
+  std::vector<uint64_t> request_times_us;
+  SensorServer() { bus.attach(target); }
+
+  void operator()(uint8_t, uint64_t now_us, const protocols::CanFrame& in,
+                  std::vector<protocols::CanFrame>& replies) {
+    if (!assembler.push(in)) return;
+    const protocols::SensorRequest& req = assembler.request();
+    request_times_us.push_back(now_us);
+    protocols::SensorResponse resp;
+    resp.node = req.node;
+    resp.txn = req.txn;
+    resp.op = req.op;
+    resp.bus = req.bus;
+    resp.address = req.address;
+    const auto reply = bus.transfer(now_us, req.address, req.tx, req.tx_len, resp.rx, req.rx_len);
+    resp.status = static_cast<protocols::BusReply>(reply);
+    resp.rx_len = reply == emulators::bus::Reply::ack ? req.rx_len : 0;
+    protocols::CanFrame frames[protocols::kSensorMaxFrames];
+    const size_t n = protocols::encode_sensor_response(resp, frames, protocols::kSensorMaxFrames);
+    replies.assign(frames, frames + n);
+  }
+};
+
+rp::FirmwareSpec echo_spec() {
+  rp::FirmwareSpec s;
+  s.name = "echo";
+  s.executable = ECHO_FIRMWARE;
+  s.usarts = {{1, kBaud}, {2, 2000000}, {3, kBaud}};
+  s.cans = {{1, ""}};
+  s.node_id = 1;
+  s.extra_args = {"--i2c1=can1"};
+  s.reply_timeout_ms = 5000;
+  return s;
+}
+
+std::unique_ptr<rp::FirmwareProcess> launch(const rp::FirmwareSpec& spec) {
+  std::string error;
+  auto p = rp::FirmwareProcess::launch(spec, error);
+  EXPECT_NE(p, nullptr) << error;
+  return p;
+}
+
+// Sends one command byte on USART3 at t_us and runs to end_us; returns the reply bytes.
+std::vector<uint8_t> command(rp::FirmwareProcess& fw, uint8_t cmd, uint64_t t_us, uint64_t end_us) {
+  std::string error;
+  EXPECT_TRUE(fw.deliver_usart(3, &cmd, 1, t_us, kSpacingNs, error)) << error;
+  std::vector<uint8_t> reply;
+  for (uint64_t end = end_us - 2000; end <= end_us; end += 1000) {
+    const rp::QuantumResult r = fw.run_until(end);
+    EXPECT_TRUE(r.ok()) << r.message;
+    reply.insert(reply.end(), r.tx[2].begin(), r.tx[2].end());
+  }
+  return reply;
+}
+
+}  // namespace
+
+TEST(FirmwareProcess, BytesBothWaysAtTheBaudInSimulatedTime) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  const uint8_t msg[] = {'h', 'e', 'l', 'l', 'o'};
+  std::string error;
+  ASSERT_TRUE(fw->deliver_usart(1, msg, sizeof msg, 100, kSpacingNs, error)) << error;
+  std::vector<TimedByte> echoed, log;
+  for (uint64_t end = 1000; end <= 3000; end += 1000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.done.now_us, end);
+    for (const TimedByte& b : timed_tx(r, 1)) echoed.push_back(b);
+    for (const TimedByte& b : timed_tx(r, 2)) log.push_back(b);
+  }
+  ASSERT_EQ(echoed.size(), sizeof msg);
+  ASSERT_EQ(log.size(), 8 * sizeof msg);
+  for (size_t i = 0; i < sizeof msg; ++i) {
+    const uint64_t arrived_us = 100 + (i * kSpacingNs) / 1000;
+    std::vector<uint8_t> stamp;
+    for (size_t k = 0; k < 8; ++k) stamp.push_back(log[8 * i + k].value);
+    const uint64_t read_us = le64(stamp.data());
+    EXPECT_EQ(echoed[i].value, msg[i]);
+    // Readable at its own completion time, not before; the firmware polls every 10 us.
+    EXPECT_GE(read_us, arrived_us) << "byte " << i;
+    EXPECT_LT(read_us, arrived_us + 10) << "byte " << i;
+    // Echo leaves one byte time (86.8 us at 115200) after the write at the earliest.
+    EXPECT_GE(echoed[i].time_us, read_us + 86) << "byte " << i;
+    if (i > 0) {
+      EXPECT_GE(echoed[i].time_us - echoed[i - 1].time_us, 86u) << "byte " << i;
+    }
+  }
+  EXPECT_EQ(fw->unclaimed_usart_bytes(1), 0u);
+}
+
+TEST(FirmwareProcess, TxIsPacedAtTheBaudAcrossQuanta) {
+  rp::FirmwareSpec spec = echo_spec();
+  spec.usarts[0].baud = 9600;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  constexpr uint32_t kSlowNs = 10'000'000'000ull / 9600;  // 1041666 ns
+  std::vector<uint8_t> burst(200);
+  for (size_t i = 0; i < burst.size(); ++i) burst[i] = static_cast<uint8_t>(i * 7);
+  std::string error;
+  ASSERT_TRUE(fw->deliver_usart(1, burst.data(), burst.size(), 1000, kSlowNs, error)) << error;
+  std::vector<TimedByte> echoed;
+  for (uint64_t end = 5000; end <= 260000; end += 5000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const auto part = timed_tx(r, 1);
+    for (const TimedByte& b : part) {
+      EXPECT_LE(b.time_us, end);   // nothing reported before it is on the wire
+      EXPECT_GT(b.time_us, end - 5000);
+    }
+    echoed.insert(echoed.end(), part.begin(), part.end());
+  }
+  ASSERT_EQ(echoed.size(), burst.size());
+  for (size_t i = 0; i < burst.size(); ++i) EXPECT_EQ(echoed[i].value, burst[i]);
+  for (size_t i = 1; i < echoed.size(); ++i) {
+    const uint64_t gap = echoed[i].time_us - echoed[i - 1].time_us;
+    EXPECT_GE(gap, 1041u) << i;
+    EXPECT_LE(gap, 1052u) << i;  // back to back, plus at most one 10 us poll
+  }
+  const uint64_t arrived_last_us = 1000 + (199ull * kSlowNs) / 1000;
+  EXPECT_NEAR(static_cast<double>(echoed.back().time_us),
+              static_cast<double>(arrived_last_us + 1041), 12.0);
+}
+
+TEST(FirmwareProcess, RawModeEveryByteValuePassesWithoutEcho) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  std::vector<uint8_t> all(256);
+  for (size_t i = 0; i < 256; ++i) all[i] = static_cast<uint8_t>(i);
+  std::string error;
+  ASSERT_TRUE(fw->deliver_usart(1, all.data(), all.size(), 10, kSpacingNs, error)) << error;
+  std::vector<uint8_t> echoed;
+  for (uint64_t end = 1000; end <= 30000; end += 1000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    echoed.insert(echoed.end(), r.tx[0].begin(), r.tx[0].end());
+  }
+  EXPECT_EQ(echoed, all);  // ^C, ^D, ^S/^Q, CR, LF, DEL, 0xFF all intact, none added
+  EXPECT_EQ(fw->unclaimed_usart_bytes(1), 0u);  // no tty echo left on the master
+}
+
+TEST(FirmwareProcess, I2cRoundTripThroughTheInternalBus) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  auto server = std::make_shared<SensorServer>();
+  fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
+                               std::vector<protocols::CanFrame>& out) { (*server)(bus, t, in, out); });
+
+  const std::vector<uint8_t> who = command(*fw, 'I', 500, 3000);
+  ASSERT_EQ(who.size(), 10u);
+  EXPECT_EQ(who[0], static_cast<uint8_t>(hal::Status::ok));
+  EXPECT_EQ(who[1], 0x68);
+  // start + (addr, reg) + repeated start + (addr, value) + stop = 39 bits at 400 kHz.
+  EXPECT_EQ(le64(&who[2]), 98u);
+  ASSERT_EQ(server->request_times_us.size(), 1u);
+  // The command byte is complete at 500 us; the firmware polls every 10 us.
+  EXPECT_GE(server->request_times_us[0], 500u);
+  EXPECT_LT(server->request_times_us[0], 510u);
+
+  const std::vector<uint8_t> wrote = command(*fw, 'W', 3500, 6000);
+  ASSERT_EQ(wrote.size(), 1u);
+  EXPECT_EQ(wrote[0], static_cast<uint8_t>(hal::Status::ok));
+  EXPECT_EQ(server->target.regs[0x6B], 0x01);
+
+  const std::vector<uint8_t> nack = command(*fw, 'N', 6500, 9000);
+  ASSERT_EQ(nack.size(), 1u);
+  EXPECT_EQ(nack[0], static_cast<uint8_t>(hal::Status::nack));
+}
+
+TEST(FirmwareProcess, HangUpOfTheOtherEndIsReported) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  EXPECT_EQ(command(*fw, 'S', 100, 3000), std::vector<uint8_t>{static_cast<uint8_t>(hal::Status::ok)});
+  fw->hang_up(1);
+  std::vector<uint8_t> seen;
+  for (uint64_t end = 4000; end <= 6000; end += 1000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    seen.insert(seen.end(), r.tx[2].begin(), r.tx[2].end());
+  }
+  EXPECT_EQ(seen, std::vector<uint8_t>{'X'});
+  EXPECT_EQ(command(*fw, 'S', 6100, 9000),
+            std::vector<uint8_t>{static_cast<uint8_t>(hal::Status::closed)});
+}
+
+TEST(FirmwareProcess, AHangingFirmwareIsNamed) {
+  rp::FirmwareSpec spec;
+  spec.name = "spinner";
+  spec.executable = HANG_FIRMWARE;
+  spec.reply_timeout_ms = 300;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  const pid_t pid = fw->pid();
+  const rp::QuantumResult first = fw->run_until(500);
+  ASSERT_TRUE(first.ok()) << first.message;
+  const rp::QuantumResult r = fw->run_until(2000);
+  EXPECT_EQ(r.outcome, rp::Outcome::hung);
+  EXPECT_NE(r.message.find("firmware 'spinner'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("grant #2"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("300 ms"), std::string::npos) << r.message;
+  EXPECT_FALSE(fw->alive());
+  EXPECT_NE(kill(pid, 0), 0);  // killed and reaped
+}
+
+TEST(FirmwareProcess, ACrashingFirmwareIsNamed) {
+  rp::FirmwareSpec spec;
+  spec.name = "crasher";
+  spec.executable = CRASH_FIRMWARE;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  const rp::QuantumResult r = fw->run_until(5000);
+  EXPECT_EQ(r.outcome, rp::Outcome::crashed);
+  EXPECT_EQ(r.signal, SIGSEGV);
+  EXPECT_NE(r.message.find("firmware 'crasher'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("signal 11"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("grant #1"), std::string::npos) << r.message;
+}
+
+TEST(FirmwareProcess, AnExitingFirmwareIsNamedWithItsStatus) {
+  rp::FirmwareSpec spec;
+  spec.name = "quitter";
+  spec.executable = EXIT_FIRMWARE;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  const rp::QuantumResult first = fw->run_until(1000);
+  ASSERT_TRUE(first.ok()) << first.message;
+  EXPECT_TRUE(first.done.flags & ls::kDoneStopping);
+  const rp::QuantumResult r = fw->run_until(2000);
+  EXPECT_EQ(r.outcome, rp::Outcome::exited);
+  EXPECT_EQ(r.exit_status, 7);
+  EXPECT_NE(r.message.find("firmware 'quitter'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("status 7"), std::string::npos) << r.message;
+}
+
+TEST(FirmwareProcess, ABadArgumentIsNamedAndExitsWithStatus2) {
+  rp::FirmwareSpec spec = echo_spec();
+  spec.extra_args.push_back("--usart9=/dev/null");
+  std::string error;
+  auto fw = rp::FirmwareProcess::launch(spec, error);
+  EXPECT_EQ(fw, nullptr);
+  EXPECT_NE(error.find("status 2"), std::string::npos) << error;
+  EXPECT_NE(error.find("--usart9=/dev/null"), std::string::npos) << error;
+}
+
+TEST(FirmwareProcess, CameraFramesArriveThroughSharedMemoryAtTheirTime) {
+  protocols::camera_shm::Layout layout;
+  ASSERT_TRUE(protocols::camera_shm::make_layout(2, 16, 8, 4, layout));
+  std::string error;
+  const std::string name = "/rig-process-test-" + std::to_string(getpid());
+  auto cam = rp::CameraWriter::create(name, layout, error);
+  ASSERT_NE(cam, nullptr) << error;
+  rp::FirmwareSpec spec;
+  spec.name = "camera";
+  spec.executable = CAMERA_FIRMWARE;
+  spec.usarts = {{1, 2000000}};
+  spec.camera_shm = name;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  std::vector<uint8_t> a(128, 1), b(128, 3);
+  fw->deliver_frame(cam->write(a.data(), a.size(), 300));
+  fw->deliver_frame(cam->write(b.data(), b.size(), 700));
+  std::vector<uint8_t> out;
+  for (uint64_t end = 1000; end <= 2000; end += 1000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    out.insert(out.end(), r.tx[0].begin(), r.tx[0].end());
+  }
+  ASSERT_EQ(out.size(), 2u * 24u);
+  auto u32 = [&](size_t at) { return static_cast<uint32_t>(le64(&out[at]) & 0xFFFFFFFFu); };
+  EXPECT_EQ(u32(0), 1u);
+  EXPECT_EQ(le64(&out[4]), 300u);
+  EXPECT_GE(le64(&out[12]), 300u);
+  EXPECT_LT(le64(&out[12]), 310u);
+  EXPECT_EQ(u32(20), 128u);
+  EXPECT_EQ(u32(24), 2u);
+  EXPECT_EQ(le64(&out[28]), 700u);
+  EXPECT_GE(le64(&out[36]), 700u);
+  EXPECT_LT(le64(&out[36]), 710u);
+  EXPECT_EQ(u32(44) & 0xFFFFu, 384u);
+}
+
+TEST(FirmwareProcess, TwoProcessesShareOneQuantum) {
+  auto a = launch(echo_spec());
+  rp::FirmwareSpec spec_b = echo_spec();
+  spec_b.name = "echo-b";
+  auto b = launch(spec_b);
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  std::string error;
+  const uint8_t x = 'a', y = 'b';
+  ASSERT_TRUE(a->deliver_usart(1, &x, 1, 50, kSpacingNs, error));
+  ASSERT_TRUE(b->deliver_usart(1, &y, 1, 60, kSpacingNs, error));
+  rp::Lockstep step;
+  step.add(*a);
+  step.add(*b);
+  const auto results = step.run_until(1000);
+  ASSERT_EQ(results.size(), 2u);
+  ASSERT_TRUE(results[0].ok()) << results[0].message;
+  ASSERT_TRUE(results[1].ok()) << results[1].message;
+  EXPECT_EQ(results[0].tx[0], std::vector<uint8_t>{'a'});
+  EXPECT_EQ(results[1].tx[0], std::vector<uint8_t>{'b'});
+}
+
+namespace {
+
+// A mixed run: text on USART1 in several bursts, I2C reads in between.
+std::string one_recorded_run() {
+  auto fw = launch(echo_spec());
+  if (!fw) return "launch failed";
+  auto server = std::make_shared<SensorServer>();
+  fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
+                               std::vector<protocols::CanFrame>& out) { (*server)(bus, t, in, out); });
+  std::ostringstream log;
+  std::string error;
+  for (uint64_t q = 1; q <= 40; ++q) {
+    if (q % 5 == 1) {
+      const std::string text = "quantum " + std::to_string(q);
+      fw->deliver_usart(1, reinterpret_cast<const uint8_t*>(text.data()), text.size(),
+                        q * 1000 - 700, kSpacingNs, error);
+    }
+    if (q % 7 == 3) {
+      const uint8_t c = 'I';
+      fw->deliver_usart(3, &c, 1, q * 1000 - 500, kSpacingNs, error);
+    }
+    const rp::QuantumResult r = fw->run_until(q * 1000);
+    if (!r.ok()) return r.message;
+    for (uint8_t u = 1; u <= 3; ++u)
+      for (const TimedByte& b : timed_tx(r, u)) log << int(u) << ' ' << b.time_us << ' ' << int(b.value) << '\n';
+  }
+  for (uint64_t t : server->request_times_us) log << "i2c " << t << '\n';
+  return log.str();
+}
+
+}  // namespace
+
+TEST(FirmwareProcess, TwoRunsGiveIdenticalByteLogs) {
+  const std::string first = one_recorded_run();
+  const std::string second = one_recorded_run();
+  EXPECT_GT(first.size(), 1000u) << first;
+  EXPECT_EQ(first, second);
+}
