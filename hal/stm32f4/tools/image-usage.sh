@@ -19,7 +19,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 if [ "$header" = 1 ]; then
-  printf '%-22s %21s %21s %11s %11s %21s\n' image "flash / 1 MiB" "data+bss / 192 KiB" \
+  printf '%-22s %22s %22s %11s %11s %22s\n' image "flash / 1 MiB" "data+bss / 192 KiB" \
     "CCM part" "reserved" "RAM total / 192 KiB"
 fi
 [ $# -gt 0 ] || exit 0
