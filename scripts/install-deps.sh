@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   clang libclang-rt-14-dev
-  can-utils iproute2 user-mode-linux
+  can-utils iproute2 user-mode-linux kmod
   qemu-system-arm
 )
 
