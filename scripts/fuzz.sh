@@ -53,16 +53,38 @@ hex_seeds fixtures/golden/telemetry.hex fuzz_telemetry
 hex_seeds fixtures/golden/can_record.hex fuzz_can_record
 candump_seeds fixtures/golden/sensor_bus.candump
 
-status=0
-for fuzzer in "$build"/bin/fuzz_*; do
+# Run RIG_JOBS fuzzers at a time (each is single-threaded), then report in order.
+run_one() {  # <fuzzer>
+  local fuzzer=$1 name corpus crashes
   name=$(basename "$fuzzer")
-  if [ -n "${FUZZ_ONLY:-}" ] && [[ "$name" != *"$FUZZ_ONLY"* ]]; then continue; fi
   corpus="$build/corpus/$name"
   crashes="$build/crashes/$name"
   mkdir -p "$corpus" "$crashes" "$seeds/$name"
+  "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$crashes/" "$corpus" "$seeds/$name" >"$build/$name.log" 2>&1
+  echo $? >"$build/$name.status"
+}
+fuzzers=()
+for fuzzer in "$build"/bin/fuzz_*; do
+  name=$(basename "$fuzzer")
+  if [ -n "${FUZZ_ONLY:-}" ] && [[ "$name" != *"$FUZZ_ONLY"* ]]; then continue; fi
+  fuzzers+=("$fuzzer")
+  rm -f "$build/$name.status"
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  run_one "$fuzzer" &
+done
+wait || true
+if [ ${#fuzzers[@]} -eq 0 ]; then
+  echo "fuzz: no fuzzer matched '${FUZZ_ONLY:-}' in $build/bin" >&2
+  exit 1
+fi
+
+status=0
+for fuzzer in "${fuzzers[@]}"; do
+  name=$(basename "$fuzzer")
   log="$build/$name.log"
-  if "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="$crashes/" "$corpus" "$seeds/$name" >"$log" 2>&1; then
+  crashes="$build/crashes/$name"
+  if [ "$(cat "$build/$name.status" 2>/dev/null)" = 0 ]; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
     echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, ${cov:-cov: ?}, no crash"
