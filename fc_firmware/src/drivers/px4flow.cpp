@@ -13,31 +13,29 @@ uint32_t le32(const uint8_t* p) {
 }  // namespace
 
 bool Px4Flow::fetch(FlowSample& out, bool& plausible) {
-  uint8_t raw[kIntegralFrameSize];
+  uint8_t raw[kFrameSize + kIntegralFrameSize];
   plausible = false;
-  if (!health_.record(bus_.read_regs(addr7_, kIntegralFrameReg, raw, sizeof raw, kTimeoutUs), kLossLimit))
-    return false;
-  out.frames = le16u(raw + 0);
-  out.flow_x_rad = static_cast<float>(le16s(raw + 2)) * 1e-4f;
-  out.flow_y_rad = static_cast<float>(le16s(raw + 4)) * 1e-4f;
-  out.gyro_x_rad = static_cast<float>(le16s(raw + 6)) * 1e-4f;
-  out.gyro_y_rad = static_cast<float>(le16s(raw + 8)) * 1e-4f;
-  out.gyro_z_rad = static_cast<float>(le16s(raw + 10)) * 1e-4f;
-  const uint32_t timespan_us = le32(raw + 12);
+  if (!health_.record(bus_.read_regs(addr7_, kFrameReg, raw, sizeof raw, kTimeoutUs), kLossLimit)) return false;
+  const uint16_t frame_count = le16u(raw + 0);
+  const uint8_t* g = raw + kFrameSize;
+  out.frames = le16u(g + 0);
+  out.flow_x_rad = static_cast<float>(le16s(g + 2)) * 1e-4f;
+  out.flow_y_rad = static_cast<float>(le16s(g + 4)) * 1e-4f;
+  out.gyro_x_rad = static_cast<float>(le16s(g + 6)) * 1e-4f;
+  out.gyro_y_rad = static_cast<float>(le16s(g + 8)) * 1e-4f;
+  out.gyro_z_rad = static_cast<float>(le16s(g + 10)) * 1e-4f;
+  const uint32_t timespan_us = le32(g + 12);
   out.dt_s = static_cast<float>(timespan_us) * 1e-6f;
-  out.ground_distance_m = static_cast<float>(le16s(raw + 20)) * 1e-3f;
-  const int16_t temp_cdeg = le16s(raw + 22);
+  out.ground_distance_m = static_cast<float>(le16s(g + 20)) * 1e-3f;
+  const int16_t temp_cdeg = le16s(g + 22);
   out.temperature_c = static_cast<float>(temp_cdeg) * 0.01f;
-  out.quality = raw[24];
+  out.quality = g[24];
   plausible = timespan_us <= kMaxTimespanUs && temp_cdeg >= -4000 && temp_cdeg <= 8500;
 
-  bool same = true;
-  for (uint8_t i = 0; i < kIntegralFrameSize; ++i) {
-    if (raw[i] != last_raw_[i]) same = false;
-    last_raw_[i] = raw[i];
-  }
-  // No new camera frame since the last read, or the very same bytes again.
-  if (same || out.frames == 0 || timespan_us == 0) {
+  const bool advanced = !have_frame_count_ || frame_count != last_frame_count_;
+  last_frame_count_ = frame_count;
+  have_frame_count_ = true;
+  if (!advanced || out.frames == 0 || timespan_us == 0) {
     if (++stale_reads_ == kStuckReads) {
       ++health_.stuck_events;
       health_.state = DeviceState::lost;

@@ -27,8 +27,8 @@ bool Srf02::update(hal::TimeUs now_us, RangeSample& out) {
   }
   if (now_us - triggered_us_ < kRangingWaitUs) return false;
 
-  uint8_t regs[4] = {};
-  const hal::Status s = bus_.read_regs(addr7_, 0, regs, 4, kTimeoutUs);
+  uint8_t regs[6] = {};
+  const hal::Status s = bus_.read_regs(addr7_, 0, regs, 6, kTimeoutUs);
   if (s == hal::Status::nack && now_us - triggered_us_ < kResultDeadlineUs)
     return false;  // still ranging: the SRF02 does not answer until it is done
   if (!health_.record(s, kLossLimit)) {
@@ -42,7 +42,9 @@ bool Srf02::update(hal::TimeUs now_us, RangeSample& out) {
     ++health_.invalid_data;
     return false;
   }
-  identical_ = (cm == last_cm_) ? static_cast<uint16_t>(identical_ + 1) : 0;
+  min_cm_ = static_cast<uint16_t>((regs[4] << 8) | regs[5]);
+  const bool at_minimum = cm <= min_cm_ + 1u;
+  identical_ = (cm == last_cm_ && !at_minimum) ? static_cast<uint16_t>(identical_ + 1) : 0;
   last_cm_ = cm;
   if (identical_ + 1 >= kStuckReadings) {
     if (health_.state != DeviceState::lost) ++health_.stuck_events;

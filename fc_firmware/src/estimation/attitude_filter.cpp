@@ -13,7 +13,7 @@ void AttitudeFilter::reset_from_accel(const Vec3& a) {
   bias_ = {};
 }
 
-void AttitudeFilter::update(const Vec3& gyro, const Vec3& accel, float dt) {
+void AttitudeFilter::update(const Vec3& gyro, const Vec3& accel, float dt, const Vec3& own_accel_world) {
   rate_ = gyro - bias_;
   Vec3 correction{};
   const float a_norm = math::norm(accel);
@@ -21,7 +21,9 @@ void AttitudeFilter::update(const Vec3& gyro, const Vec3& accel, float dt) {
   if (accel_used_) {
     // measured "up" (specific force at rest) against the estimated one
     const Vec3 measured_up = accel / a_norm;
-    const Vec3 estimated_up = q_.rotate_inverse({0.0f, 0.0f, 1.0f});
+    const Vec3 expected_world{own_accel_world.x, own_accel_world.y, own_accel_world.z + math::kGravity};
+    Vec3 estimated_up = q_.rotate_inverse(expected_world);
+    estimated_up = estimated_up / math::norm(estimated_up);
     const Vec3 error = math::cross(measured_up, estimated_up);
     // A large error is a start-up or recovery transient, not gyro bias:
     // learning from it would leave a false bias that decays at the slow

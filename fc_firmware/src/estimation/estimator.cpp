@@ -18,7 +18,7 @@ void Estimator::reset(const drivers::ImuSample& s) {
 }
 
 void Estimator::on_imu(const drivers::ImuSample& s, float dt) {
-  attitude_.update(s.gyro_radps, s.accel_mps2, dt);
+  attitude_.update(s.gyro_radps, s.accel_mps2, dt, own_accel_world_);
   const math::Quat& q = attitude_.attitude();
   Vec3 a_world = q.rotate(s.accel_mps2);
   a_world.z -= math::kGravity;
@@ -55,9 +55,22 @@ void Estimator::on_flow(const drivers::FlowSample& s, hal::TimeUs now_us) {
   Vec3 measured;
   if (last_flow_.valid) {
     measured = last_flow_.world_mps;
+    if (have_flow_velocity_ && s.dt_s > 0.0f) {
+      // 2 Hz first-order low-pass of the flow velocity's derivative
+      const Vec3 a_raw = (measured - last_flow_world_) / s.dt_s;
+      const float alpha = s.dt_s / (s.dt_s + 1.0f / (2.0f * math::kPi * 2.0f));
+      own_accel_world_.x += alpha * (a_raw.x - own_accel_world_.x);
+      own_accel_world_.y += alpha * (a_raw.y - own_accel_world_.y);
+    }
+    last_flow_world_ = measured;
+    have_flow_velocity_ = true;
   } else if (have_range_ && state_.height_m < params_.flow_min_height_m) {
     measured = {};  // on or just above the floor (take-off, landing): taken as not moving
+    own_accel_world_ = {};
+    have_flow_velocity_ = false;
   } else {
+    own_accel_world_ = {};  // no flow: no reference for the own acceleration
+    have_flow_velocity_ = false;
     return;
   }
   float k = params_.flow_vel_gain * s.dt_s;

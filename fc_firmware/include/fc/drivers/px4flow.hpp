@@ -1,7 +1,9 @@
 #pragma once
-// PX4Flow driver: reads the 25-byte integral frame (register 0x16 of the
-// PX4Flow firmware's i2c_frame.h; PX4's px4flow driver reads the same) once
-// per flow cycle and converts it to radians, seconds and metres.
+// PX4Flow driver: reads both frames of the PX4Flow firmware's i2c_frame.h in
+// one 47-byte transaction from register 0x00 (as PX4's px4flow driver does):
+// the 22-byte i2c_frame, whose frame_count tells that the sensor is alive,
+// and the 25-byte integral frame that the estimator uses, converted to
+// radians, seconds and metres.
 //
 // The integral frame restarts on every read, so no motion is lost between
 // reads whatever the read rate. The optical convention (see the emulator and
@@ -10,8 +12,10 @@
 //
 // Faults: no answer / timeouts (counted, lost after kLossLimit in a row),
 // implausible frames (another device at the address: checked at init as
-// wrong identity, afterwards counted as invalid data), no new camera frames
-// or byte-identical frames (stuck) for kStuckReads reads in a row.
+// wrong identity, afterwards counted as invalid data), and a frame_count that
+// stops advancing for kStuckReads reads in a row (stuck). Byte-identical
+// integral frames alone prove nothing: standing still over a blank floor, a
+// live sensor reports zeros too.
 #include <cstdint>
 
 #include "fc/drivers/device_health.hpp"
@@ -34,7 +38,8 @@ struct FlowSample {
 
 class Px4Flow {
  public:
-  static constexpr uint8_t kIntegralFrameReg = 0x16;
+  static constexpr uint8_t kFrameReg = 0x00;
+  static constexpr uint8_t kFrameSize = 22;
   static constexpr uint8_t kIntegralFrameSize = 25;
   static constexpr uint32_t kTimeoutUs = 1500;     // 26 bytes at 400 kHz ~ 0.6 ms
   static constexpr uint16_t kLossLimit = 10;
@@ -54,7 +59,8 @@ class Px4Flow {
   hal::I2cMaster& bus_;
   uint8_t addr7_;
   DeviceHealth health_{};
-  uint8_t last_raw_[kIntegralFrameSize] = {};
+  uint16_t last_frame_count_ = 0;
+  bool have_frame_count_ = false;
   uint16_t stale_reads_ = 0;
 };
 

@@ -9,6 +9,8 @@
 // at most one transaction. A result of 0 (no echo) counts as invalid data.
 // Identical results for kStuckReadings rangings in a row count as stuck: a
 // live ultrasonic reading of a hovering vehicle jitters by a centimetre.
+// Readings at the autotuned minimum (registers 4, 5) are exempt: standing on
+// the floor, a live SRF02 reports its minimum every time.
 #include <cstdint>
 
 #include "fc/drivers/device_health.hpp"
@@ -50,6 +52,7 @@ class Srf02 {
   bool waiting_ = false;
   hal::TimeUs triggered_us_ = 0;
   uint16_t last_cm_ = 0;
+  uint16_t min_cm_ = 0;
   uint16_t identical_ = 0;
   uint32_t rangings_ = 0;
 };

@@ -1,9 +1,13 @@
 #pragma once
 // Attitude from gyro and accelerometer: Mahony's explicit complementary
 // filter on SO(3) (Mahony, Hamel, Pflimlin, IEEE TAC 2008, "passive" form
-// with gyro-bias integral). The accelerometer is trusted as the direction of
-// "up" only while its magnitude is within a band around g (not while the
-// vehicle accelerates hard). No magnetometer: yaw is integrated gyro and
+// with gyro-bias integral). A multirotor's accelerometer reads thrust plus
+// drag, always close to body z, so it shows "up" only when the vehicle does
+// not accelerate: the reference is therefore the expected specific force
+// R^T (a_world + g), with the vehicle's own acceleration a_world supplied
+// by the caller (the estimator derives it from the flow velocity), as
+// ArduPilot's DCM does with GPS velocity. The accelerometer is used only
+// while its magnitude is within a band around g. No magnetometer: yaw is integrated gyro and
 // drifts with the residual z bias; the flow-odometry frame turns with it.
 #include "fc/math/quat.hpp"
 #include "fc/math/vec3.hpp"
@@ -23,7 +27,8 @@ class AttitudeFilter {
   // Roll and pitch straight from a still accelerometer (boot), yaw 0.
   void reset_from_accel(const math::Vec3& accel_mps2);
   void reset(const math::Quat& q) { q_ = q; bias_ = {}; }
-  void update(const math::Vec3& gyro_radps, const math::Vec3& accel_mps2, float dt_s);
+  void update(const math::Vec3& gyro_radps, const math::Vec3& accel_mps2, float dt_s,
+              const math::Vec3& own_accel_world_mps2 = {});
 
   const math::Quat& attitude() const { return q_; }
   const math::Vec3& gyro_bias() const { return bias_; }

@@ -1,6 +1,7 @@
 #pragma once
 // The state estimate the controllers fly on, from the three sensors:
-//   attitude      AttitudeFilter (gyro + accelerometer), every IMU sample
+//   attitude      AttitudeFilter (gyro + accelerometer, referenced to the
+//                 vehicle's own acceleration from the flow), every IMU sample
 //   height, climb HeightFilter (accelerometer + ranger)
 //   velocity      world-frame horizontal velocity: accelerometer-propagated,
 //                 corrected toward the flow velocity (complementary, gain
@@ -56,6 +57,11 @@ class Estimator {
   hal::TimeUs last_flow_us_ = 0;
   bool have_range_ = false;
   bool have_flow_ = false;
+  // the vehicle's horizontal acceleration from successive flow velocities,
+  // low-passed: the attitude filter's reference (AttitudeFilter)
+  math::Vec3 own_accel_world_{};
+  math::Vec3 last_flow_world_{};
+  bool have_flow_velocity_ = false;
 };
 
 }  // namespace fc::estimation
