@@ -1,6 +1,25 @@
 # rig/openloop: the open-loop trial (detector firmware process + camera fed
 # from a video + decoded USART -> lgmd-replay's CSV and plot).
-add_library(openloop_stimulus STATIC src/replay_frame_source.cpp)
+add_library(openloop_stimulus STATIC src/replay_frame_source.cpp src/result_rows.cpp)
 target_include_directories(openloop_stimulus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(openloop_stimulus PUBLIC emulators_camera replay_video)
+target_link_libraries(openloop_stimulus PUBLIC emulators_camera replay_video replay_csv protocols)
 rig_warnings(openloop_stimulus)
+
+# rig/process and rig/sensor_bus come after this folder (alphabetical): test
+# for their folders; CMake resolves the target names when it generates.
+if(EXISTS ${CMAKE_SOURCE_DIR}/rig/process/CMakeLists.txt AND
+   EXISTS ${CMAKE_SOURCE_DIR}/rig/sensor_bus/CMakeLists.txt)
+  add_library(openloop_app STATIC src/openloop_options.cpp src/openloop_run.cpp src/self_path.cpp)
+  target_include_directories(openloop_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(openloop_app PUBLIC openloop_stimulus rig_process rig_sensor_bus
+                                            lgmd_params_yaml rig_plot replay_app)
+  rig_warnings(openloop_app)
+
+  add_executable(lgmd-openloop src/openloop_main.cpp)
+  target_link_libraries(lgmd-openloop PRIVATE openloop_app)
+  rig_warnings(lgmd-openloop)
+  if(TARGET lgmd-detector)
+    add_dependencies(lgmd-openloop lgmd-detector)
+  endif()
+endif()

@@ -14,6 +14,7 @@ void Ov7670::reset_registers() {
 
 bus::Reply Ov7670::transfer(bus::TimeUs now_us, const uint8_t* tx, size_t n_tx, uint8_t* rx,
                             size_t n_rx) {
+  last_access_us_ = now_us;
   if (fault_ == Ov7670Fault::absent) {
     ++stats_.refused;
     return bus::Reply::nack_address;

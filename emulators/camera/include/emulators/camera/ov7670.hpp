@@ -88,6 +88,8 @@ class Ov7670 final : public bus::I2cTarget {
   // Time of the last register write (the injector starts the frame schedule
   // after configuration settles); 0 if none.
   bus::TimeUs last_write_us() const { return last_write_us_; }
+  // Time of the last transaction of any kind (reads too); 0 if none.
+  bus::TimeUs last_access_us() const { return last_access_us_; }
 
   // --- fault knobs ---
   void set_fault(Ov7670Fault f) { fault_ = f; }
@@ -110,6 +112,7 @@ class Ov7670 final : public bus::I2cTarget {
   uint8_t pointer_ = 0;
   bus::TimeUs settle_until_us_ = 0;
   bus::TimeUs last_write_us_ = 0;
+  bus::TimeUs last_access_us_ = 0;
   Ov7670Fault fault_ = Ov7670Fault::none;
   uint32_t stop_after_frames_ = 0;
   uint32_t frames_delivered_ = 0;
