@@ -145,9 +145,11 @@ void DcmiCamera::on_dcmi_irq() {
   bool restart = (mis & (dcmi::irq::OVR | dcmi::irq::ERR)) != 0;
   // Frame end with more words outstanding than the DMA FIFO holds: the sensor
   // sent a shorter frame than start() was told, and the DMA would wait forever.
-  if ((mis & dcmi::irq::FRAME) != 0 && capturing_ >= 0 &&
-      stream(dma::StreamReg::NDTR) > kDmaFifoWords) {
-    restart = true;
+  // A stream with nothing transferred yet was armed by the transfer-complete
+  // handler after this frame had been fully received: not an error.
+  if ((mis & dcmi::irq::FRAME) != 0 && capturing_ >= 0) {
+    const uint32_t left = stream(dma::StreamReg::NDTR);
+    if (left > kDmaFifoWords && left < frame_bytes_ / 4) restart = true;
   }
   if (restart) {
     errors_ = errors_ + 1;

@@ -33,8 +33,9 @@ void SysTickClock::sample(uint64_t& ticks, uint32_t& elapsed) const {
     ticks = ms_;
   } while (before != ticks);
   // The counter wrapped but its interrupt has not run yet (interrupts masked,
-  // or read in the few cycles in between): count the pending tick. A value
-  // from just before the wrap is near the top of the reload range.
+  // or read in the few cycles in between): count the pending tick, but only
+  // if VAL was read after the wrap. SysTick counts down, so a value read just
+  // before the wrap is near zero and one read after it near the reload value.
   const bool pending = (reg(core::kScbBase, core::ScbReg::ICSR) & kIcspPendStSet) != 0;
   if (pending && val > reload_ / 2) ++ticks;
   elapsed = reload_ - (val > reload_ ? reload_ : val);
