@@ -6,4 +6,4 @@ add_executable(rig_sensor_bus_test
   candump_writer_test.cpp)
 target_link_libraries(rig_sensor_bus_test PRIVATE rig_sensor_bus GTest::gtest_main)
 rig_warnings(rig_sensor_bus_test)
-gtest_discover_tests(rig_sensor_bus_test PROPERTIES LABELS unit)
+gtest_discover_tests(rig_sensor_bus_test TEST_PREFIX "sensor_bus." PROPERTIES LABELS unit)
