@@ -57,7 +57,10 @@ int reap_within_5s(pid_t pid) {
   return -1;
 }
 
-void expect_rig_death_takes_firmware(int signal_to_rig) {
+// clean_exit_ok: when the rig is SIGKILLed its firmware may see the lockstep
+// socket close and return on its own before the kernel's PDEATHSIG lands;
+// either way it is gone.
+void expect_rig_death_takes_firmware(int signal_to_rig, bool clean_exit_ok) {
   ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
   const Launched l = launch_helper();
   ASSERT_GT(l.helper, 0);
@@ -74,13 +77,14 @@ void expect_rig_death_takes_firmware(int signal_to_rig) {
 
   const int fw_status = reap_within_5s(l.firmware);
   ASSERT_NE(fw_status, -1) << "firmware " << l.firmware << " outlived the rig";
-  EXPECT_TRUE(WIFSIGNALED(fw_status));
-  EXPECT_EQ(WTERMSIG(fw_status), SIGKILL);
+  const bool killed = WIFSIGNALED(fw_status) && WTERMSIG(fw_status) == SIGKILL;
+  const bool returned = WIFEXITED(fw_status) && WEXITSTATUS(fw_status) == 0;
+  EXPECT_TRUE(killed || (clean_exit_ok && returned)) << "firmware wait status " << fw_status;
   EXPECT_NE(stat(l.pty.c_str(), &st), 0) << l.pty << " outlived the rig";
 }
 
 }  // namespace
 
-TEST(ChildGuard, SigtermToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGTERM); }
-TEST(ChildGuard, SigintToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGINT); }
-TEST(ChildGuard, SigkillOfTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGKILL); }
+TEST(ChildGuard, SigtermToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGTERM, false); }
+TEST(ChildGuard, SigintToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGINT, false); }
+TEST(ChildGuard, SigkillOfTheRigEndsItsFirmware) { expect_rig_death_takes_firmware(SIGKILL, true); }

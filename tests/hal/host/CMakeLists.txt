@@ -1,0 +1,14 @@
+# The host port: command line (unit) and SocketCAN on vcan0 (socketcan: run
+# directly on a kernel with vcan, else through scripts/in-uml.sh; see
+# .ci/steps/30-socketcan.sh).
+add_executable(hal_host_command_line_test command_line_test.cpp)
+target_link_libraries(hal_host_command_line_test PRIVATE hal_host_port GTest::gtest_main)
+rig_warnings(hal_host_command_line_test)
+gtest_discover_tests(hal_host_command_line_test PROPERTIES LABELS unit)
+
+add_executable(hal_host_socketcan_test socketcan_test.cpp)
+target_link_libraries(hal_host_socketcan_test PRIVATE hal_host_port protocols GTest::gtest_main)
+target_compile_definitions(hal_host_socketcan_test PRIVATE
+  CANDUMP_EXECUTABLE="candump" CANSEND_EXECUTABLE="cansend")
+rig_warnings(hal_host_socketcan_test)
+gtest_discover_tests(hal_host_socketcan_test PROPERTIES LABELS socketcan TIMEOUT 120)

@@ -1,0 +1,112 @@
+// The host port's command line: every argument of docs/lockstep.md parses,
+// and every bad one is named.
+#include "hal/host/host_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "hal/host/host_board.hpp"
+
+using hal::host::CanConfig;
+using hal::host::parse_command_line;
+
+TEST(HostCommandLine, EveryArgumentParses) {
+  const auto r = parse_command_line({"--usart1=/dev/pts/3:9600", "--usart6=/tmp/x", "--can1=vcan0",
+                                     "--can2=fd:11", "--i2c1=can2", "--spi3=can1", "--gpio=can1",
+                                     "--i2c-hz=100000", "--spi-hz=1000000", "--bus-timeout-ms=50",
+                                     "--rx-timeout-ms=70", "--camera-shm=/cam", "--lockstep-fd=10",
+                                     "--speed=2.5", "--node-id=2", "--seed=12345678901"});
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto& c = r.config;
+  ASSERT_TRUE(c.usart[0]);
+  EXPECT_EQ(c.usart[0]->path, "/dev/pts/3");
+  EXPECT_EQ(c.usart[0]->baud, 9600u);
+  ASSERT_TRUE(c.usart[5]);
+  EXPECT_EQ(c.usart[5]->baud, 115200u);
+  EXPECT_FALSE(c.usart[1]);
+  EXPECT_EQ(c.can[0].kind, CanConfig::Kind::socketcan);
+  EXPECT_EQ(c.can[0].interface, "vcan0");
+  EXPECT_EQ(c.can[1].kind, CanConfig::Kind::fd);
+  EXPECT_EQ(c.can[1].fd, 11);
+  EXPECT_EQ(c.i2c_can[0], 2);
+  EXPECT_EQ(c.spi_can[2], 1);
+  EXPECT_EQ(c.gpio_can, 1);
+  EXPECT_EQ(c.i2c_hz, 100000u);
+  EXPECT_EQ(c.spi_hz, 1000000u);
+  EXPECT_EQ(c.bus_timeout_ms, 50u);
+  EXPECT_EQ(c.rx_timeout_ms, 70u);
+  EXPECT_EQ(c.camera_shm, "/cam");
+  EXPECT_EQ(c.lockstep_fd, 10);
+  EXPECT_NEAR(c.speed, 2.5, 1e-12);
+  EXPECT_EQ(c.node_id, 2);
+  EXPECT_EQ(c.seed, 12345678901u);
+}
+
+TEST(HostCommandLine, NoArgumentsIsAFreeRunningBoardWithNothingWired) {
+  const auto r = parse_command_line({});
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.config.lockstep_fd, -1);
+  std::string error;
+  auto board = hal::host::HostBoard::create(r.config, error);
+  ASSERT_NE(board, nullptr) << error;
+  EXPECT_EQ(board->usart(1), nullptr);
+  EXPECT_EQ(board->i2c(1), nullptr);
+  EXPECT_EQ(board->can(1), nullptr);
+  EXPECT_EQ(board->camera(), nullptr);
+  EXPECT_NE(board->gpio(), nullptr);
+  EXPECT_NE(board->pwm(), nullptr);
+  EXPECT_TRUE(board->running());
+}
+
+TEST(HostCommandLine, BadArgumentsAreNamed) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--usart7=/dev/null", "1..6"},
+      {"--usart1=/dev/null:fast", "baud"},
+      {"--usart1=:9600", "path"},
+      {"--can3=vcan0", "1..2"},
+      {"--can1=fd:x", "fd:N"},
+      {"--can1=averyveryverylongname", "1..15"},
+      {"--i2c1=can3", "can1 or can2"},
+      {"--i2c4=can1", "1..3"},
+      {"--speed=0", "> 0"},
+      {"--node-id=70000", "0..65535"},
+      {"--seed=-1", "unsigned"},
+      {"--lockstep-fd=", "descriptor"},
+      {"--camera-shm=/a/b", "'/'"},
+      {"--frobnicate", "unknown"},
+      {"usart1=/dev/null", "unknown"},
+  };
+  for (const auto& [arg, why] : cases) {
+    const auto r = parse_command_line({arg});
+    EXPECT_FALSE(r.ok) << arg;
+    EXPECT_NE(r.error.find("'" + arg + "'"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find(why), std::string::npos) << arg << ": " << r.error;
+  }
+}
+
+TEST(HostCommandLine, ABusOverAnUnconfiguredCanIsNamed) {
+  const auto r = parse_command_line({"--i2c2=can1"});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("--i2c2=can1"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("--can1"), std::string::npos) << r.error;
+}
+
+TEST(HostCommandLine, AMissingPtyIsNamed) {
+  const auto r = parse_command_line({"--usart2=/nonexistent/pty"});
+  ASSERT_TRUE(r.ok);
+  std::string error;
+  EXPECT_EQ(hal::host::HostBoard::create(r.config, error), nullptr);
+  EXPECT_NE(error.find("--usart2"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/pty"), std::string::npos) << error;
+}
+
+TEST(HostCommandLine, AMissingCanInterfaceIsNamedOnAnyKernel) {
+  const auto r = parse_command_line({"--can1=nosuchcan7"});
+  ASSERT_TRUE(r.ok);
+  std::string error;
+  EXPECT_EQ(hal::host::HostBoard::create(r.config, error), nullptr);
+  EXPECT_NE(error.find("--can1"), std::string::npos) << error;
+  EXPECT_NE(error.find("'nosuchcan7'"), std::string::npos) << error;
+  EXPECT_TRUE(error.find("does not exist") != std::string::npos ||
+              error.find("no SocketCAN") != std::string::npos)
+      << error;
+}
