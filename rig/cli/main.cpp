@@ -2,16 +2,20 @@
 //
 //   lgmd-rig list [--fixtures DIR]           scenarios shipped in fixtures/scenarios
 //   lgmd-rig check SCENARIO...               validate scenario files, report every error
+//   lgmd-rig run [SCENARIO] [--seed N] [--out DIR]   one whole-system trial
 //   lgmd-rig --help
 //
-// Exit status: 0 success; 1 a check failed; 2 bad command line.
+// Exit status: 0 success (run: the trial passed); 1 a check or the trial
+// failed, or the trial could not start; 2 bad command line.
 #include <algorithm>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "scenario/load.hpp"
+#include "trial/trial_runner.hpp"
 
 #ifndef RIG_DEFAULT_FIXTURES_DIR
 #error "RIG_DEFAULT_FIXTURES_DIR must name the fixtures folder"
@@ -27,9 +31,15 @@ constexpr const char* kUsage =
     "commands:\n"
     "  list                     list the scenarios in the fixtures folder\n"
     "  check SCENARIO...        check scenario files against the schema\n"
+    "  run [SCENARIO]           run one whole-system trial (default: " RIG_DEFAULT_SCENARIO ")\n"
     "\n"
     "options:\n"
     "  --fixtures DIR           fixtures folder (default: " RIG_DEFAULT_FIXTURES_DIR ")\n"
+    "  --seed N                 run: override the scenario's seed\n"
+    "  --out DIR                run: output folder (default: out/SCENARIO)\n"
+    "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
+    "                           (default: beside lgmd-rig)\n"
+    "  --quantum-us N           run: lockstep quantum and physics step (default 1000)\n"
     "  -h, --help               this text\n"
     "\n"
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
@@ -39,7 +49,24 @@ struct Options {
   std::string command;
   std::vector<std::string> args;
   std::string fixtures = RIG_DEFAULT_FIXTURES_DIR;
+  std::optional<uint64_t> seed;
+  std::string out_dir;
+  std::string firmware_dir;
+  uint32_t quantum_us = 1000;
 };
+
+bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
+  if (text.empty() || text.size() > 20) return false;
+  uint64_t v = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+    const uint64_t d = static_cast<uint64_t>(c - '0');
+    if (v > (max - d) / 10) return false;
+    v = v * 10 + d;
+  }
+  out = v;
+  return true;
+}
 
 bool parse(int argc, char** argv, Options& o, std::string& error) {
   for (int i = 1; i < argc; ++i) {
@@ -48,12 +75,32 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       o.command = "help";
       return true;
     }
+    const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
+                             a == "--firmware-dir" || a == "--quantum-us";
+    if (takes_value && i + 1 >= argc) {
+      error = a + " needs a value";
+      return false;
+    }
     if (a == "--fixtures") {
-      if (i + 1 >= argc) {
-        error = "--fixtures needs a folder";
+      o.fixtures = argv[++i];
+    } else if (a == "--out") {
+      o.out_dir = argv[++i];
+    } else if (a == "--firmware-dir") {
+      o.firmware_dir = argv[++i];
+    } else if (a == "--seed") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], UINT64_MAX, v)) {
+        error = std::string("--seed '") + argv[i] + "': expected a non-negative integer";
         return false;
       }
-      o.fixtures = argv[++i];
+      o.seed = v;
+    } else if (a == "--quantum-us") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 100000, v) || v < 100) {
+        error = std::string("--quantum-us '") + argv[i] + "': expected 100..100000";
+        return false;
+      }
+      o.quantum_us = static_cast<uint32_t>(v);
     } else if (a.rfind("--", 0) == 0) {
       error = "unknown option '" + a + "'";
       return false;
@@ -120,6 +167,54 @@ int check_scenarios(const Options& o) {
   return bad == 0 ? 0 : 1;
 }
 
+std::string self_directory(const char* argv0) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return (ec ? fs::path(argv0) : self).parent_path().string();
+}
+
+int run(const Options& o, const char* argv0) {
+  if (o.args.size() > 1) {
+    std::fprintf(stderr, "lgmd-rig run: one scenario at a time\n");
+    return 2;
+  }
+  const std::string name = o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0];
+  rig::scenario::Diagnostics diag;
+  const auto scenario = rig::scenario::load_scenario(resolve_scenario(name, o.fixtures), o.fixtures, diag);
+  if (!scenario) {
+    std::fprintf(stderr, "%s", diag.joined().c_str());
+    return 1;
+  }
+  rig::trial::TrialOptions t;
+  t.out_dir = o.out_dir.empty() ? "out/" + scenario->name : o.out_dir;
+  t.seed = o.seed;
+  t.quantum_us = o.quantum_us;
+  const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
+  t.fc_executable = dir + "/fc-firmware";
+  t.detector_executable = dir + "/lgmd-detector";
+  std::string error;
+  const auto report = rig::trial::run_trial(*scenario, t, error);
+  if (!report) {
+    std::fprintf(stderr, "lgmd-rig run %s: %s\n", scenario->name.c_str(), error.c_str());
+    return 1;
+  }
+  const auto& out = report->outcome;
+  std::printf("%s (seed %llu): %s\n", scenario->name.c_str(),
+              static_cast<unsigned long long>(out.seed), report->verdict.passed ? "PASS" : "FAIL");
+  for (const auto& why : report->verdict.reasons) std::printf("  - %s\n", why.c_str());
+  std::printf("  collided: %s, min clearance %.3f m (%s), escapes:", out.collisions.empty() ? "no" : "yes",
+              out.min_clearance_m, out.min_clearance_to.c_str());
+  if (out.escapes.empty()) std::printf(" none");
+  for (const auto& e : out.escapes) std::printf(" %s@%.2fs", e.command.c_str(), e.t_s);
+  std::printf("\n  %.1f s simulated in %.1f s (%.1fx real time; physics %.1f s, render %.1f s, "
+              "firmware %.1f s, other %.1f s)\n",
+              out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
+              report->physics_s, report->render_s, report->firmware_s, report->other_s);
+  std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
+              report->out_dir.c_str());
+  return report->verdict.passed ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,6 +230,7 @@ int main(int argc, char** argv) {
   }
   if (o.command == "list") return list_scenarios(o);
   if (o.command == "check") return check_scenarios(o);
+  if (o.command == "run") return run(o, argv[0]);
   std::fprintf(stderr, "lgmd-rig: unknown command '%s'\n\n%s", o.command.c_str(), kUsage);
   return 2;
 }

@@ -1,5 +1,18 @@
 # rig/trial: one whole-system trial: the loop, outcome, verdict, outputs.
-add_library(rig_trial STATIC src/verdict.cpp src/timeline.cpp src/plots.cpp src/world_from_scenario.cpp)
+add_library(rig_trial_report STATIC src/verdict.cpp src/timeline.cpp src/plots.cpp)
+target_include_directories(rig_trial_report PUBLIC include)
+target_link_libraries(rig_trial_report PUBLIC rig_scenario PRIVATE rig_plot ${OpenCV_LIBS})
+rig_warnings(rig_trial_report)
+
+add_library(rig_trial STATIC
+  src/world_from_scenario.cpp
+  src/motor_harness.cpp
+  src/fc_peripherals.cpp
+  src/detector_peripherals.cpp
+  src/mission_console.cpp
+  src/trial_runner.cpp)
 target_include_directories(rig_trial PUBLIC include)
-target_link_libraries(rig_trial PUBLIC rig_scenario PUBLIC rig_world PRIVATE rig_plot ${OpenCV_LIBS})
+target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_links
+  rig_sensor_bus rig_render emulators_camera emulator_mpu6050 emulator_px4flow
+  emulator_ranger emulator_nrf24l01 emulator_esc_motor lgmd fc_core ${OpenCV_LIBS})
 rig_warnings(rig_trial)

@@ -1,0 +1,139 @@
+#include "trial/fc_peripherals.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "fc/board_pinout.hpp"
+
+namespace rig::trial {
+
+namespace {
+
+// Separate streams per device, so adding noise to one never moves another.
+uint64_t derive(uint64_t seed, uint64_t salt) { return seed * 0x9E3779B97F4A7C15ull + salt; }
+
+// The ultrasonic ranger looks straight down from just under the frame.
+const Eigen::Vector3d kRangerOrigin_m{0.0, 0.0, -0.05};
+const Eigen::Vector3d kDown{0.0, 0.0, -1.0};
+
+}  // namespace
+
+FcPeripherals::FcPeripherals(uint64_t seed, std::ostream& candump, std::ostream& ground_station)
+    : imu_(derive(seed, 1), fc::pinout::kMpu6050Addr7),
+      flow_(derive(seed, 2), fc::pinout::kPx4FlowAddr7),
+      ranger_(derive(seed, 3), fc::pinout::kSrf02Addr7),
+      radio_(derive(seed, 4)),
+      candump_(candump, "fc_sensors"),
+      server_(bridge_, &candump_),
+      ground_station_(ground_station) {
+  bridge_.attach(server_);
+  auto& i2c = server_.i2c_bus(protocols::SensorBusId::i2c1);
+  i2c.attach(imu_);
+  i2c.attach(flow_);
+  i2c.attach(ranger_);
+  server_.attach_spi(protocols::SensorBusId::spi1, fc::pinout::kRadioCs, radio_);
+  server_.attach_gpio(static_cast<uint8_t>(fc::pinout::kRadioCe), radio_,
+                      emulators::nrf24l01::kPinCe);
+  server_.attach_gpio(static_cast<uint8_t>(fc::pinout::kRadioIrq), radio_,
+                      emulators::nrf24l01::kPinIrq);
+  ground_station_ << "t_s,kind,fields\n";
+}
+
+void FcPeripherals::update(const world::World& world, const world::TrueState& s, uint64_t now_us) {
+  const auto& f = s.specific_force_body_mps2;
+  const auto& w = s.angular_rate_body_rad_s;
+  imu_.set_specific_force({f.x(), f.y(), f.z()});
+  imu_.set_angular_rate({w.x(), w.y(), w.z()});
+
+  const Eigen::Vector3d v_body = s.attitude.conjugate() * s.velocity_mps;
+  emulators::px4flow::FlowState flow;
+  flow.body_velocity_mps = {v_body.x(), v_body.y(), v_body.z()};
+  flow.body_rate_radps = {w.x(), w.y(), w.z()};
+  flow.height_m = s.height_above_floor_m;
+  flow.tilt_cos = (s.attitude * Eigen::Vector3d::UnitZ()).z();
+  flow.texture_quality = 1.0;  // the arena floor is textured everywhere
+  flow_.set_state(now_us, flow);
+
+  ranger_.set_range_m(world.cast_ray_m(kRangerOrigin_m, kDown, 6.0));
+  radio_.advance_to(now_us);
+}
+
+void FcPeripherals::collect_telemetry(uint64_t now_us) {
+  radio_.advance_to(now_us);
+  const auto& got = radio_.received();
+  char line[256];
+  for (; radio_taken_ < got.size(); ++radio_taken_) {
+    const auto& p = got[radio_taken_];
+    protocols::TelemetryMessage m;
+    const double t = static_cast<double>(p.received_us) * 1e-6;
+    if (protocols::decode_telemetry_packet(p.payload.data(), p.payload.size(), m) !=
+        protocols::FrameError::ok) {
+      ++bad_packets_;
+      std::snprintf(line, sizeof line, "%.6f,undecodable,%zu bytes\n", t, p.payload.size());
+      ground_station_ << line;
+      continue;
+    }
+    ++packets_;
+    switch (m.id) {
+      case protocols::TelemetryId::attitude: {
+        const auto& a = m.attitude;
+        estimate_.attitude = a;
+        estimate_.have_attitude = true;
+        std::snprintf(line, sizeof line, "%.6f,attitude,roll_cdeg=%d pitch_cdeg=%d yaw_cdeg=%d\n", t,
+                      a.roll_cdeg, a.pitch_cdeg, a.yaw_cdeg);
+        break;
+      }
+      case protocols::TelemetryId::position: {
+        const auto& q = m.position;
+        estimate_.position = q;
+        estimate_.have_position = true;
+        std::snprintf(line, sizeof line,
+                      "%.6f,position,x_mm=%d y_mm=%d z_mm=%d vx_mmps=%d vy_mmps=%d vz_mmps=%d\n", t,
+                      static_cast<int>(q.x_mm), static_cast<int>(q.y_mm), static_cast<int>(q.z_mm),
+                      q.vx_mmps, q.vy_mmps, q.vz_mmps);
+        break;
+      }
+      case protocols::TelemetryId::motors: {
+        const auto& mo = m.motors;
+        std::snprintf(line, sizeof line, "%.6f,motors,us=%u/%u/%u/%u throttle_permille=%u\n", t,
+                      mo.motor_us[0], mo.motor_us[1], mo.motor_us[2], mo.motor_us[3],
+                      mo.throttle_permille);
+        break;
+      }
+      case protocols::TelemetryId::status: {
+        const auto& st = m.status;
+        estimate_.status = st;
+        estimate_.have_status = true;
+        std::snprintf(line, sizeof line,
+                      "%.6f,status,mode=%u armed=%d failsafe_flags=0x%04x loop_time_us=%u\n", t,
+                      static_cast<unsigned>(st.mode), st.armed ? 1 : 0, st.failsafe_flags,
+                      st.loop_time_us);
+        break;
+      }
+      case protocols::TelemetryId::lgmd: {
+        const auto& l = m.lgmd;
+        std::snprintf(line, sizeof line,
+                      "%.6f,lgmd,command=%u flags=0x%02x detector_status=0x%04x U=%.2f D=%.2f L=%.2f "
+                      "R=%.2f\n",
+                      t, static_cast<unsigned>(l.last_command), l.lgmd_flags, l.detector_status,
+                      static_cast<double>(l.u_potential), static_cast<double>(l.d_potential),
+                      static_cast<double>(l.l_potential), static_cast<double>(l.r_potential));
+        break;
+      }
+      case protocols::TelemetryId::faults: {
+        const auto& x = m.faults;
+        estimate_.faults = x;
+        std::snprintf(line, sizeof line,
+                      "%.6f,faults,link_crc=%u link_framing=%u link_timeouts=%u imu=%u flow=%u "
+                      "ranger=%u radio_tx=%u bus_timeouts=%u overruns=%u escapes=%u\n",
+                      t, x.link_crc_errors, x.link_framing_errors, x.link_timeouts, x.imu_errors,
+                      x.flow_errors, x.ranger_errors, x.radio_tx_failures, x.bus_timeouts,
+                      x.control_overruns, x.escape_commands);
+        break;
+      }
+    }
+    ground_station_ << line;
+  }
+}
+
+}  // namespace rig::trial

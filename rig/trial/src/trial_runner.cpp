@@ -1,0 +1,485 @@
+#include "trial/trial_runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "lgmd/params.hpp"
+#include "protocols/detector_link.hpp"
+#include "rig/links/link.hpp"
+#include "rig/process/firmware_process.hpp"
+#include "rig/world/vehicle_params_file.hpp"
+#include "rig/world/world.hpp"
+#include "trial/detector_peripherals.hpp"
+#include "trial/fc_peripherals.hpp"
+#include "trial/mission_console.hpp"
+#include "trial/motor_harness.hpp"
+#include "trial/plots.hpp"
+#include "trial/timeline.hpp"
+#include "trial/world_from_scenario.hpp"
+
+namespace rig::trial {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using protocols::lockstep::TimeUs;
+
+namespace {
+
+constexpr uint8_t kFcDetectorUsart = 2;  // fc::pinout::kDetectorUsart
+constexpr uint8_t kFcConsoleUsart = 3;   // fc::pinout::kDebugUsart
+constexpr uint8_t kDetectorUsart = 1;    // the detector's link to the FC
+constexpr uint16_t kFcNode = 1, kDetectorNode = 2;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+const char* command_name(protocols::EscapeCommand c) {
+  switch (c) {
+    case protocols::EscapeCommand::up: return "up";
+    case protocols::EscapeCommand::down: return "down";
+    case protocols::EscapeCommand::left: return "left";
+    case protocols::EscapeCommand::right: return "right";
+    case protocols::EscapeCommand::none: break;
+  }
+  return "none";
+}
+
+const char* mode_name(protocols::FlightMode m) {
+  switch (m) {
+    case protocols::FlightMode::disarmed: return "disarmed";
+    case protocols::FlightMode::takeoff: return "takeoff";
+    case protocols::FlightMode::hover: return "hover";
+    case protocols::FlightMode::cruise: return "cruise";
+    case protocols::FlightMode::escape: return "escape";
+    case protocols::FlightMode::land: return "land";
+    case protocols::FlightMode::failsafe: return "failsafe";
+  }
+  return "?";
+}
+
+links::FaultConfig faults_from(const scenario::LinkFaults& f) {
+  links::FaultConfig c;
+  c.bit_error_rate = f.bit_error_rate;
+  c.drop_probability = f.byte_drop_rate;
+  c.garbage_probability = f.garbage_rate;
+  c.duplicate_probability = f.duplicate_rate;
+  for (const auto& w : f.silent_windows_s) {
+    links::OutageWindow o;
+    o.start_ns = static_cast<links::TimeNs>(std::llround(w[0] * 1e9));
+    o.duration_ns = static_cast<links::TimeNs>(std::llround((w[1] - w[0]) * 1e9));
+    o.kind = links::OutageKind::disconnect;
+    c.outage_windows.push_back(o);
+  }
+  return c;
+}
+
+// Hands the link's deliveries to a firmware as lockstep byte runs: bytes
+// back to back at one spacing share a run (a grant holds at most 64 runs).
+bool deliver_bytes(rig::process::FirmwareProcess& fw, uint8_t usart,
+                   const std::vector<links::Delivery>& d, std::string& error) {
+  size_t i = 0;
+  while (i < d.size()) {
+    const TimeUs first_us = (d[i].at_ns + 999) / 1000;  // never before its stop bit
+    size_t n = 1;
+    uint32_t spacing_ns = 0;
+    if (i + 1 < d.size()) {
+      spacing_ns = static_cast<uint32_t>(d[i + 1].at_ns - d[i].at_ns);
+      while (i + n < d.size()) {
+        const uint64_t expect = d[i].at_ns + uint64_t{n} * spacing_ns;
+        const uint64_t got = d[i + n].at_ns;
+        if ((got > expect ? got - expect : expect - got) >= 1000) break;
+        ++n;
+      }
+    }
+    std::vector<uint8_t> bytes(n);
+    for (size_t k = 0; k < n; ++k) bytes[k] = d[i + k].value;
+    if (!fw.deliver_usart(usart, bytes.data(), n, first_us, n > 1 ? spacing_ns : 0, error))
+      return false;
+    i += n;
+  }
+  return true;
+}
+
+// The rig's own decode of what the detector sent (before the link's faults):
+// the LGMD state for the timeline and the escape commands for the verdict.
+class DetectorTap {
+ public:
+  void push(const uint8_t* bytes, const protocols::lockstep::ByteRun& run, TrialOutcome& o) {
+    for (uint32_t i = 0; i < run.count; ++i) {
+      auto ev = decoder_.push(bytes[i]);
+      while (ev != protocols::DetectorLinkDecoder::Event::none) {
+        if (ev == protocols::DetectorLinkDecoder::Event::lgmd_result) {
+          latest_ = decoder_.lgmd_result();
+          have_ = true;
+          const auto cmd = latest_.collision ? latest_.escape : protocols::EscapeCommand::none;
+          if (cmd != protocols::EscapeCommand::none && cmd != last_command_) {
+            o.escapes.push_back({static_cast<double>(protocols::lockstep::byte_time_us(run, i)) * 1e-6,
+                                 command_name(cmd), latest_.seq});
+          }
+          last_command_ = cmd;
+        }
+        ev = decoder_.poll();
+      }
+    }
+  }
+  bool have() const { return have_; }
+  const protocols::LgmdResult& latest() const { return latest_; }
+  protocols::DetectorLinkStats stats() const { return decoder_.stats(); }
+
+ private:
+  protocols::DetectorLinkDecoder decoder_;
+  protocols::LgmdResult latest_{};
+  bool have_ = false;
+  protocols::EscapeCommand last_command_ = protocols::EscapeCommand::none;
+};
+
+Eigen::Vector3d rpy_deg(const Eigen::Quaterniond& q) {
+  // ZYX (yaw, pitch, roll) of body -> world.
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -r(2, 0))));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  return Eigen::Vector3d(roll, pitch, yaw) * (180.0 / M_PI);
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string describe_failure(rig::process::FirmwareProcess& fw,
+                             const rig::process::QuantumResult& q) {
+  std::string m = q.message;
+  const std::string& err = fw.stderr_text();
+  if (!err.empty()) m += " (its stderr ends: " + err.substr(err.size() > 300 ? err.size() - 300 : 0) + ")";
+  return m;
+}
+
+}  // namespace
+
+std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
+                                     const TrialOptions& options, std::string& error) {
+  const auto wall0 = Clock::now();
+  scenario::Scenario sc = scenario_in;
+  if (options.seed) sc.seed = *options.seed;
+
+  for (const auto* exe : {&options.fc_executable, &options.detector_executable}) {
+    if (::access(exe->c_str(), X_OK) != 0) {
+      error = "firmware '" + *exe + "' is not an executable file";
+      return std::nullopt;
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec || !fs::is_directory(options.out_dir)) {
+    error = "cannot create the output folder " + options.out_dir + ": " + ec.message();
+    return std::nullopt;
+  }
+  const fs::path out(options.out_dir);
+
+  // --- the world and the rig's side of every bus --------------------------
+  world::WorldSpec wspec;
+  try {
+    wspec = world_spec_from(sc);
+  } catch (const world::VehicleFileError& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+  wspec.step_s = options.quantum_us * 1e-6;
+  std::unique_ptr<world::World> world;
+  std::unique_ptr<MotorHarness> harness;
+  try {
+    world = std::make_unique<world::World>(wspec);
+    harness = std::make_unique<MotorHarness>(wspec.vehicle);
+  } catch (const std::exception& e) {
+    error = std::string("scene: ") + e.what();
+    return std::nullopt;
+  }
+
+  std::ofstream timeline_file(out / "timeline.csv", std::ios::binary);
+  std::ofstream link_log(out / "link_detector_fc.log", std::ios::binary);
+  std::ofstream fc_candump(out / "sensor_bus_fc.candump", std::ios::binary);
+  std::ofstream det_candump(out / "sensor_bus_detector.candump", std::ios::binary);
+  std::ofstream ground_station(out / "ground_station.csv", std::ios::binary);
+  std::ofstream console(out / "console_fc.log", std::ios::binary);
+  if (!timeline_file || !link_log || !fc_candump || !det_candump || !ground_station || !console) {
+    error = "cannot write into " + options.out_dir;
+    return std::nullopt;
+  }
+
+  links::LinkConfig lc;
+  lc.name = "detector_fc";
+  lc.end_a = "detector";
+  lc.end_b = "fc";
+  lc.line.baud = sc.detector_link.baud;
+  lc.line.latency_ns = static_cast<links::TimeNs>(std::llround(sc.detector_link.latency_s * 1e9));
+  lc.a_to_b = faults_from(sc.detector_link.faults);
+  lc.seed = sc.seed * 31 + 7;
+  std::unique_ptr<links::Link> link;
+  try {
+    link = std::make_unique<links::Link>(lc, &link_log);
+  } catch (const std::exception& e) {
+    error = std::string("links.detector_fc: ") + e.what();
+    return std::nullopt;
+  }
+
+  FcPeripherals fc_io(sc.seed, fc_candump, ground_station);
+  std::unique_ptr<DetectorPeripherals> det_io;
+  try {
+    det_io = std::make_unique<DetectorPeripherals>(
+        sc.camera, *world, det_candump, "/lgmd-rig-" + std::to_string(::getpid()) + "-camera");
+  } catch (const std::exception& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+
+  // --- the two firmware processes ----------------------------------------
+  rig::process::FirmwareSpec fc_spec;
+  fc_spec.name = "fc-firmware";
+  fc_spec.executable = options.fc_executable;
+  fc_spec.usarts = {{kFcDetectorUsart, sc.detector_link.baud}, {kFcConsoleUsart, 115200}};
+  fc_spec.cans = {{1, sc.sensor_bus == scenario::SensorBus::socketcan ? sc.can_interface : ""}};
+  fc_spec.node_id = kFcNode;
+  fc_spec.seed = sc.seed;
+  fc_spec.extra_args = {"--i2c1=can1", "--spi1=can1", "--gpio=can1"};
+  fc_spec.reply_timeout_ms = options.reply_timeout_ms;
+
+  rig::process::FirmwareSpec det_spec;
+  det_spec.name = "lgmd-detector";
+  det_spec.executable = options.detector_executable;
+  det_spec.usarts = {{kDetectorUsart, sc.detector_link.baud}};
+  det_spec.cans = {{1, ""}};
+  det_spec.camera_shm = det_io->shm_name();
+  det_spec.node_id = kDetectorNode;
+  det_spec.seed = sc.seed;
+  det_spec.extra_args = {"--i2c2=can1"};
+  det_spec.reply_timeout_ms = options.reply_timeout_ms;
+
+  auto fc = rig::process::FirmwareProcess::launch(fc_spec, error);
+  if (!fc) return std::nullopt;
+  auto det = rig::process::FirmwareProcess::launch(det_spec, error);
+  if (!det) return std::nullopt;
+  fc->set_bus_handler(fc_io.bus_handler());
+  det->set_bus_handler(det_io->bus_handler());
+  rig::process::Lockstep lockstep;
+  lockstep.add(*fc);
+  lockstep.add(*det);
+
+  // The mission goes to the FC's console at start, as an operator would type it.
+  {
+    const std::string lines = mission_console_lines(sc);
+    const uint32_t byte_ns = 10'000'000'000u / 115200u;
+    if (!fc->deliver_usart(kFcConsoleUsart, reinterpret_cast<const uint8_t*>(lines.data()),
+                           lines.size(), 1 + byte_ns / 1000, byte_ns, error))
+      return std::nullopt;
+  }
+
+  // --- the loop ------------------------------------------------------------
+  TrialReport report;
+  TrialOutcome& o = report.outcome;
+  o.scenario = sc.name;
+  o.seed = sc.seed;
+  TimelineWriter timeline(timeline_file);
+  Timeline rows;
+  DetectorTap tap;
+  std::string console_line;
+  const TimeUs q = options.quantum_us;
+  const TimeUs end_us = static_cast<TimeUs>(std::llround(sc.duration_s * 1e6));
+  const uint32_t byte_ns = static_cast<uint32_t>(10'000'000'000ull / sc.detector_link.baud);
+  TimeUs t = 0;
+  TimeUs next_row_us = 0;
+  TimeUs stop_us = end_us;
+  size_t collisions_seen = 0;
+  bool failed = false;
+
+  while (t < stop_us) {
+    const TimeUs t_next = t + q;
+    const auto phase0 = Clock::now();
+    const world::TrueState state = world->true_state();
+    fc_io.update(*world, state, t);
+
+    // Camera: a frame whose VSYNC falls in this quantum.
+    if (!det_io->poll_configuration(t, error)) {
+      o.firmware_failure = error;
+      failed = true;
+      break;
+    }
+    const auto render0 = Clock::now();
+    if (det_io->streaming() && det_io->next_frame_us() <= t_next) {
+      const TimeUs before = det_io->next_frame_us();
+      det_io->deliver_frame(state, *det);
+      if (det_io->next_frame_us() <= before) {  // the injector must move on
+        o.firmware_failure = "camera: the frame schedule did not advance";
+        failed = true;
+        break;
+      }
+    }
+    report.render_s += seconds_since(render0);
+
+    // Detector -> FC bytes due in this quantum.
+    const auto due = link->take_due(links::Direction::a_to_b, links::ns_from_us(t_next));
+    if (!deliver_bytes(*fc, kFcDetectorUsart, due, error)) {
+      o.firmware_failure = "fc-firmware USART2: " + error;
+      failed = true;
+      break;
+    }
+    report.other_s += seconds_since(phase0) - 0.0;
+
+    const auto fw0 = Clock::now();
+    auto results = lockstep.run_until(t_next);
+    report.firmware_s += seconds_since(fw0);
+    rig::process::FirmwareProcess* procs[2] = {fc.get(), det.get()};
+    for (size_t k = 0; k < results.size(); ++k) {
+      if (!results[k].ok()) {
+        o.firmware_failure = describe_failure(*procs[k], results[k]);
+        failed = true;
+      }
+    }
+    if (failed) break;
+
+    const auto io0 = Clock::now();
+    // The detector's output: into the link model, and the rig's own decode.
+    {
+      const auto& d = results[1].done;
+      const auto& bytes = results[1].tx[kDetectorUsart - 1];
+      size_t at = 0;
+      for (uint8_t r = 0; r < d.n_tx_runs; ++r) {
+        const auto& run = d.tx_runs[r];
+        if (run.usart != kDetectorUsart) continue;
+        const links::TimeNs first_end_ns = links::ns_from_us(run.first_us);
+        const links::TimeNs start_ns = first_end_ns > byte_ns ? first_end_ns - byte_ns : 0;
+        link->send(links::Direction::a_to_b, start_ns,
+                   std::span<const uint8_t>(bytes.data() + at, run.count));
+        tap.push(bytes.data() + at, run, o);
+        at += run.count;
+      }
+    }
+    // The FC's outputs: ESC pulses and its console.
+    {
+      const auto& d = results[0].done;
+      for (uint16_t k = 0; k < d.n_pwm_events; ++k)
+        harness->set_pulse_us(d.pwm_events[k].channel, d.pwm_events[k].pulse_us);
+      for (const uint8_t c : results[0].tx[kFcConsoleUsart - 1]) {
+        if (c == '\n') {
+          char stamp[32];
+          std::snprintf(stamp, sizeof stamp, "%.6f ", static_cast<double>(t_next) * 1e-6);
+          console << stamp << console_line << '\n';
+          console_line.clear();
+        } else if (c != '\r') {
+          console_line += static_cast<char>(c);
+        }
+      }
+    }
+    fc_io.collect_telemetry(t_next);
+    report.other_s += seconds_since(io0);
+
+    // Physics to t_next.
+    const auto ph0 = Clock::now();
+    world->set_rotor_loads(harness->step(wspec.step_s));
+    world->step();
+    report.physics_s += seconds_since(ph0);
+    t = t_next;
+
+    const auto& col = world->collisions();
+    for (; collisions_seen < col.size(); ++collisions_seen) {
+      o.collisions.push_back({col[collisions_seen].time_s, col[collisions_seen].object});
+      stop_us = std::min(stop_us, t + static_cast<TimeUs>(options.stop_after_collision_s * 1e6));
+    }
+
+    if (t >= next_row_us) {
+      next_row_us += options.timeline_period_us;
+      const world::TrueState s = world->true_state();
+      TimelineRow row;
+      row.t_s = static_cast<double>(t) * 1e-6;
+      row.pos_m = {s.position_m.x(), s.position_m.y(), s.position_m.z()};
+      row.vel_mps = {s.velocity_mps.x(), s.velocity_mps.y(), s.velocity_mps.z()};
+      const Eigen::Vector3d rpy = rpy_deg(s.attitude);
+      row.rpy_deg = {rpy.x(), rpy.y(), rpy.z()};
+      const FcEstimate& e = fc_io.estimate();
+      row.est_pos_m = {e.position.x_mm * 1e-3, e.position.y_mm * 1e-3, e.position.z_mm * 1e-3};
+      row.est_vel_mps = {e.position.vx_mmps * 1e-3, e.position.vy_mmps * 1e-3,
+                         e.position.vz_mmps * 1e-3};
+      row.est_rpy_deg = {e.attitude.roll_cdeg * 0.01, e.attitude.pitch_cdeg * 0.01,
+                         e.attitude.yaw_cdeg * 0.01};
+      row.fc_mode = e.have_status ? mode_name(e.status.mode) : "";
+      for (int ch = 0; ch < 4; ++ch) row.motor_us[static_cast<size_t>(ch)] = harness->pulse_us(ch);
+      if (tap.have()) {
+        const auto& r = tap.latest();
+        row.u = r.u_potential;
+        row.d = r.d_potential;
+        row.l = r.l_potential;
+        row.r = r.r_potential;
+        row.kappa = r.kappa;
+        row.spike = r.spike;
+        row.collision = r.collision;
+        row.command = r.collision ? command_name(r.escape) : "none";
+      }
+      row.clearance_m = world->clearance_m();
+      timeline.write(row);
+      rows.push_back(row);
+    }
+  }
+
+  o.sim_time_s = static_cast<double>(t) * 1e-6;
+  o.completed = !failed && (t >= end_us || !o.collisions.empty());
+  o.min_clearance_m = world->min_clearance_m();
+  for (const auto& c : world->clearances()) {
+    if (c.min_m <= o.min_clearance_m) {
+      o.min_clearance_to = c.name;
+      o.min_clearance_t_s = c.time_s;
+    }
+  }
+
+  // Shut both down and keep what they said.
+  for (auto* fw : {fc.get(), det.get()}) {
+    if (!failed) {
+      const auto last = fw->shutdown();
+      if (last.outcome != rig::process::Outcome::exited || last.exit_status != 0) {
+        if (o.firmware_failure.empty())
+          o.firmware_failure = fw->name() + " did not end cleanly at shutdown: " + last.message;
+      }
+    }
+    write_text(out / (fw->name() + ".stderr"), fw->stderr_text());
+  }
+  if (!console_line.empty()) console << "(unterminated) " << console_line << '\n';
+
+  const auto link_stats = tap.stats();
+  const auto& lcnt = link->counts(links::Direction::a_to_b);
+  o.counters = {
+      {"detector_frames_rendered", det_io->frames_delivered()},
+      {"detector_link_results_decoded", link_stats.lgmd_results},
+      {"detector_link_heartbeats_decoded", link_stats.heartbeats},
+      {"fc_sensor_bus_requests", fc_io.server().stats().requests},
+      {"fc_sensor_bus_bad_requests", fc_io.server().stats().bad_requests},
+      {"detector_sensor_bus_requests", det_io->server().stats().requests},
+      {"telemetry_packets", fc_io.telemetry_packets()},
+      {"telemetry_undecodable", fc_io.telemetry_bad()},
+  };
+  for (const auto& field : links::kFaultCountFields)
+    o.counters.push_back({std::string("link_detector_fc_") + field.name, lcnt.*field.member});
+  o.counters.push_back({"detector_link_crc_errors_seen_by_rig", link_stats.framing.bad_crc});
+  o.wall_time_s = seconds_since(wall0);
+
+  report.verdict = judge(sc.pass, o);
+  report.out_dir = options.out_dir;
+  write_text(out / "verdict.json", verdict_json(report.verdict, o));
+  if (options.write_plots) {
+    std::string plot_error;
+    if (!write_trajectory_png(sc, rows, o, (out / "trajectory.png").string(), plot_error) ||
+        !write_potentials_png(sc, rows, o, lgmd::Params{}.t_s, (out / "potentials.png").string(),
+                              plot_error)) {
+      report.verdict.passed = false;
+      report.verdict.reasons.push_back("plot: " + plot_error);
+      write_text(out / "verdict.json", verdict_json(report.verdict, o));
+    }
+  }
+  return report;
+}
+
+}  // namespace rig::trial
