@@ -7,8 +7,9 @@
 // Framing: protocols/framing.hpp with sync 0xC3 0x3C, version 1.
 //
 // World frame ENU, body frame x forward, y left, z up (ARCHITECTURE.md).
-// Integer fields are fixed-point in the unit their name carries; encoders
-// saturate at the type's range (never wrap), decoders return the integers.
+// Integer fields are fixed-point in the unit their name carries; the FC fills
+// them with saturate_i16/i32/u16 (clamped at the type's range, never wrapped)
+// and the ground station reads the integers back unchanged.
 //
 // Payloads (offsets within the payload; every message starts with the FC's
 // u32 time_ms, simulated or board time since boot):
