@@ -1,8 +1,8 @@
 # tests/board: the STM32F4 port.
 #   board build (arm-none-eabi): board-smoke.elf, the QEMU smoke firmware
 #     (run by tests/board/run-qemu-smoke.sh and .ci/steps/50-board.sh)
-#   host build: board_unit_tests, the port's register arithmetic and its
-#     interrupt/thread ring, which need no hardware (label unit)
+#   host build: board_unit_tests (label unit): the port's register arithmetic,
+#     frame-buffer rules, pin-out and interrupt/thread ring, which need no hardware
 if(RIG_BOARD_BUILD)
   add_executable(board-smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smoke_main.cpp)
   target_link_libraries(board-smoke PRIVATE hal_stm32f4)
@@ -16,7 +16,8 @@ endif()
 add_executable(board_unit_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/timing_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/spsc_ring_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/board_config_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/board_config_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frame_slots_test.cpp)
 # Only the hardware-free headers of the port are used on the host.
 target_include_directories(board_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/hal/stm32f4/include)
 target_link_libraries(board_unit_tests PRIVATE hal GTest::gtest_main)

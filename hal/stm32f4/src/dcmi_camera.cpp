@@ -47,7 +47,6 @@ hal::Status DcmiCamera::start(const hal::CameraFormat& format) {
   if (bpp == 0 || bytes == 0 || bytes % 4 != 0 || bytes / 4 > 0xFFFFu) return hal::Status::bad_arg;
   const size_t fit = memory_ == nullptr ? 0 : memory_bytes_ / bytes;
   if (fit < 2) return hal::Status::bad_arg;  // the image reserved too little
-  buffer_count_ = static_cast<uint8_t>(fit > kMaxBuffers ? kMaxBuffers : fit);
   format_ = format;
   frame_bytes_ = bytes;
 
@@ -59,10 +58,9 @@ hal::Status DcmiCamera::start(const hal::CameraFormat& format) {
          field_mask(rcc::cfgr::MCO1_SHIFT, 2) | field_mask(rcc::cfgr::MCO1PRE_SHIFT, 3),
          field(kMco1Hsi, rcc::cfgr::MCO1_SHIFT, 2));
 
-  for (uint8_t i = 0; i < kMaxBuffers; ++i) slot_[i] = Slot::free;
-  capturing_ = -1;
-  ready_ = -1;
-  held_ = -1;
+  slots_.reset(static_cast<uint8_t>(fit > kMaxBuffers ? kMaxBuffers : fit));
+  frames_ = 0;
+  errors_ = 0;
   reg(dcmi::kBase, dcmi::Reg::CR) = dcmi::cr::CM_SNAPSHOT | kDcmiPolarity;
   reg(dcmi::kBase, dcmi::Reg::ICR) = 0x1F;
   reg(dcmi::kBase, dcmi::Reg::IER) = dcmi::irq::OVR | dcmi::irq::ERR | dcmi::irq::FRAME;
@@ -72,7 +70,7 @@ hal::Status DcmiCamera::start(const hal::CameraFormat& format) {
   cpu::nvic_enable(Irq::dcmi, config::kDcmiIrqPriority);
   {
     cpu::IrqLock lock;
-    arm(0);
+    arm(slots_.start_capture());
   }
   return hal::Status::ok;
 }
@@ -85,14 +83,13 @@ void DcmiCamera::abort_dma() {
   reg(dma::kDma2Base, dma::Reg::LIFCR) = dma::flag::ALL << dma::flag_shift(kStream);
 }
 
-void DcmiCamera::arm(uint8_t index) {
+void DcmiCamera::arm(int8_t index) {
+  if (index == FrameSlots::kNone) return;
   abort_dma();
-  slot_[index] = Slot::capturing;
-  capturing_ = static_cast<int8_t>(index);
   stream(dma::StreamReg::PAR) =
       static_cast<uint32_t>(dcmi::kBase + offset_of(dcmi::Reg::DR));
   stream(dma::StreamReg::M0AR) =
-      static_cast<uint32_t>(reinterpret_cast<uintptr_t>(memory_ + size_t{index} * frame_bytes_));
+      static_cast<uint32_t>(reinterpret_cast<uintptr_t>(memory_ + size_t(index) * frame_bytes_));
   stream(dma::StreamReg::NDTR) = frame_bytes_ / 4;
   stream(dma::StreamReg::FCR) = dma::fcr::DMDIS | dma::fcr::FTH_FULL;
   stream(dma::StreamReg::CR) =
@@ -105,37 +102,22 @@ void DcmiCamera::arm(uint8_t index) {
   reg(dcmi::kBase, dcmi::Reg::CR) = reg(dcmi::kBase, dcmi::Reg::CR) | dcmi::cr::CAPTURE;
 }
 
-int8_t DcmiCamera::find_free() const {
-  for (uint8_t i = 0; i < buffer_count_; ++i) {
-    if (slot_[i] == Slot::free) return static_cast<int8_t>(i);
-  }
-  return -1;
-}
-
 void DcmiCamera::on_dma_irq() {
   const uint32_t flags =
       (reg(dma::kDma2Base, dma::Reg::LISR) >> dma::flag_shift(kStream)) & dma::flag::ALL;
   reg(dma::kDma2Base, dma::Reg::LIFCR) = flags << dma::flag_shift(kStream);
-  if (!running_ || capturing_ < 0) return;
-  const auto done = static_cast<uint8_t>(capturing_);
+  if (!running_ || slots_.capturing() == FrameSlots::kNone) return;
   if ((flags & dma::flag::TEIF) != 0) {
     errors_ = errors_ + 1;
-    arm(done);
+    arm(slots_.capturing());  // the same buffer, from the next frame
     return;
   }
   if ((flags & dma::flag::TCIF) == 0) return;
+  const int8_t done = slots_.complete();
   frames_ = frames_ + 1;
   sequence_[done] = frames_;
   captured_us_[done] = clock_.now_us();
-  if (ready_ >= 0) {
-    slot_[static_cast<uint8_t>(ready_)] = Slot::free;
-    dropped_ = dropped_ + 1;
-  }
-  slot_[done] = Slot::ready;
-  ready_ = static_cast<int8_t>(done);
-  capturing_ = -1;
-  const int8_t next = find_free();
-  if (next >= 0) arm(static_cast<uint8_t>(next));
+  arm(slots_.start_capture());
 }
 
 void DcmiCamera::on_dcmi_irq() {
@@ -147,67 +129,52 @@ void DcmiCamera::on_dcmi_irq() {
   // sent a shorter frame than start() was told, and the DMA would wait forever.
   // A stream with nothing transferred yet was armed by the transfer-complete
   // handler after this frame had been fully received: not an error.
-  if ((mis & dcmi::irq::FRAME) != 0 && capturing_ >= 0) {
+  if ((mis & dcmi::irq::FRAME) != 0 && slots_.capturing() != FrameSlots::kNone) {
     const uint32_t left = stream(dma::StreamReg::NDTR);
     if (left > kDmaFifoWords && left < frame_bytes_ / 4) restart = true;
   }
   if (restart) {
     errors_ = errors_ + 1;
-    if (capturing_ >= 0) arm(static_cast<uint8_t>(capturing_));
+    arm(slots_.capturing());
   }
 }
 
 bool DcmiCamera::acquire(hal::FrameView& out) {
   cpu::IrqLock lock;
-  if (!running_ || ready_ < 0) return false;
-  if (held_ >= 0) {  // acquire without release: the older frame goes back
-    slot_[static_cast<uint8_t>(held_)] = Slot::free;
-  }
-  const auto i = static_cast<uint8_t>(ready_);
-  ready_ = -1;
-  slot_[i] = Slot::held;
-  held_ = static_cast<int8_t>(i);
-  out.data = memory_ + size_t{i} * frame_bytes_;
+  if (!running_) return false;
+  const int8_t i = slots_.acquire();
+  if (i == FrameSlots::kNone) return false;
+  out.data = memory_ + size_t(i) * frame_bytes_;
   out.width = format_.width;
   out.height = format_.height;
   out.stride_bytes = frame_bytes_ / format_.height;
   out.format = format_.format;
   out.sequence = sequence_[i];
   out.captured_us = captured_us_[i];
-  if (capturing_ < 0) {
-    const int8_t next = find_free();
-    if (next >= 0) arm(static_cast<uint8_t>(next));
-  }
+  arm(slots_.start_capture());  // capture paused for want of a buffer: resume
   return true;
 }
 
 void DcmiCamera::release() {
   cpu::IrqLock lock;
-  if (held_ < 0) return;
-  slot_[static_cast<uint8_t>(held_)] = Slot::free;
-  held_ = -1;
-  if (running_ && capturing_ < 0) {
-    const int8_t next = find_free();
-    if (next >= 0) arm(static_cast<uint8_t>(next));
-  }
+  slots_.release();
+  if (running_) arm(slots_.start_capture());
 }
 
 void DcmiCamera::stop() {
   if (!running_) return;
   cpu::IrqLock lock;
   running_ = false;
-  reg(dcmi::kBase, dcmi::Reg::CR) = reg(dcmi::kBase, dcmi::Reg::CR) & ~(dcmi::cr::CAPTURE | dcmi::cr::ENABLE);
+  reg(dcmi::kBase, dcmi::Reg::CR) =
+      reg(dcmi::kBase, dcmi::Reg::CR) & ~(dcmi::cr::CAPTURE | dcmi::cr::ENABLE);
   reg(dcmi::kBase, dcmi::Reg::IER) = 0;
-  abort_dma();
-  capturing_ = -1;
-  ready_ = -1;
-  held_ = -1;
+  abort_dma();  // the counters stay readable until the next start()
 }
 
 hal::CameraStats DcmiCamera::stats() const {
   hal::CameraStats s;
   s.frames = frames_;
-  s.dropped = dropped_;
+  s.dropped = slots_.dropped();
   s.errors = errors_;
   return s;
 }

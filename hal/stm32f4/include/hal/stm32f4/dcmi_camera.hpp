@@ -11,13 +11,14 @@
 #include <cstdint>
 
 #include "hal/camera.hpp"
+#include "hal/stm32f4/frame_slots.hpp"
 #include "hal/stm32f4/systick_clock.hpp"
 
 namespace hal::stm32f4 {
 
 class DcmiCamera final : public hal::Camera {
  public:
-  static constexpr uint8_t kMaxBuffers = 4;
+  static constexpr uint8_t kMaxBuffers = FrameSlots::kMaxBuffers;
 
   explicit DcmiCamera(const SysTickClock& clock) : clock_(clock) {}
   // Memory the DMA may reach (SRAM, not CCM); the image sets its size with
@@ -32,28 +33,22 @@ class DcmiCamera final : public hal::Camera {
 
   void on_dma_irq();   // DMA2 stream 1: a frame has landed
   void on_dcmi_irq();  // overrun, sync error, frame end (short-frame check)
-  uint8_t buffer_count() const { return buffer_count_; }
+  uint8_t buffer_count() const { return slots_.count(); }
 
  private:
-  enum class Slot : uint8_t { free, capturing, ready, held };
-  void arm(uint8_t index);
+  void arm(int8_t index);  // kNone: capture pauses
   void abort_dma();
-  int8_t find_free() const;
 
   const SysTickClock& clock_;
   uint8_t* memory_ = nullptr;
   size_t memory_bytes_ = 0;
   hal::CameraFormat format_{};
   uint32_t frame_bytes_ = 0;
-  uint8_t buffer_count_ = 0;
   bool running_ = false;
-  volatile Slot slot_[kMaxBuffers] = {};
+  FrameSlots slots_;  // changed by the handlers and, with interrupts masked, by the thread
   uint32_t sequence_[kMaxBuffers] = {};
   hal::TimeUs captured_us_[kMaxBuffers] = {};
-  volatile int8_t capturing_ = -1;
-  volatile int8_t ready_ = -1;
-  int8_t held_ = -1;
-  volatile uint32_t frames_ = 0, dropped_ = 0, errors_ = 0;
+  volatile uint32_t frames_ = 0, errors_ = 0;
 };
 
 }  // namespace hal::stm32f4
