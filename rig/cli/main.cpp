@@ -3,6 +3,7 @@
 //   lgmd-rig list [--fixtures DIR]           scenarios shipped in fixtures/scenarios
 //   lgmd-rig check SCENARIO...               validate scenario files, report every error
 //   lgmd-rig run [SCENARIO] [--seed N] [--out DIR]   one whole-system trial
+//   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K]  N seeds of each, a table
 //   lgmd-rig --help
 //
 // Exit status: 0 success (run: the trial passed); 1 a check or the trial
@@ -32,6 +33,8 @@ constexpr const char* kUsage =
     "  list                     list the scenarios in the fixtures folder\n"
     "  check SCENARIO...        check scenario files against the schema\n"
     "  run [SCENARIO]           run one whole-system trial (default: " RIG_DEFAULT_SCENARIO ")\n"
+    "  sweep SCENARIO...        run seeds 1..N of each scenario; exit 0 when at least\n"
+    "                           --min-pass K of all the trials passed (default: all)\n"
     "\n"
     "options:\n"
     "  --fixtures DIR           fixtures folder (default: " RIG_DEFAULT_FIXTURES_DIR ")\n"
@@ -40,6 +43,8 @@ constexpr const char* kUsage =
     "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
     "                           (default: beside lgmd-rig)\n"
     "  --quantum-us N           run: lockstep quantum and physics step (default 1000)\n"
+    "  --seeds N                sweep: seeds 1..N (default 10)\n"
+    "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  -h, --help               this text\n"
     "\n"
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
@@ -53,6 +58,8 @@ struct Options {
   std::string out_dir;
   std::string firmware_dir;
   uint32_t quantum_us = 1000;
+  uint64_t seeds = 10;
+  std::optional<uint64_t> min_pass;
 };
 
 bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
@@ -76,7 +83,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       return true;
     }
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
-                             a == "--firmware-dir" || a == "--quantum-us";
+                             a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
+                             a == "--min-pass";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -94,6 +102,16 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.seed = v;
+    } else if (a == "--seeds" || a == "--min-pass") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
+        error = a + " '" + argv[i] + "': expected a count";
+        return false;
+      }
+      if (a == "--seeds")
+        o.seeds = v;
+      else
+        o.min_pass = v;
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || v < 100) {
@@ -173,12 +191,9 @@ std::string self_directory(const char* argv0) {
   return (ec ? fs::path(argv0) : self).parent_path().string();
 }
 
-int run(const Options& o, const char* argv0) {
-  if (o.args.size() > 1) {
-    std::fprintf(stderr, "lgmd-rig run: one scenario at a time\n");
-    return 2;
-  }
-  const std::string name = o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0];
+// Runs one trial and prints its verdict; 0 pass, 1 fail or could not start.
+int run_one(const Options& o, const char* argv0, const std::string& name,
+            std::optional<uint64_t> seed, const std::string& out_dir) {
   rig::scenario::Diagnostics diag;
   const auto scenario = rig::scenario::load_scenario(resolve_scenario(name, o.fixtures), o.fixtures, diag);
   if (!scenario) {
@@ -186,8 +201,8 @@ int run(const Options& o, const char* argv0) {
     return 1;
   }
   rig::trial::TrialOptions t;
-  t.out_dir = o.out_dir.empty() ? "out/" + scenario->name : o.out_dir;
-  t.seed = o.seed;
+  t.out_dir = out_dir.empty() ? "out/" + scenario->name : out_dir;
+  t.seed = seed;
   t.quantum_us = o.quantum_us;
   const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
   t.fc_executable = dir + "/fc-firmware";
@@ -215,6 +230,40 @@ int run(const Options& o, const char* argv0) {
   return report->verdict.passed ? 0 : 1;
 }
 
+int run(const Options& o, const char* argv0) {
+  if (o.args.size() > 1) {
+    std::fprintf(stderr, "lgmd-rig run: one scenario at a time (sweep runs several)\n");
+    return 2;
+  }
+  return run_one(o, argv0, o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0], o.seed, o.out_dir);
+}
+
+int sweep(const Options& o, const char* argv0) {
+  if (o.args.empty()) {
+    std::fprintf(stderr, "lgmd-rig sweep: name at least one scenario\n");
+    return 2;
+  }
+  const std::string base = o.out_dir.empty() ? "out/sweep" : o.out_dir;
+  uint64_t trials = 0, passed = 0;
+  std::vector<std::string> failed;
+  for (const auto& name : o.args) {
+    for (uint64_t seed = 1; seed <= o.seeds; ++seed) {
+      const std::string dir = base + "/" + fs::path(name).stem().string() + "/seed" + std::to_string(seed);
+      ++trials;
+      if (run_one(o, argv0, name, seed, dir) == 0)
+        ++passed;
+      else
+        failed.push_back(name + " seed " + std::to_string(seed));
+    }
+  }
+  const uint64_t need = o.min_pass.value_or(trials);
+  std::printf("\nsweep: %llu of %llu trials passed (need %llu)\n",
+              static_cast<unsigned long long>(passed), static_cast<unsigned long long>(trials),
+              static_cast<unsigned long long>(need));
+  for (const auto& f : failed) std::printf("  failed: %s\n", f.c_str());
+  return passed >= need ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -231,6 +280,7 @@ int main(int argc, char** argv) {
   if (o.command == "list") return list_scenarios(o);
   if (o.command == "check") return check_scenarios(o);
   if (o.command == "run") return run(o, argv[0]);
+  if (o.command == "sweep") return sweep(o, argv[0]);
   std::fprintf(stderr, "lgmd-rig: unknown command '%s'\n\n%s", o.command.c_str(), kUsage);
   return 2;
 }
