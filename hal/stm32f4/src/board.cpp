@@ -1,6 +1,7 @@
 #include "hal/stm32f4/board.hpp"
 
 #include "hal/stm32f4/board_config.hpp"
+#include "hal/stm32f4/interrupts.hpp"
 #include "hal/stm32f4/regs/bxcan.hpp"
 #include "hal/stm32f4/regs/memory_map.hpp"
 #include "hal/stm32f4/regs/rcc.hpp"
@@ -124,5 +125,7 @@ hal::PwmOut* Board::pwm() {
 }
 
 hal::Camera* Board::camera() { return &camera_; }
+
+uint32_t Board::unexpected_interrupts() const { return hal::stm32f4::unexpected_interrupts; }
 
 }  // namespace hal::stm32f4

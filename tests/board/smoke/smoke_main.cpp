@@ -241,6 +241,15 @@ int firmware_main(hal::Board& board) {
   check_fpu();
   check_buses(board, board.clock(), port);
   check(board.gpio() != nullptr, "gpio() is available");
+  check(port.unexpected_interrupts() == 0, "no interrupt fired without a handler");
+  // An interrupt without a handler (IRQ 0, the window watchdog) is counted and
+  // disabled by Default_Handler, and the firmware carries on.
+  namespace core = hal::stm32f4::core;
+  hal::stm32f4::reg_at(core::kNvicIser) = 1u;
+  hal::stm32f4::reg_at(core::kNvicIspr) = 1u;
+  asm volatile("dsb\n\tisb" ::: "memory");
+  check(port.unexpected_interrupts() == 1, "a stray interrupt is counted once, then disabled");
+  check((hal::stm32f4::reg_at(core::kNvicIser) & 1u) == 0, "the stray interrupt is disabled");
   std::printf("board-smoke: %d failure(s)\n", failures);
   return failures;
 }

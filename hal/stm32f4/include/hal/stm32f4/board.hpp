@@ -51,6 +51,8 @@ class Board final : public hal::Board {
 
   const ClockTree& clock_tree() const { return tree_; }
   const BoardFaults& faults() const { return faults_; }
+  // Interrupts that fired without a handler (each was then disabled).
+  uint32_t unexpected_interrupts() const;
 
   // Interrupt entry points (entry/interrupts.cpp).
   void on_systick() { clock_.on_tick(); }

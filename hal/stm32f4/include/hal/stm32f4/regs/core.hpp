@@ -30,6 +30,7 @@ constexpr uint32_t kCpacrFpuFullAccess = field(0xF, 20, 4);
 
 constexpr uintptr_t kNvicIser = 0xE000E100u;  // + 4 * (irq / 32)
 constexpr uintptr_t kNvicIcer = 0xE000E180u;
+constexpr uintptr_t kNvicIspr = 0xE000E200u;
 constexpr uintptr_t kNvicIcpr = 0xE000E280u;
 constexpr uintptr_t kNvicIpr = 0xE000E400u;   // one byte per IRQ
 constexpr unsigned kNvicPriorityBits = 4;     // STM32F4 implements 4 bits
