@@ -1,6 +1,7 @@
 # tests/board: the STM32F4 port.
-#   board build (arm-none-eabi): board-smoke.elf, the QEMU smoke firmware
-#     (run by tests/board/run-qemu-smoke.sh and .ci/steps/50-board.sh)
+#   board build (arm-none-eabi): board-smoke.elf, the QEMU smoke firmware, and
+#     board-fault.elf, which must end in the fault handler (both run by
+#     tests/board/run-qemu-smoke.sh from .ci/steps/50-board.sh)
 #   host build: board_unit_tests (label unit): the port's register arithmetic,
 #     frame-buffer rules, pin-out and interrupt/thread ring, which need no hardware
 if(RIG_BOARD_BUILD)
@@ -10,6 +11,11 @@ if(RIG_BOARD_BUILD)
   # Nothing in CCM: QEMU 7.2's netduinoplus2 maps no memory at 0x10000000.
   # Frame buffers for two 32x24 YUV422 frames (the camera checks).
   rig_board_image(board-smoke SEMIHOSTING FRAME_BUFFER_BYTES 3072)
+
+  add_executable(board-fault ${CMAKE_CURRENT_SOURCE_DIR}/fault/fault_main.cpp)
+  target_link_libraries(board-fault PRIVATE hal_stm32f4)
+  rig_firmware_flags(board-fault)
+  rig_board_image(board-fault SEMIHOSTING)
   return()
 endif()
 

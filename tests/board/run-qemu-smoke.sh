@@ -10,7 +10,9 @@
 #      out within its bound, and CAN1 must report closed after its bounded
 #      initialisation wait;
 #   2. once with serial0 on stdio: when the firmware says it listens, a line
-#      goes into USART1, and its RXNE interrupt path must echo it back.
+#      goes into USART1, and its RXNE interrupt path must echo it back;
+#   3. board-fault.elf (beside it) executes an undefined instruction: the run
+#      must end with status 70 and the fault named.
 # Usage: tests/board/run-qemu-smoke.sh build-arm/bin/board-smoke.elf
 set -euo pipefail
 elf=${1:?usage: run-qemu-smoke.sh path/to/board-smoke.elf}
@@ -74,3 +76,17 @@ expect_line "$tmp/echo.txt" "board-smoke: hello from USART1"
 expect_line "$tmp/echo.txt" "uart rx: 4 byte(s): 'ping'"
 expect_line "$tmp/echo.txt" "board-smoke: echo ping"
 echo "run-qemu-smoke: USART1 sent its line and echoed 'ping' received through RXNE interrupts"
+
+# A fault ends the run with the fatal status and names the fault.
+fault_elf="$(dirname "$elf")/board-fault.elf"
+[ -f "$fault_elf" ] || fail "$fault_elf: no such file (build the board-fault target)"
+set +e
+timeout "$wall_limit_s" qemu-system-arm -M netduinoplus2 -icount shift=0 \
+  -semihosting-config enable=on,target=native -display none -monitor none -serial null \
+  -kernel "$fault_elf" >"$tmp/fault.txt" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 70 ] || { cat "$tmp/fault.txt" >&2; fail "board-fault exited with $rc, not the fatal status 70"; }
+expect_line "$tmp/fault.txt" "board: fatal: hard fault, CFSR"
+if grep -aqF "still running" "$tmp/fault.txt"; then fail "board-fault ran on after its fault"; fi
+echo "run-qemu-smoke: an undefined instruction ends in the fault handler: $(grep -a 'board: fatal' "$tmp/fault.txt")"
