@@ -125,6 +125,8 @@ Status I2cMasterPort::read_phase(uint8_t* rx, size_t n, hal::TimeUs deadline) {
       cr1 = cr1 | i2c::cr1::STOP;
       rx[0] = static_cast<uint8_t>(dr);
     }
+    // The last byte moves from the shift register to DR: RXNE says when.
+    if (const Status s = wait_sr1(i2c::sr1::RXNE, deadline); s != Status::ok) return s;
     rx[1] = static_cast<uint8_t>(dr);
     cr1 = cr1 & ~i2c::cr1::POS;
     return Status::ok;
@@ -145,6 +147,7 @@ Status I2cMasterPort::read_phase(uint8_t* rx, size_t n, hal::TimeUs deadline) {
     cr1 = cr1 | i2c::cr1::STOP;
     rx[i++] = static_cast<uint8_t>(dr);
   }
+  if (const Status s = wait_sr1(i2c::sr1::RXNE, deadline); s != Status::ok) return s;
   rx[i] = static_cast<uint8_t>(dr);
   return Status::ok;
 }
