@@ -1,7 +1,8 @@
 # hal/stm32f4: the STM32F407VG port of hal::Board (board build only).
 #
 #   hal_stm32f4                       drivers and the Board (static library)
-#   hal_stm32f4_entry                 vector table, reset, main(), interrupt handlers
+#   hal_stm32f4_entry                 vector table, reset, main(), interrupt handlers,
+#                                     operator delete (no heap)
 #   hal_stm32f4_runtime_bare          for a real board
 #   hal_stm32f4_runtime_semihosting   for QEMU / a debug probe (stdio, exit status)
 #
@@ -30,7 +31,8 @@ rig_firmware_flags(hal_stm32f4)
 add_library(hal_stm32f4_entry OBJECT
   ${CMAKE_CURRENT_SOURCE_DIR}/entry/startup.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/entry/interrupts.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/entry/main.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/no_heap.cpp)
 target_link_libraries(hal_stm32f4_entry PUBLIC hal_stm32f4)
 rig_firmware_flags(hal_stm32f4_entry)
 

@@ -1,8 +1,27 @@
 // Runtime for a real board without a host: nothing to initialise; an exit or
 // a fatal fault parks the core with interrupts off, where a debugger finds it
-// (the reason is kept in a variable it can read).
+// (the reason is kept in a variable it can read). It also bounds newlib's heap
+// by the image's .heap section (HEAP_BYTES, 0 for firmware): libnosys's
+// _sbrk would grow it over the stack without a check.
+#include <cerrno>
+#include <cstddef>
+
 #include "hal/stm32f4/cpu.hpp"
 #include "hal/stm32f4/runtime.hpp"
+
+extern "C" char __heap_start[];
+extern "C" char __heap_end[];
+
+extern "C" void* _sbrk(ptrdiff_t increment) {
+  static char* top = __heap_start;
+  if (increment < 0 ? top + increment < __heap_start : increment > __heap_end - top) {
+    errno = ENOMEM;
+    return reinterpret_cast<void*>(-1);
+  }
+  char* const previous = top;
+  top += increment;
+  return previous;
+}
 
 namespace hal::stm32f4::runtime {
 namespace {
