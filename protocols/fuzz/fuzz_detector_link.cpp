@@ -61,8 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(in_frames + raw.stats().garbage_bytes + raw.pending_bytes() == size);
   FUZZ_CHECK(raw.pending_bytes() < kFrameMaxBytes);
   FUZZ_CHECK(raw.stats().frames_ok == s.framing.frames_ok);
+  const uint32_t truncated_before = raw.stats().truncated;
   raw.abort();
-  FUZZ_CHECK(raw.stats().truncated <= 1 && raw.pending_bytes() == 0);
+  FUZZ_CHECK(raw.stats().truncated <= truncated_before + 1 && raw.pending_bytes() == 0);
   // One packet through the single-frame decoder as well.
   RawFrame f;
   (void)decode_frame(detector_link_framing(), data, size, f, true);

@@ -79,6 +79,7 @@ FrameError decode_frame(const FramingSpec& spec, const uint8_t* data, size_t n, 
 void FrameDecoder::drop(size_t count) {
   for (size_t i = count; i < n_; ++i) buf_[i - count] = buf_[i];
   n_ -= count;
+  crc_fail_extent_ = count >= crc_fail_extent_ ? 0 : crc_fail_extent_ - count;
 }
 
 bool FrameDecoder::push(uint8_t byte) {
@@ -98,6 +99,7 @@ void FrameDecoder::abort() {
   if (n_ >= 2 && buf_[0] == spec_.sync0 && buf_[1] == spec_.sync1) ++stats_.truncated;
   stats_.garbage_bytes += static_cast<uint32_t>(n_);
   n_ = 0;
+  crc_fail_extent_ = 0;
 }
 
 bool FrameDecoder::parse() {
@@ -128,7 +130,16 @@ bool FrameDecoder::parse() {
       ++stats_.bad_crc;
       ++stats_.garbage_bytes;
       drop(1);
+      // The candidate's other bytes stay in buf_ for the rescan.
+      if (total - 1 > crc_fail_extent_) crc_fail_extent_ = total - 1;
       continue;
+    }
+    if (crc_fail_extent_ > 0) {
+      // This frame began inside a candidate whose CRC failed: that candidate
+      // was cut short, not corrupted.
+      --stats_.bad_crc;
+      ++stats_.truncated;
+      crc_fail_extent_ = 0;
     }
     for (size_t i = 0; i < length; ++i) payload_[i] = buf_[kFrameHeaderBytes + i];
     frame_.id = buf_[3];

@@ -80,9 +80,12 @@ struct FrameStats {
   uint32_t bad_length = 0;
   uint32_t bad_version = 0;
   uint32_t unknown_id = 0;
-  uint32_t bad_crc = 0;
-  uint32_t truncated = 0;      // a partial frame when abort() was called
-  uint32_t garbage_bytes = 0;  // bytes dropped while hunting for sync (incl. rejected frames)
+  uint32_t bad_crc = 0;        // CRC mismatch over a frame's full extent (corrupted bytes)
+  // A frame cut short: its CRC failed because a valid frame started inside its
+  // extent (bytes lost on the line, or a sender reset mid-frame), or it was
+  // partial when abort() was called.
+  uint32_t truncated = 0;
+  uint32_t garbage_bytes = 0;  // bytes not part of a CRC-valid frame (noise, rejected candidates)
 };
 
 // Streaming decoder: one byte at a time, fixed buffer, never allocates.
@@ -113,6 +116,9 @@ class FrameDecoder {
   FramingSpec spec_;
   uint8_t buf_[kFrameMaxBytes] = {};
   size_t n_ = 0;
+  // Bytes at the front of buf_ that belonged to the last candidate whose CRC
+  // failed; a valid frame found among them makes that failure a truncation.
+  size_t crc_fail_extent_ = 0;
   uint8_t payload_[kFrameMaxPayload] = {};
   RawFrame frame_{};
   FrameStats stats_{};

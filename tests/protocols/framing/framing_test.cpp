@@ -163,6 +163,24 @@ TEST(FrameDecoder, EachHeaderErrorIsCountedOnce) {
   EXPECT_EQ(d.stats().garbage_bytes, 20u);
 }
 
+TEST(FrameDecoder, ALostByteIsATruncationAFlippedBitIsABadCrc) {
+  FrameDecoder d(kSpec);
+  auto lost = make(1, {1, 2, 3, 4});
+  lost.erase(lost.begin() + 6);  // UART overrun: one byte gone
+  auto flipped = make(1, {1, 2, 3, 4});
+  flipped[6] ^= 0x01;
+  const auto good = make(1, {5, 6, 7, 8});
+  std::vector<uint8_t> stream = lost;
+  stream.insert(stream.end(), good.begin(), good.end());
+  stream.insert(stream.end(), flipped.begin(), flipped.end());
+  stream.insert(stream.end(), good.begin(), good.end());
+  const auto c = feed(d, stream);
+  EXPECT_EQ(c.payloads.size(), 2u);
+  EXPECT_EQ(d.stats().truncated, 1u);
+  EXPECT_EQ(d.stats().bad_crc, 1u);
+  EXPECT_EQ(d.stats().garbage_bytes, lost.size() + flipped.size());
+}
+
 TEST(FrameDecoder, BadCrcIsCountedAndTheNextFrameDecodes) {
   FrameDecoder d(kSpec);
   auto bad = make(1, {1, 2, 3, 4});
@@ -190,7 +208,8 @@ TEST(FrameDecoder, TruncatedFrameFollowedByAGoodOneLosesOnlyTheTruncated) {
   ASSERT_EQ(c.payloads.size(), 2u);
   EXPECT_EQ(c.payloads[0], (std::vector<uint8_t>{0xAA, 0xBB, 0xCC, 0xDD}));
   EXPECT_EQ(c.payloads[1], (std::vector<uint8_t>{0xAA, 0xBB, 0xCC, 0xDD}));
-  EXPECT_EQ(d.stats().bad_crc, 1u);
+  EXPECT_EQ(d.stats().truncated, 1u);
+  EXPECT_EQ(d.stats().bad_crc, 0u);
   EXPECT_EQ(d.stats().garbage_bytes, 8u);
 }
 
@@ -207,7 +226,9 @@ TEST(FrameDecoder, FalseSyncInsidePayloadDoesNotHideTheFrame) {
   ASSERT_EQ(c.payloads.size(), 2u);
   EXPECT_EQ(c.payloads[0], (std::vector<uint8_t>{0xA5, 0x5A, 0xA5, 0x5A}));
   EXPECT_TRUE(c.payloads[1].empty());
-  EXPECT_EQ(d.stats().bad_crc, 1u);
+  // On the wire a false header is indistinguishable from a frame cut after 5 bytes.
+  EXPECT_EQ(d.stats().truncated, 1u);
+  EXPECT_EQ(d.stats().bad_crc, 0u);
   EXPECT_EQ(d.stats().garbage_bytes, 5u);
 }
 
