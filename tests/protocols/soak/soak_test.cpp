@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "protocols/can_record.hpp"
+#include "protocols/candump_log.hpp"
 #include "protocols/detector_link.hpp"
 #include "protocols/sensor_bus.hpp"
 #include "protocols/telemetry.hpp"
@@ -248,6 +250,41 @@ TEST(Soak, SensorBusAssemblersRecoverEveryTransactionFromStrayFrames) {
   EXPECT_EQ(server.stats().completed, requests_ok);
   EXPECT_EQ(fc.stats().completed, responses_ok);
   EXPECT_GT(server.stats().foreign + server.stats().out_of_order + server.stats().bad_header, 0u);
+}
+
+TEST(Soak, PureRandomBytesNeverProduceFramesAndEveryByteIsAccounted) {
+  // 1 MiB of noise: the framing layer may not deliver anything a CRC-16 would
+  // not let through by chance (expected about 0 here), and it must account for
+  // every byte as garbage or pending.
+  Rng rng(4242);
+  std::vector<uint8_t> noise(1u << 20);
+  for (auto& b : noise) b = rng.byte();
+  for (const FramingSpec* spec : {&detector_link_framing(), &telemetry_framing()}) {
+    FrameDecoder d(*spec);
+    uint64_t in_frames = 0;
+    for (uint8_t b : noise)
+      for (bool got = d.push(b); got; got = d.poll()) in_frames += frame_bytes(d.frame().length);
+    EXPECT_EQ(in_frames + d.stats().garbage_bytes + d.pending_bytes(), noise.size());
+    EXPECT_LE(d.stats().frames_ok, 1u);
+  }
+  // CAN records and candump lines cut from the same noise: decoders answer
+  // with a named error or a frame that re-encodes identically.
+  for (size_t at = 0; at + kCanRecordBytes <= 4096 * kCanRecordBytes; at += kCanRecordBytes) {
+    CanFrame f;
+    if (decode_can_record(noise.data() + at, kCanRecordBytes, f) == CanRecordError::ok) {
+      uint8_t out[kCanRecordBytes];
+      ASSERT_EQ(encode_can_record(f, out, sizeof out), kCanRecordBytes);
+      for (size_t i = 0; i < 8u + f.dlc; ++i) ASSERT_EQ(out[i], noise[at + i]);
+    }
+  }
+  uint32_t parsed = 0;
+  for (size_t at = 0; at + 64 <= 65536; at += 64) {
+    CandumpRecord r;
+    const auto p = parse_candump_line(reinterpret_cast<const char*>(noise.data() + at), 64, r);
+    ASSERT_LE(p.offset, 64u);
+    parsed += p.error == CandumpError::ok;
+  }
+  EXPECT_EQ(parsed, 0u);
 }
 
 }  // namespace
