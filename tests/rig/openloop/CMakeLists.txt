@@ -1,0 +1,41 @@
+# lgmd-openloop: options (unit) and whole trials through the real detector
+# firmware process (trial; the shared stimuli also carry the label stimuli).
+# openloop_app exists when rig/process does (rig/openloop); lgmd-detector
+# when hal/host does (lgmd/detector).
+if(NOT TARGET openloop_app OR NOT TARGET lgmd-detector)
+  return()
+endif()
+
+add_executable(openloop_options_test openloop_options_test.cpp)
+target_link_libraries(openloop_options_test PRIVATE openloop_app GTest::gtest_main)
+rig_warnings(openloop_options_test)
+gtest_discover_tests(openloop_options_test PROPERTIES LABELS unit)
+
+add_library(openloop_trial_support STATIC trial_support.cpp)
+target_include_directories(openloop_trial_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(openloop_trial_support PUBLIC openloop_app replay_app lgmd GTest::gtest)
+target_compile_definitions(openloop_trial_support PUBLIC
+  LGMD_DETECTOR_EXE="$<TARGET_FILE:lgmd-detector>")
+rig_warnings(openloop_trial_support)
+
+add_executable(openloop_trial_test openloop_trial_test.cpp)
+target_link_libraries(openloop_trial_test PRIVATE openloop_trial_support GTest::gtest_main)
+add_dependencies(openloop_trial_test lgmd-detector)
+rig_warnings(openloop_trial_test)
+gtest_discover_tests(openloop_trial_test PROPERTIES LABELS trial DISCOVERY_TIMEOUT 30)
+
+# Directional stimuli made by lgmd-stimgen's library (rig/stimgen).
+if(TARGET stimgen)
+  add_executable(openloop_directional_test openloop_directional_test.cpp)
+  target_link_libraries(openloop_directional_test PRIVATE openloop_trial_support stimgen GTest::gtest_main)
+  add_dependencies(openloop_directional_test lgmd-detector)
+  rig_warnings(openloop_directional_test)
+  gtest_discover_tests(openloop_directional_test PROPERTIES LABELS trial DISCOVERY_TIMEOUT 30)
+endif()
+
+add_executable(openloop_stimuli_test openloop_stimuli_test.cpp)
+target_link_libraries(openloop_stimuli_test PRIVATE openloop_trial_support GTest::gtest_main)
+add_dependencies(openloop_stimuli_test lgmd-detector)
+target_compile_definitions(openloop_stimuli_test PRIVATE LGMD_STIMULI_DIR="${LGMD_STIMULI_DIR}")
+rig_warnings(openloop_stimuli_test)
+gtest_discover_tests(openloop_stimuli_test PROPERTIES LABELS "trial;stimuli" DISCOVERY_TIMEOUT 30)
