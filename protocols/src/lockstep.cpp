@@ -361,6 +361,20 @@ DecodeResult decode(const uint8_t* packet, size_t n, BusTime& out) {
   return finish(r);
 }
 
+size_t encode(const BusReplyDue& m, uint8_t* out, size_t cap) {
+  Writer w{out, cap};
+  write_header(w, MessageType::bus_reply);
+  w.u64(m.due_us);
+  return finish(w);
+}
+
+DecodeResult decode(const uint8_t* packet, size_t n, BusReplyDue& out) {
+  Reader r{packet, n};
+  read_header(r, MessageType::bus_reply);
+  out.due_us = r.u64();
+  return finish(r);
+}
+
 Fault make_fault(FaultCode code, const char* text) {
   Fault f;
   f.code = code;

@@ -29,6 +29,7 @@ class HostCan final : public hal::CanBus, public QuantumParticipant {
   // it does not want go back through keep_for_firmware().
   LinkRecv wait_frame(CanFrame& out, int timeout_ms);
   void keep_for_firmware(const CanFrame& f);
+  int poll_fd() const { return link_->poll_fd(); }
 
  private:
   uint8_t bus_;

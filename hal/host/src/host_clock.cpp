@@ -45,6 +45,24 @@ void HostClock::stamp_bus_request() {
   if (!send_packet(fd_, buf, n)) running_ = false;
 }
 
+bool HostClock::take_bus_reply(TimeUs& due_us) {
+  if (!lockstep() || !running_) return false;
+  const long n = peek_packet(fd_, packet_.data(), packet_.size());
+  if (n == 0) {
+    running_ = false;  // the rig is gone
+    return false;
+  }
+  ls::MessageType type{};
+  if (n < 0 || !ls::peek_type(packet_.data(), static_cast<size_t>(n), type) ||
+      type != ls::MessageType::bus_reply)
+    return false;
+  recv_packet(fd_, packet_.data(), packet_.size(), 0);
+  ls::BusReplyDue due;
+  if (!ls::decode(packet_.data(), static_cast<size_t>(n), due).ok()) return false;
+  due_us = due.due_us;
+  return true;
+}
+
 bool HostClock::start() {
   if (!lockstep()) return true;
   uint8_t buf[ls::kMaxPacketBytes];

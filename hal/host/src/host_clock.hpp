@@ -30,6 +30,10 @@ class HostClock final : public hal::Clock {
   bool running() const { return running_; }
   // Sends BusTime{now} ahead of a sensor-bus request (lockstep only).
   void stamp_bus_request();
+  // Takes a BusReply the rig sent for the request in flight, if one is
+  // waiting; never blocks and never takes any other message.
+  bool take_bus_reply(TimeUs& due_us);
+  int channel_fd() const { return fd_; }
 
   // Lockstep start: Hello, then the first Grant. False if the rig shut down
   // or closed the channel first (then the process has nothing to do).

@@ -18,8 +18,9 @@ void HostGpio::write(Pin pin, bool high) {
   out_level_[i] = high;
   if (bus_ != nullptr) {
     const uint8_t level = high ? 1 : 0;
+    TimeUs due = 0;
     if (bus_->transact(protocols::SensorOp::gpio_write, protocols::SensorBusId::gpio,
-                       static_cast<uint8_t>(i), &level, 1, nullptr, 0) != protocols::BusReply::ack)
+                       static_cast<uint8_t>(i), &level, 1, nullptr, 0, due) != protocols::BusReply::ack)
       ++faults_;
   }
 }
@@ -32,8 +33,9 @@ bool HostGpio::read(Pin pin) const {
   }
   if (bus_ != nullptr) {
     uint8_t level = 0;
+    TimeUs due = 0;
     if (bus_->transact(protocols::SensorOp::gpio_read, protocols::SensorBusId::gpio,
-                       static_cast<uint8_t>(i), nullptr, 0, &level, 1) != protocols::BusReply::ack) {
+                       static_cast<uint8_t>(i), nullptr, 0, &level, 1, due) != protocols::BusReply::ack) {
       ++faults_;
       return out_level_[i];
     }

@@ -1,5 +1,7 @@
 #include "sensor_bus_master.hpp"
 
+#include "seqpacket_io.hpp"
+
 namespace hal::host {
 
 using protocols::BusReply;
@@ -33,7 +35,9 @@ SensorBusMaster::SensorBusMaster(HostCan& can, HostClock& clock, uint8_t node,
     : can_(can), clock_(clock), node_(node), bus_timeout_ms_(bus_timeout_ms), assembler_(node) {}
 
 BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint8_t address,
-                                   const uint8_t* tx, size_t n_tx, uint8_t* rx, size_t n_rx) {
+                                   const uint8_t* tx, size_t n_tx, uint8_t* rx, size_t n_rx,
+                                   TimeUs& due_us) {
+  due_us = 0;
   if (n_tx > protocols::kSensorMaxDataBytes || n_rx > protocols::kSensorMaxDataBytes)
     return BusReply::bad_request;
   protocols::SensorRequest req;
@@ -54,11 +58,35 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
     if (can_.send(frames[i]) != Status::ok) return BusReply::timeout;
   assembler_.expect(req);
   const uint32_t rejected_before = assembler_.stats().bad_header + assembler_.stats().bad_segment;
+  const int lockstep_fd = clock_.lockstep() ? clock_.channel_fd() : -1;
   for (;;) {
+    const int ready = wait_readable(can_.poll_fd(), lockstep_fd, static_cast<int>(bus_timeout_ms_));
+    if (ready == 0) {
+      assembler_.cancel();
+      ++stats_.wall_timeouts;
+      return BusReply::timeout;
+    }
+    if (ready & 2) {
+      TimeUs due = 0;
+      if (clock_.take_bus_reply(due)) {
+        if (due == protocols::lockstep::kBusReplyNever) {
+          assembler_.cancel();
+          ++stats_.silent;
+          due_us = due;
+          return BusReply::timeout;
+        }
+        due_us = due;
+        ++stats_.late_replies;
+      } else if (!clock_.running()) {
+        assembler_.cancel();
+        return BusReply::timeout;  // the rig is gone
+      }
+    }
+    if (!(ready & 1)) continue;
     protocols::CanFrame f;
-    const LinkRecv r = can_.wait_frame(f, static_cast<int>(bus_timeout_ms_));
-    if (r == LinkRecv::rejected) continue;
-    if (r != LinkRecv::frame) {
+    const LinkRecv r = can_.wait_frame(f, 0);
+    if (r == LinkRecv::timeout || r == LinkRecv::rejected) continue;
+    if (r == LinkRecv::closed) {
       assembler_.cancel();
       ++stats_.wall_timeouts;
       return BusReply::timeout;
@@ -71,6 +99,12 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
     }
     if (assembler_.push(f)) break;
   }
+  // A BusReply is sent before the response frames, so it is waiting by now.
+  TimeUs due = 0;
+  if (due_us == 0 && clock_.take_bus_reply(due)) {
+    due_us = due;
+    ++stats_.late_replies;
+  }
   stats_.bad_responses +=
       assembler_.stats().bad_header + assembler_.stats().bad_segment - rejected_before;
   const protocols::SensorResponse& resp = assembler_.response();
@@ -80,27 +114,45 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
   return resp.status;
 }
 
+BusTiming bus_timing(TimeUs start_us, uint32_t bus_us, TimeUs due_us, uint32_t timeout_us) {
+  if (due_us == protocols::lockstep::kBusReplyNever) return {timeout_us, true};
+  TimeUs busy = bus_us;
+  if (due_us > start_us + busy) busy = due_us - start_us;
+  if (due_us != 0 && busy > timeout_us) return {timeout_us, true};
+  return {busy, false};
+}
+
 Status SensorBusI2c::transfer(uint8_t addr7, const uint8_t* tx, size_t n_tx, uint8_t* rx,
                               size_t n_rx, uint32_t timeout_us) {
   if (addr7 > 0x7F || (n_tx > 0 && tx == nullptr) || (n_rx > 0 && rx == nullptr))
     return Status::bad_arg;
+  const TimeUs start = master_.clock().now_us();
+  TimeUs due = 0;
   const BusReply r =
-      master_.transact(SensorOp::i2c_transfer, bus_, addr7, tx, n_tx, rx, n_rx);
-  if (r == BusReply::stuck || r == BusReply::timeout)
+      master_.transact(SensorOp::i2c_transfer, bus_, addr7, tx, n_tx, rx, n_rx, due);
+  uint32_t bus_us = i2c_duration_us(n_tx, n_rx, clock_hz_);
+  if (r == BusReply::nack_address) bus_us = i2c_duration_us(0, 0, clock_hz_);
+  if (r == BusReply::stuck || r == BusReply::timeout) {
     master_.clock().advance_us(timeout_us);
-  else if (r == BusReply::nack_address)
-    master_.clock().advance_us(i2c_duration_us(0, 0, clock_hz_));
-  else
-    master_.clock().advance_us(i2c_duration_us(n_tx, n_rx, clock_hz_));
-  return to_status(r);
+    return Status::timeout;
+  }
+  const BusTiming t = bus_timing(start, bus_us, due, timeout_us);
+  master_.clock().advance_us(t.busy_us);
+  return t.timed_out ? Status::timeout : to_status(r);
 }
 
 Status SensorBusSpi::transfer(uint8_t cs, const uint8_t* tx, uint8_t* rx, size_t n) {
   uint8_t scratch[protocols::kSensorMaxDataBytes];
+  const TimeUs start = master_.clock().now_us();
+  TimeUs due = 0;
   const BusReply r = master_.transact(SensorOp::spi_transfer, bus_, cs, tx, n,
-                                      rx != nullptr ? rx : scratch, n);
-  master_.clock().advance_us(spi_duration_us(n, clock_hz_));
-  return to_status(r);
+                                      rx != nullptr ? rx : scratch, n, due);
+  // SPI has no timeout of its own: a late reply holds the master until due,
+  // bounded by 1 ms (no SPI device here answers slower).
+  constexpr uint32_t kSpiTimeoutUs = 1000;
+  const BusTiming t = bus_timing(start, spi_duration_us(n, clock_hz_), due, kSpiTimeoutUs);
+  master_.clock().advance_us(t.busy_us);
+  return t.timed_out ? Status::timeout : to_status(r);
 }
 
 }  // namespace hal::host

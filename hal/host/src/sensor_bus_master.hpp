@@ -20,6 +20,8 @@ struct SensorBusStats {
   uint32_t transactions = 0;
   uint32_t wall_timeouts = 0;   // the rig did not answer within bus_timeout_ms
   uint32_t bad_responses = 0;   // response frames the assembler rejected
+  uint32_t late_replies = 0;    // replies the rig marked late (BusReply)
+  uint32_t silent = 0;          // requests the rig said would not be answered
 };
 
 class SensorBusMaster {
@@ -27,10 +29,12 @@ class SensorBusMaster {
   SensorBusMaster(HostCan& can, HostClock& clock, uint8_t node, uint32_t bus_timeout_ms);
 
   // One request/response. Returns the reply (BusReply::timeout when no answer
-  // in wall time); rx gets the response bytes when ack.
+  // in wall time, or the rig said none will come); rx gets the response bytes
+  // when ack. due_us: when the rig said the reply is complete (BusReply
+  // message; 0 when it said nothing, i.e. at the end of the bus time).
   protocols::BusReply transact(protocols::SensorOp op, protocols::SensorBusId bus,
                                uint8_t address, const uint8_t* tx, size_t n_tx, uint8_t* rx,
-                               size_t n_rx);
+                               size_t n_rx, TimeUs& due_us);
   const SensorBusStats& stats() const { return stats_; }
   HostClock& clock() { return clock_; }
 
@@ -77,5 +81,13 @@ class SensorBusSpi final : public hal::SpiMaster {
 // a repeated start when it both writes and reads, stop; rounded up to 1 us.
 uint32_t i2c_duration_us(size_t n_tx, size_t n_rx, uint32_t clock_hz);
 uint32_t spi_duration_us(size_t n, uint32_t clock_hz);
+
+// How long the master was busy: the bus time, or until a late reply was
+// due; a reply past timeout_us (or never) is a timeout after timeout_us.
+struct BusTiming {
+  TimeUs busy_us;
+  bool timed_out;
+};
+BusTiming bus_timing(TimeUs start_us, uint32_t bus_us, TimeUs due_us, uint32_t timeout_us);
 
 }  // namespace hal::host

@@ -38,6 +38,26 @@ long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms) {
   }
 }
 
+long peek_packet(int fd, uint8_t* out, size_t cap) {
+  for (;;) {
+    const ssize_t r = recv(fd, out, cap, MSG_PEEK | MSG_DONTWAIT);
+    if (r >= 0) return static_cast<long>(r);
+    if (errno == EINTR) continue;
+    if (errno == ECONNRESET) return 0;
+    return -1;
+  }
+}
+
+int wait_readable(int a, int b, int timeout_ms) {
+  pollfd p[2] = {{a, POLLIN, 0}, {b, POLLIN, 0}};
+  for (;;) {
+    const int r = poll(p, 2, timeout_ms);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return 0;
+    return (p[0].revents != 0 ? 1 : 0) | (p[1].revents != 0 ? 2 : 0);
+  }
+}
+
 bool is_seqpacket_socket(int fd) {
   int type = 0;
   socklen_t len = sizeof type;

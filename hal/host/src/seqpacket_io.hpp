@@ -11,6 +11,12 @@ bool send_packet(int fd, const uint8_t* data, size_t n);
 // Packet length (> 0), 0 when the peer closed, -1 on error, -2 on timeout.
 // timeout_ms < 0 waits forever.
 long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms);
+// The next packet's bytes without taking it: length, 0 when the peer
+// closed, -1 when none is waiting.
+long peek_packet(int fd, uint8_t* out, size_t cap);
+// Waits until a or b (either may be -1) is readable or closed, at most
+// timeout_ms; returns bit 0 for a, bit 1 for b (0: timeout).
+int wait_readable(int a, int b, int timeout_ms);
 // True when fd is an open socket of type SOCK_SEQPACKET.
 bool is_seqpacket_socket(int fd);
 

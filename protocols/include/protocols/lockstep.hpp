@@ -41,6 +41,7 @@ enum class MessageType : uint8_t {
   shutdown = 4,  // rig -> port: stop (Board::running() becomes false)
   fault = 5,     // port -> rig: the port cannot go on (then it exits)
   bus_time = 6,  // port -> rig: sent just before each sensor-bus request
+  bus_reply = 7, // rig -> port: when the reply to that request is due (or never)
 };
 
 // A run of bytes on one USART, complete back to back: byte i is complete at
@@ -164,6 +165,19 @@ struct BusTime {
 };
 constexpr size_t kBusTimeBodyBytes = 8;
 
+// BusReply, body 8 bytes: due_us u64. The rig sends it on the lockstep socket
+// before the response frames of a request whose reply is late (an injected
+// bus or device delay): the port's master sees the reply complete at due_us,
+// or times out if that is past its timeout. due_us = kBusReplyNever: no reply
+// will come (a silent device); the master times out at once in simulated
+// time instead of waiting out its wall bound. Without a BusReply the reply
+// is complete when the transaction's bus time has passed.
+struct BusReplyDue {
+  TimeUs due_us = 0;
+};
+constexpr TimeUs kBusReplyNever = ~TimeUs{0};
+constexpr size_t kBusReplyBodyBytes = 8;
+
 // Fault, body: code u16, text_bytes u16, text (not NUL-terminated).
 enum class FaultCode : uint16_t {
   protocol = 1,       // a message from the rig did not decode
@@ -206,6 +220,7 @@ size_t encode(const Done& m, uint8_t* out, size_t cap);
 size_t encode_shutdown(uint8_t* out, size_t cap);
 size_t encode(const Fault& m, uint8_t* out, size_t cap);
 size_t encode(const BusTime& m, uint8_t* out, size_t cap);
+size_t encode(const BusReplyDue& m, uint8_t* out, size_t cap);
 
 DecodeResult decode(const uint8_t* packet, size_t n, Hello& out);
 DecodeResult decode(const uint8_t* packet, size_t n, Grant& out);
@@ -213,6 +228,7 @@ DecodeResult decode(const uint8_t* packet, size_t n, Done& out);
 DecodeResult decode_shutdown(const uint8_t* packet, size_t n);
 DecodeResult decode(const uint8_t* packet, size_t n, Fault& out);
 DecodeResult decode(const uint8_t* packet, size_t n, BusTime& out);
+DecodeResult decode(const uint8_t* packet, size_t n, BusReplyDue& out);
 
 // Builds a Fault from text (truncated to kMaxFaultText).
 Fault make_fault(FaultCode code, const char* text);

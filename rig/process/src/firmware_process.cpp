@@ -425,9 +425,18 @@ void FirmwareProcess::serve_bus(size_t index) {
   const hal::host::LinkRecv r = b.link->receive(f, 0);
   if (r != hal::host::LinkRecv::frame) return;
   ++b.received;
-  std::vector<protocols::CanFrame> replies;
+  BusReplies replies;
   if (handler_) handler_(b.number, bus_now_us_, f, replies);
-  for (const auto& reply : replies) {
+  if (replies.due_us != 0) {
+    // Ahead of the frames, on the other socket: the port takes it once the
+    // response is complete (or at once, for kBusReplyNever).
+    const size_t n = ls::encode(ls::BusReplyDue{replies.due_us}, packet_.data(), packet_.size());
+    if (!send_packet(lockstep_fd_, packet_.data(), n)) {
+      fail(Outcome::io_error, "lockstep socket refused a BusReply");
+      return;
+    }
+  }
+  for (const auto& reply : replies.frames) {
     if (!b.link->send(reply)) {
       fail(Outcome::io_error, "can" + std::to_string(b.number) + ": the rig could not send a reply");
       return;

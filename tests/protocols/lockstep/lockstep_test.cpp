@@ -138,6 +138,14 @@ TEST(Lockstep, HelloShutdownFaultRoundTrip) {
   ASSERT_TRUE(ls::decode(buf, n, bt).ok());
   EXPECT_EQ(bt.now_us, 0x0102030405060708ull);
 
+  n = ls::encode(ls::BusReplyDue{ls::kBusReplyNever}, buf, sizeof buf);
+  ASSERT_EQ(n, ls::kHeaderBytes + ls::kBusReplyBodyBytes);
+  EXPECT_EQ(buf[0], 7);
+  ls::BusReplyDue due;
+  ASSERT_TRUE(ls::decode(buf, n, due).ok());
+  EXPECT_EQ(due.due_us, ls::kBusReplyNever);
+  EXPECT_EQ(ls::decode(buf, n, bt).error, ls::DecodeError::bad_type);
+
   const ls::Fault f = ls::make_fault(ls::FaultCode::rx_timeout, "usart2: 3 of 5 bytes");
   n = ls::encode(f, buf, sizeof buf);
   ls::Fault back;

@@ -75,11 +75,18 @@ struct SensorServer {
   std::vector<uint64_t> request_times_us;
   SensorServer() { bus.attach(target); }
 
-  void operator()(uint8_t, uint64_t now_us, const protocols::CanFrame& in,
-                  std::vector<protocols::CanFrame>& replies) {
+  uint64_t delay_us = 0;  // injected: the reply is complete this much later
+  bool silent = false;    // injected: no reply at all
+
+  void operator()(uint8_t, uint64_t now_us, const protocols::CanFrame& in, rp::BusReplies& replies) {
     if (!assembler.push(in)) return;
     const protocols::SensorRequest& req = assembler.request();
     request_times_us.push_back(now_us);
+    if (silent) {
+      replies.due_us = ls::kBusReplyNever;
+      return;
+    }
+    if (delay_us > 0) replies.due_us = now_us + delay_us;
     protocols::SensorResponse resp;
     resp.node = req.node;
     resp.txn = req.txn;
@@ -91,7 +98,7 @@ struct SensorServer {
     resp.rx_len = reply == emulators::bus::Reply::ack ? req.rx_len : 0;
     protocols::CanFrame frames[protocols::kSensorMaxFrames];
     const size_t n = protocols::encode_sensor_response(resp, frames, protocols::kSensorMaxFrames);
-    replies.assign(frames, frames + n);
+    replies.frames.assign(frames, frames + n);
   }
 };
 
@@ -218,7 +225,7 @@ TEST(FirmwareProcess, I2cRoundTripThroughTheInternalBus) {
   ASSERT_NE(fw, nullptr);
   auto server = std::make_shared<SensorServer>();
   fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
-                               std::vector<protocols::CanFrame>& out) { (*server)(bus, t, in, out); });
+                               rp::BusReplies& out) { (*server)(bus, t, in, out); });
 
   const std::vector<uint8_t> who = command(*fw, 'I', 500, 3000);
   ASSERT_EQ(who.size(), 10u);
@@ -239,6 +246,33 @@ TEST(FirmwareProcess, I2cRoundTripThroughTheInternalBus) {
   const std::vector<uint8_t> nack = command(*fw, 'N', 6500, 9000);
   ASSERT_EQ(nack.size(), 1u);
   EXPECT_EQ(nack[0], static_cast<uint8_t>(hal::Status::nack));
+}
+
+TEST(FirmwareProcess, ALateReplyHoldsTheMasterAndASilentDeviceTimesOut) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  auto server = std::make_shared<SensorServer>();
+  fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
+                               rp::BusReplies& out) { (*server)(bus, t, in, out); });
+  server->delay_us = 400;  // within the firmware's 1000 us timeout
+  const std::vector<uint8_t> late = command(*fw, 'I', 500, 3000);
+  ASSERT_EQ(late.size(), 10u);
+  EXPECT_EQ(late[0], static_cast<uint8_t>(hal::Status::ok));
+  EXPECT_EQ(late[1], 0x68);
+  EXPECT_EQ(le64(&late[2]), 400u);
+
+  server->delay_us = 1500;  // past it
+  const std::vector<uint8_t> too_late = command(*fw, 'I', 3500, 6000);
+  ASSERT_EQ(too_late.size(), 10u);
+  EXPECT_EQ(too_late[0], static_cast<uint8_t>(hal::Status::timeout));
+  EXPECT_EQ(le64(&too_late[2]), 1000u);
+
+  server->delay_us = 0;
+  server->silent = true;
+  const std::vector<uint8_t> silent = command(*fw, 'I', 6500, 9000);
+  ASSERT_EQ(silent.size(), 10u);
+  EXPECT_EQ(silent[0], static_cast<uint8_t>(hal::Status::timeout));
+  EXPECT_EQ(le64(&silent[2]), 1000u);  // the firmware's timeout, in simulated time
 }
 
 TEST(FirmwareProcess, HangUpOfTheOtherEndIsReported) {
@@ -383,7 +417,7 @@ std::string one_recorded_run() {
   if (!fw) return "launch failed";
   auto server = std::make_shared<SensorServer>();
   fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
-                               std::vector<protocols::CanFrame>& out) { (*server)(bus, t, in, out); });
+                               rp::BusReplies& out) { (*server)(bus, t, in, out); });
   std::ostringstream log;
   std::string error;
   for (uint64_t q = 1; q <= 40; ++q) {

@@ -74,12 +74,21 @@ struct QuantumResult {
   bool ok() const { return outcome == Outcome::done; }
 };
 
+// What the rig answers to one frame from the firmware.
+struct BusReplies {
+  std::vector<protocols::CanFrame> frames;  // sent back on the same bus at once
+  // When the reply is complete at the node, if later than the transaction's
+  // own bus time (an injected delay): sent to the port as a BusReply first.
+  // 0: no delay. protocols::lockstep::kBusReplyNever: this completes a
+  // request that will never be answered (a silent device; frames empty).
+  TimeUs due_us = 0;
+};
+
 // Serves one frame the firmware put on CAN `bus` (a sensor-bus request
 // segment, or anything else it sent); now_us is the simulated start of the
-// transaction (the last BusTime). Frames pushed to `replies` go back on the
-// same bus at once.
+// transaction (the last BusTime).
 using BusHandler = std::function<void(uint8_t bus, TimeUs now_us, const protocols::CanFrame& in,
-                                      std::vector<protocols::CanFrame>& replies)>;
+                                      BusReplies& replies)>;
 
 class FirmwareProcess {
  public:
