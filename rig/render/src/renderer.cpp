@@ -163,39 +163,67 @@ void render_scene(const world::Scene& scene, const Pose& camera_pose_world, cons
   gray_out.create(cam.height_px, cam.width_px, CV_8UC1);
   std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
   const Eigen::Vector3d light = cam.light_towards.normalized();
+  // s^2 samples per pixel in an N-rooks pattern: sample (i, j) of the s x s
+  // grid sits in that grid cell but on its own column and its own row of the
+  // s^2 x s^2 sub-grid, so a horizontal or vertical edge crosses one sample
+  // at a time (1/s^2 of a pixel per step) instead of a whole row of s.
   const int s = cam.supersampling;
-  const double step = 1.0 / s;
-  const double scale = 255.0 / (s * s);
+  const int n = s * s;
+  const double scale = 255.0 / n;
   std::vector<double> row_sum(cam.width_px);
-  std::vector<Prepared*> active;
-  active.reserve(objects.size());
+  // Per row of samples: the column spans of every box face in view, and the
+  // cylinders (tested per sample).
+  struct Span {
+    detail::FaceSpan span;
+    const Prepared* object;
+    int face;
+  };
+  std::vector<Span> spans;
+  std::vector<const Prepared*> cylinders;
+  spans.reserve(3 * objects.size());
+  cylinders.reserve(objects.size());
   for (int row = 0; row < cam.height_px; ++row) {
     std::fill(row_sum.begin(), row_sum.end(), 0.0);
-    for (int sy = 0; sy < s; ++sy) {
-      const double v = row + (sy + 0.5) * step;
-      active.clear();
+    for (int sample = 0; sample < n; ++sample) {
+      const int gi = sample / s, gj = sample % s;
+      const double u_offset = (gi * s + gj + 0.5) / n;
+      const double v = row + (gj * s + gi + 0.5) / n;
+      spans.clear();
+      cylinders.clear();
       for (auto& p : objects) {
         if (v < p.v_lo || v > p.v_hi) continue;
         p.row_d = p.d0 + v * p.dv;
-        active.push_back(&p);
+        if (p.object->shape != ShapeKind::box) {
+          cylinders.push_back(&p);
+          continue;
+        }
+        for (int k = 0; k < p.faces.count; ++k) {
+          Span sp{{}, &p, k};
+          if (detail::face_span(p.origin, p.row_d, p.du, p.half, p.faces.axis[k], p.faces.value[k],
+                                std::max(0.0, p.u_lo), std::min<double>(cam.width_px, p.u_hi), sp.span)) {
+            spans.push_back(sp);
+          }
+        }
       }
       for (int col = 0; col < cam.width_px; ++col) {
-        for (int sx = 0; sx < s; ++sx) {
-          const double u = col + (sx + 0.5) * step;
-          // t is comparable across objects: every frame maps the same
-          // camera ray with the same length.
-          Hit hit;
-          hit.t = std::numeric_limits<double>::infinity();
-          for (const Prepared* p : active) {
-            if (u < p->u_lo || u > p->u_hi) continue;
-            const Eigen::Vector3d d = p->row_d + u * p->du;
-            int face = -1;
-            const double t = p->object->shape == ShapeKind::box
-                                 ? detail::ray_box_faces(p->origin, d, p->half, p->faces, face)
-                                 : detail::ray_cylinder(p->origin, d, p->half.x(), p->half.z());
-            if (t > 0.0 && t < hit.t) hit = {p, t, d, face};
+        {
+          const double u = col + u_offset;
+          // Nearest = largest 1/t. t is comparable across objects: every
+          // frame maps the same camera ray with the same length.
+          double best_inv_t = 0.0;
+          const Prepared* best = nullptr;
+          int best_face = -1;
+          for (const Span& sp : spans) {
+            if (u < sp.span.u_lo || u > sp.span.u_hi) continue;
+            const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
+            if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_face = sp.face;
           }
-          row_sum[col] += hit.object ? shade(hit, cam, light) : 0.0;
+          for (const Prepared* p : cylinders) {
+            if (u < p->u_lo || u > p->u_hi) continue;
+            const double t = detail::ray_cylinder(p->origin, p->row_d + u * p->du, p->half.x(), p->half.z());
+            if (t > 0.0 && t * best_inv_t < 1.0) best_inv_t = 1.0 / t, best = p, best_face = -1;
+          }
+          if (best) row_sum[col] += shade({best, 1.0 / best_inv_t, best->row_d + u * best->du, best_face}, cam, light);
         }
       }
     }

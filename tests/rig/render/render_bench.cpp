@@ -33,6 +33,7 @@ BENCHMARK(BM_RenderFrame)
     ->Args({99, 72, 2})
     ->Args({99, 72, 3})
     ->Args({160, 120, 1})
+    ->Args({160, 120, 2})
     ->Args({160, 120, 3})
     ->Unit(benchmark::kMicrosecond);
 

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "rig/render/renderer.hpp"
@@ -175,37 +176,46 @@ TEST(Renderer, IntruderIsDrawnWhereTheWorldHasMovedIt) {
   }
 }
 
-// A box coming at 2 m/s from 4 m to 2 m, one frame every 1/30 s; returns
-// how many frames its image change grew, and fails if it ever shrank.
-int growing_frames(int supersampling) {
+// A white box coming at 2 m/s from 4 m to 2 m in a plain dark room, across
+// the optical axis so that all its edges move outwards (an edge on one side
+// of the axis moves towards it as the box nears, and may lose a sample), one
+// frame every 1/30 s. Ambient light only, so that every face has the same
+// grey and the image change measures covered area alone. Fails if the
+// change ever shrinks; returns the largest growth from one frame to the
+// next as a fraction of the whole growth (1/29 would be perfectly even).
+double largest_step(int supersampling) {
   CameraParams cam;
   cam.supersampling = supersampling;
-  const cv::Mat background = render_at(room(), kCamera, cam);
-  double last = 0.0;
-  int grew = 0;
+  cam.ambient = 1.0;
+  const world::TextureSpec dark{world::TexturePattern::plain, 1.0, 0.2, 0.2, 1};
+  WorldSpec plain_room = room();
+  plain_room.arena.wall_texture = plain_room.arena.floor_texture = plain_room.arena.ceiling_texture = dark;
+  const cv::Mat background = render_at(plain_room, kCamera, cam);
+  std::vector<double> change;
   for (int f = 0; f < 30; ++f) {
-    const double x = 1.0 - f * (2.0 / 30.0);
-    const cv::Mat img = render_at(room_with_box({x, 0.1, 1.05}, {0.2, 0.2, 0.2}), kCamera, cam);
+    WorldSpec s = room_with_box({1.0 - f * (2.0 / 30.0), 0.05, 1.05}, {0.2, 0.2, 0.2});
+    s.arena = plain_room.arena;
     cv::Mat diff;
-    cv::absdiff(img, background, diff);
-    const double change = cv::sum(diff)[0];
-    EXPECT_GE(change, last) << "frame " << f << " at supersampling " << supersampling;
-    grew += change > last ? 1 : 0;
-    last = change;
+    cv::absdiff(render_at(s, kCamera, cam), background, diff);
+    change.push_back(cv::sum(diff)[0]);
   }
-  return grew;
+  double largest = 0.0;
+  for (size_t f = 1; f < change.size(); ++f) {
+    EXPECT_GE(change[f], change[f - 1]) << "frame " << f << " at supersampling " << supersampling;
+    largest = std::max(largest, change[f] - change[f - 1]);
+  }
+  return largest / (change.back() - change.front());
 }
 
 TEST(Renderer, ApproachingBoxGrowsSmoothly) {
-  // Point sampling moves an edge only when it crosses a sample: 1 px steps
-  // without supersampling, 1/2 px with the default 2 x 2, 1/3 px with 3 x 3,
-  // so more frames show growth.
-  const int plain = growing_frames(1);
-  const int supersampled = growing_frames(CameraParams{}.supersampling);
-  const int fine = growing_frames(3);
-  EXPECT_GT(supersampled, plain + 3);
-  EXPECT_GT(fine, supersampled);
-  EXPECT_GE(fine, 15);
+  // Point sampling moves an edge only when it crosses a sample: whole-pixel
+  // steps without supersampling, 1/4 px with the default 2 x 2 (N-rooks), 1/9 with 3 x 3.
+  const double plain = largest_step(1);
+  const double supersampled = largest_step(CameraParams{}.supersampling);
+  const double fine = largest_step(3);
+  std::printf("largest step: %.3f (1x1) %.3f (default) %.3f (3x3)\n", plain, supersampled, fine);
+  EXPECT_LT(supersampled, 0.75 * plain);
+  EXPECT_LT(fine, supersampled);
 }
 
 TEST(Renderer, BadCameraIsRefusedByName) {

@@ -25,10 +25,11 @@ struct CameraParams {
   double horizontal_fov_rad = 60.0 * 3.14159265358979323846 / 180.0;
   Eigen::Vector3d mount_position_body_m{0.10, 0.0, 0.0};  // optical centre, body frame
   double mount_pitch_rad = 0.0;  // optical axis above body x (positive = looking up), [-1.5, 1.5]
-  // Samples per pixel along each axis (s x s, regular grid), [1, 8]: an
-  // edge then moves in steps of 1/s pixel instead of jumping a whole pixel,
-  // so an approaching object grows smoothly for the LGMD. 2 keeps a 99x72
-  // frame under a millisecond (rig-render-bench); 3 costs about twice that.
+  // Supersampling s, [1, 8]: s^2 samples per pixel in an N-rooks pattern
+  // (each sample on its own column and row of an s^2 x s^2 sub-grid), so an
+  // edge moves in steps of 1/s^2 pixel instead of jumping a whole pixel and
+  // an approaching object grows smoothly for the LGMD. 2 keeps a 99x72 frame
+  // under a millisecond (rig-render-bench); 3 costs about twice that.
   int supersampling = 2;
   // Shading: grey = albedo * (ambient + (1 - ambient) * (0.5 + 0.5 n.l)), a
   // "half-Lambert" light so that every face orientation has its own
