@@ -48,6 +48,7 @@ const ParamInfo kParamTable[] = {
     FC_PARAM(arm_settle_s, "s", 0.5f, 10.0f),
     FC_PARAM(idle_throttle, "0-1", 0.05f, 0.3f),
     FC_PARAM(speed0_mps, "m/s", 0.1f, 2.0f),
+    FC_PARAM(escape_min_height_m, "m", 0.2f, 2.0f),
     FC_PARAM(escape_min_hold_ms, "ms", 0.0f, 10000.0f),
     FC_PARAM(link_timeout_ms, "ms", 50.0f, 5000.0f),
     FC_PARAM(frame_max_age_ms, "ms", 10.0f, 5000.0f),

@@ -67,6 +67,7 @@ struct Params {
   float idle_throttle = 0.10f;            // [0.05, 0.3] armed motors spin at this throttle (ESC start 0.05)
   // --- escape command (seed Algorithm 1, docs/LGMD_MODEL.md) --------------
   float speed0_mps = 0.5f;                // [0.1, 2]  LGMD_MODEL.md default
+  float escape_min_height_m = 0.4f;       // [0.2, 2]  an escape down stops here (the floor is an obstacle too)
   float escape_min_hold_ms = 1000.0f;     // [0, 10000] keep escaping this long after the last confirm
   float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
   float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale

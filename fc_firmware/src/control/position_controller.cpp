@@ -13,7 +13,8 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
   // --- vertical ---
   float climb_sp = sp.velocity_mps.z;
   if (sp.vertical == VerticalMode::height) climb_sp = p_.alt_kp * (sp.position_m.z - est.height_m);
-  climb_sp = clamp(climb_sp, -p_.climb_rate_max_mps, p_.climb_rate_max_mps);
+  const float climb_max = sp.max_climb_mps < p_.climb_rate_max_mps ? sp.max_climb_mps : p_.climb_rate_max_mps;
+  climb_sp = clamp(climb_sp, -climb_max, climb_max);
   const float climb_err = climb_sp - est.climb_rate_mps;
   climb_integral_ = clamp(climb_integral_ + p_.climb_ki * climb_err * dt, -lim, lim);
   const float az = p_.climb_kp * climb_err + climb_integral_;

@@ -132,12 +132,21 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     const float yaw = est.attitude.yaw();
     sp.horizontal = HorizontalMode::velocity;
     sp.velocity_mps = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
-    if (escape.body_velocity_mps.z != 0.0f) {
+    if (escape.body_velocity_mps.z > 0.0f) {
       sp.vertical = VerticalMode::climb_rate;
       sp.velocity_mps.z = escape.body_velocity_mps.z;
+    } else if (escape.body_velocity_mps.z < 0.0f) {
+      // Down at speed0, but toward escape_min_height_m rather than the floor:
+      // height mode with the descent capped at speed0 slows down before it.
+      sp.vertical = VerticalMode::height;
+      sp.position_m.z = p_.escape_min_height_m;
+      sp.max_climb_mps = -escape.body_velocity_mps.z;
     }
   }
-  if (flying && fs.hover && !escape.active) {
+  // Any failsafe hold pauses the mission where the vehicle is; the escape
+  // still wins while the detector link is alive (it cannot be otherwise).
+  const bool hold = fs.hover || fs.hold_climb_rate || fs.hold_level;
+  if (flying && hold && !escape.active) {
     if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, p_.takeoff_height_m};
     failsafe_hold_ = true;
     paused = true;
@@ -145,18 +154,15 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     sp.horizontal = HorizontalMode::position;
     sp.position_m = failsafe_point_;
     sp.velocity_mps = {};
+    sp.vertical = VerticalMode::height;
   } else {
     failsafe_hold_ = false;
   }
   if (fs.hold_climb_rate && phase_ != Phase::land) {
     sp.vertical = VerticalMode::climb_rate;
     sp.velocity_mps.z = 0.0f;
-    if (flying) { out.mode = FlightMode::failsafe; paused = true; }
   }
-  if (fs.hold_level && phase_ != Phase::takeoff) {
-    sp.horizontal = HorizontalMode::level;
-    if (flying) { out.mode = FlightMode::failsafe; paused = true; }
-  }
+  if (fs.hold_level && phase_ != Phase::takeoff) sp.horizontal = HorizontalMode::level;
   out.setpoint = sp;
 
   if (flying && !paused) {

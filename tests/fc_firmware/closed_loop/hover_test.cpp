@@ -22,7 +22,9 @@ bool in_legs(const SimVehicle& v) { return v.fc->sequencer().phase() == fc::miss
 TEST(ClosedLoopHover, TakesOffAndHoldsHeightWithin5cm) {
   fc::Params p;
   SimVehicle v(p, hover_mission(30.0f));
-  ASSERT_TRUE(v.run_until([&] { return in_legs(v); }, 15.0)) << "never finished take-off";
+  ASSERT_TRUE(v.run_until([&] { return in_legs(v); }, 15.0))
+      << "never finished take-off: phase " << static_cast<int>(v.fc->sequencer().phase()) << " flags "
+      << v.fc->failsafe().flags << " z " << v.quad.position.z;
   v.run_for_s(3.0);  // let the integrators settle
   double worst_dz = 0.0, worst_drift = 0.0;
   const double x0 = v.quad.position.x, y0 = v.quad.position.y;

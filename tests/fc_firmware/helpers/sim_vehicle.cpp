@@ -26,7 +26,8 @@ void DetectorStream::emit_due(uint64_t up_to_us, test_support::FakeUart& uart) {
   }
 }
 
-SimVehicle::SimVehicle(const fc::Params& params, const fc::mission::Mission& mission, uint64_t seed)
+SimVehicle::SimVehicle(const fc::Params& params, const fc::mission::Mission& mission, uint64_t seed,
+                       const std::function<void(SimVehicle&)>& before_boot)
     : imu(seed * 11 + 1),
       flow(seed * 11 + 2),
       ranger(seed * 11 + 3),
@@ -51,6 +52,7 @@ SimVehicle::SimVehicle(const fc::Params& params, const fc::mission::Mission& mis
   board.set_pwm(&pwm);
   clock.set_stepper([this](uint64_t from, uint64_t to) { physics(from, to); });
   physics(0, 0);
+  if (before_boot) before_boot(*this);
   fc = std::make_unique<fc::FlightController>(board, params, mission);
   fc->init();
 }

@@ -43,7 +43,10 @@ struct DetectorStream {
 
 class SimVehicle {
  public:
-  explicit SimVehicle(const fc::Params& params, const fc::mission::Mission& mission, uint64_t seed = 1);
+  // before_boot runs after the rig is wired and before the firmware's init()
+  // (to start with a fault, for example).
+  SimVehicle(const fc::Params& params, const fc::mission::Mission& mission, uint64_t seed = 1,
+             const std::function<void(SimVehicle&)>& before_boot = {});
 
   // Runs firmware cycles until the simulated time reaches t_us.
   void run_until_us(uint64_t t_us);

@@ -25,6 +25,7 @@ struct Setpoint {
   math::Vec3 velocity_mps;
   float yaw_rad = 0.0f;
   float max_speed_mps = 1.0f;  // horizontal speed limit in position mode
+  float max_climb_mps = 5.0f;  // climb/descent limit in height mode (also capped by climb_rate_max_mps)
 };
 
 }  // namespace fc::control

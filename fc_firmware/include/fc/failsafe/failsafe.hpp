@@ -4,11 +4,14 @@
 //
 //   IMU lost             -> disarm: without rates and attitude nothing can be
 //                           stabilised; PX4 and ArduPilot terminate likewise
-//   detector link silent -> hover where it is (no escapes can come), mission
-//                           paused, resumed when results flow again
-//   ranger lost          -> hold climb rate 0 on the accelerometer-propagated
-//                           estimate (height cannot be held), keep the rest
-//   flow lost            -> hold level (zero tilt), keep the height
+//   detector link silent -> hover where it is (no escapes can come)
+//   ranger lost          -> hover, but holding climb rate 0 on the
+//                           accelerometer-propagated estimate (the height
+//                           itself cannot be held)
+//   flow lost            -> hover, but holding level (zero tilt): no
+//                           horizontal velocity to hold
+//   In each case the mission is paused, and resumed when the cause clears
+//   (a lost sensor driver does not come back within a flight).
 //   radio lost           -> flag only (it is the reporting channel)
 // A device missing at boot, or a parameter out of range, keeps it on the
 // ground (not armable).

@@ -1,0 +1,146 @@
+// Closed loop: the detector confirms a collision; the FC escapes along the
+// axis and sign of seed Algorithm 1, holds it for the minimum time, and
+// goes back to its mission (a hover leg: back to the spot it held).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "helpers/sim_vehicle.hpp"
+
+namespace {
+
+using fc::mission::LegKind;
+using fc_test::SimVehicle;
+using protocols::EscapeCommand;
+using protocols::FlightMode;
+
+struct Case {
+  EscapeCommand command;
+  int axis;     // 1 = y, 2 = z
+  double sign;  // expected direction of motion
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << "escape " << static_cast<int>(c.command); }
+
+class ClosedLoopEscape : public ::testing::TestWithParam<Case> {};
+
+double coord(const SimVehicle& v, int axis) {
+  return axis == 0 ? v.quad.position.x : (axis == 1 ? v.quad.position.y : v.quad.position.z);
+}
+
+TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenReturnsToTheMission) {
+  const Case c = GetParam();
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.run_for_s(2.0);
+  const double start[3] = {v.quad.position.x, v.quad.position.y, v.quad.position.z};
+
+  // 0.5 s of confirmed collision (15 results), then the scene is clear again.
+  v.detector.collision = true;
+  v.detector.escape = c.command;
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, 0.2))
+      << "no escape within 0.2 s of the first confirming result";
+  v.run_for_s(0.5);
+  v.detector.collision = false;
+  v.detector.escape = EscapeCommand::none;
+
+  // Still escaping for the hold time after the last confirming result.
+  double moved = 0.0, worst_other = 0.0;
+  double t_release = -1.0;
+  const double t0 = v.t_s();
+  while (v.t_s() < t0 + 3.0) {
+    v.run_for_s(0.01);
+    if (t_release < 0.0 && v.fc->mode() != FlightMode::escape) t_release = v.t_s() - t0;
+    moved = std::fmax(moved, c.sign * (coord(v, c.axis) - start[c.axis]));
+    for (int a = 0; a < 3; ++a)
+      if (a != c.axis) worst_other = std::fmax(worst_other, std::fabs(coord(v, a) - start[a]));
+  }
+  EXPECT_GT(t_release, p.escape_min_hold_ms * 1e-3 - 0.1);
+  EXPECT_LT(t_release, p.escape_min_hold_ms * 1e-3 + 0.2);
+  EXPECT_GT(moved, 0.35) << "did not move far enough along the commanded axis";
+  EXPECT_LT(worst_other, 0.12) << "moved along another axis";
+  EXPECT_EQ(v.fc->commands().stats().escapes_started, 1u);
+
+  // Back to the mission: the hover leg's spot and height.
+  v.run_for_s(8.0);
+  EXPECT_EQ(v.fc->mode(), FlightMode::hover);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(coord(v, a), start[a], 0.10) << "axis " << a;
+  std::printf("escape %d: moved %.2f m, released after %.2f s, others within %.2f m\n",
+              static_cast<int>(c.command), moved, t_release, worst_other);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithm1, ClosedLoopEscape,
+                         ::testing::Values(Case{EscapeCommand::right, 1, -1.0}, Case{EscapeCommand::left, 1, +1.0},
+                                           Case{EscapeCommand::up, 2, +1.0}, Case{EscapeCommand::down, 2, -1.0}),
+                         [](const ::testing::TestParamInfo<Case>& i) {
+                           switch (i.param.command) {
+                             case EscapeCommand::right: return "right";
+                             case EscapeCommand::left: return "left";
+                             case EscapeCommand::up: return "up";
+                             case EscapeCommand::down: return "down";
+                             default: return "none";
+                           }
+                         });
+
+TEST(ClosedLoopEscapeCruise, EscapeDuringForwardFlightStopsForwardMotionThenResumesIt) {
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 2.0f});
+  m.add({LegKind::hold_velocity, 0.5f, 0.0f, 20.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::cruise; }, 20.0));
+  v.run_for_s(4.0);
+  const double y0 = v.quad.position.y;
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::right;
+  v.run_for_s(1.0);
+  v.detector.collision = false;
+  EXPECT_EQ(v.fc->mode(), FlightMode::escape);
+  EXPECT_LT(v.quad.velocity.y, -0.3);           // going right (body -y; heading 0)
+  EXPECT_LT(std::fabs(v.quad.velocity.x), 0.2);  // forward motion stopped: Algorithm 1 sets only y
+  v.run_for_s(5.0);
+  EXPECT_EQ(v.fc->mode(), FlightMode::cruise);
+  EXPECT_NEAR(v.quad.velocity.x, 0.5, 0.05);    // the mission's speed again
+  EXPECT_LT(v.quad.position.y, y0 - 0.3);        // a hold-speed leg keeps the new track
+}
+
+TEST(ClosedLoopEscapeHeading, BodyFrameEscapeIsTurnedByTheHeading) {
+  // Standing yawed by +90 deg: body y (left) is world -x, so "right" (body -y) is world +x.
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m, 1, [](SimVehicle& s) { s.quad.attitude = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)}; });
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.run_for_s(2.0);
+  const double x0 = v.quad.position.x, y0 = v.quad.position.y;
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::right;
+  v.run_for_s(1.0);
+  EXPECT_GT(v.quad.position.x - x0, 0.12);
+  EXPECT_LT(std::fabs(v.quad.position.y - y0), 0.03);
+}
+
+TEST(ClosedLoopEscapeFloor, EscapingDownStopsAboveTheFloor) {
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::down;
+  double lowest = 10.0;
+  for (int i = 0; i < 400; ++i) {  // 4 s of "go down"
+    v.run_for_s(0.01);
+    lowest = std::fmin(lowest, v.quad.position.z);
+  }
+  EXPECT_EQ(v.fc->mode(), FlightMode::escape);
+  EXPECT_GT(lowest, p.escape_min_height_m - 0.03);
+  EXPECT_NEAR(v.quad.position.z, p.escape_min_height_m, 0.05);
+}
+
+}  // namespace

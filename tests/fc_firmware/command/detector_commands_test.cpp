@@ -1,0 +1,180 @@
+// Detector link handling: what is acted on, and every way a frame is refused.
+#include "fc/command/detector_commands.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace {
+
+using fc::command::DetectorCommands;
+using protocols::EscapeCommand;
+
+std::vector<uint8_t> frame(uint32_t seq, uint64_t capture_us, bool collision, EscapeCommand escape) {
+  protocols::LgmdResult r;
+  r.seq = seq;
+  r.capture_time_us = capture_us;
+  r.collision = collision;
+  r.spike = collision;
+  r.escape = escape;
+  std::vector<uint8_t> out(protocols::kDetectorLinkMaxFrameBytes);
+  out.resize(protocols::encode_lgmd_result(r, out.data(), out.size()));
+  return out;
+}
+
+struct Link {
+  fc::Params p;
+  DetectorCommands cmd{p};
+  uint64_t now = 1000000;
+  // delivers a frame 5 ms after its capture (processing + transfer), then one loop later
+  void deliver(const std::vector<uint8_t>& bytes) {
+    cmd.feed(bytes.data(), bytes.size(), now);
+    cmd.update(now);
+  }
+  void advance_ms(uint64_t ms) {
+    for (uint64_t i = 0; i < ms / 2; ++i) { now += 2000; cmd.update(now); }
+  }
+};
+
+TEST(DetectorCommands, ConfirmedCollisionsGiveTheExpectedVelocityOfAlgorithm1) {
+  struct Want { EscapeCommand c; float y, z; };
+  const Want cases[] = {{EscapeCommand::up, 0.0f, 0.5f}, {EscapeCommand::down, 0.0f, -0.5f},
+                        {EscapeCommand::left, 0.5f, 0.0f}, {EscapeCommand::right, -0.5f, 0.0f}};
+  for (const Want& w : cases) {
+    Link l;
+    l.deliver(frame(1, l.now - 5000, true, w.c));
+    ASSERT_TRUE(l.cmd.demand().active);
+    EXPECT_EQ(l.cmd.demand().command, w.c);
+    EXPECT_FLOAT_EQ(l.cmd.demand().body_velocity_mps.x, 0.0f);
+    EXPECT_FLOAT_EQ(l.cmd.demand().body_velocity_mps.y, w.y);
+    EXPECT_FLOAT_EQ(l.cmd.demand().body_velocity_mps.z, w.z);
+    EXPECT_EQ(l.cmd.stats().accepted, 1u);
+    EXPECT_TRUE(l.cmd.link_alive());
+  }
+}
+
+TEST(DetectorCommands, NoCollisionNoDemand) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, false, EscapeCommand::none));
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_TRUE(l.cmd.link_alive());
+}
+
+TEST(DetectorCommands, EscapeIsHeldForTheMinimumTimeThenReleased) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, true, EscapeCommand::left));
+  l.advance_ms(34);
+  l.deliver(frame(2, l.now - 5000, false, EscapeCommand::none));  // clear already: still held
+  EXPECT_TRUE(l.cmd.demand().active);
+  l.advance_ms(static_cast<uint64_t>(l.p.escape_min_hold_ms) - 40);
+  EXPECT_TRUE(l.cmd.demand().active);
+  l.advance_ms(10);
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.stats().escapes_started, 1u);
+}
+
+TEST(DetectorCommands, CorruptedFrameIsDroppedAndCountedEveryByte) {
+  const auto good = frame(1, 995000, true, EscapeCommand::right);
+  for (size_t i = 0; i < good.size(); ++i) {
+    Link l;
+    auto bad = good;
+    bad[i] ^= 0x10;
+    l.deliver(bad);
+    l.advance_ms(20);
+    EXPECT_FALSE(l.cmd.demand().active) << "acted on a frame corrupted at byte " << i;
+    EXPECT_EQ(l.cmd.stats().accepted, 0u) << "byte " << i;
+    EXPECT_GT(l.cmd.crc_errors() + l.cmd.framing_errors() + l.cmd.link_stats().framing.garbage_bytes, 0u)
+        << "corruption at byte " << i << " went uncounted";
+  }
+}
+
+TEST(DetectorCommands, TruncatedFrameIsDroppedAndCounted) {
+  Link l;
+  auto cut = frame(1, l.now - 5000, true, EscapeCommand::up);
+  cut.resize(cut.size() - 3);
+  l.deliver(cut);
+  l.advance_ms(20);  // the line stays idle: the partial frame is given up
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.link_stats().framing.truncated, 1u);
+  EXPECT_GE(l.cmd.framing_errors(), 1u);
+  // and the next good frame is taken
+  l.deliver(frame(2, l.now - 5000, true, EscapeCommand::up));
+  EXPECT_TRUE(l.cmd.demand().active);
+}
+
+TEST(DetectorCommands, TruncatedFrameFollowedAtOnceByAGoodOne) {
+  Link l;
+  auto bytes = frame(1, l.now - 5000, true, EscapeCommand::up);
+  bytes.resize(20);
+  const auto next = frame(2, l.now - 4000, false, EscapeCommand::none);
+  bytes.insert(bytes.end(), next.begin(), next.end());
+  l.deliver(bytes);
+  EXPECT_FALSE(l.cmd.demand().active);  // the cut one asked for an escape: never acted on
+  EXPECT_EQ(l.cmd.stats().accepted, 1u);
+  EXPECT_EQ(l.cmd.last_result().seq, 2u);
+  EXPECT_GE(l.cmd.crc_errors() + l.cmd.framing_errors(), 1u);
+}
+
+TEST(DetectorCommands, DuplicatedFrameIsCountedAndChangesNothing) {
+  Link l;
+  l.deliver(frame(7, l.now - 5000, false, EscapeCommand::none));
+  const auto dup = frame(7, l.now - 5000, true, EscapeCommand::left);  // same seq, different content
+  l.deliver(dup);
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.stats().duplicates, 1u);
+  EXPECT_EQ(l.cmd.stats().accepted, 1u);
+}
+
+TEST(DetectorCommands, OutOfOrderFrameIsStale) {
+  Link l;
+  l.deliver(frame(10, l.now - 5000, false, EscapeCommand::none));
+  l.advance_ms(10);
+  l.deliver(frame(9, l.now - 40000, true, EscapeCommand::down));
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.stats().stale, 1u);
+}
+
+TEST(DetectorCommands, LateFrameIsStaleEvenWithANewSequenceNumber) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, false, EscapeCommand::none));  // sets the link's delay: 5 ms
+  l.advance_ms(100);
+  // captured 300 ms ago, delivered only now (held up in a buffer somewhere)
+  l.deliver(frame(2, l.now - 300000, true, EscapeCommand::left));
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.stats().stale, 1u);
+  // a fresh one right after is fine
+  l.deliver(frame(3, l.now - 6000, true, EscapeCommand::left));
+  EXPECT_TRUE(l.cmd.demand().active);
+}
+
+TEST(DetectorCommands, InconsistentFrameIsRefused) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, true, EscapeCommand::none));
+  l.deliver(frame(2, l.now - 5000, false, EscapeCommand::right));
+  EXPECT_FALSE(l.cmd.demand().active);
+  EXPECT_EQ(l.cmd.stats().inconsistent, 2u);
+}
+
+TEST(DetectorCommands, SilenceMarksTheLinkDeadWithinItsTimeout) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, false, EscapeCommand::none));
+  l.advance_ms(static_cast<uint64_t>(l.p.link_timeout_ms) - 2);
+  EXPECT_TRUE(l.cmd.link_alive());
+  l.advance_ms(4);
+  EXPECT_FALSE(l.cmd.link_alive());
+  EXPECT_EQ(l.cmd.stats().link_timeouts, 1u);
+  l.deliver(frame(2, l.now - 5000, false, EscapeCommand::none));
+  EXPECT_TRUE(l.cmd.link_alive());
+}
+
+TEST(DetectorCommands, GarbageBetweenFramesDoesNotHideThem) {
+  Link l;
+  std::vector<uint8_t> bytes = {0x00, 0xA5, 0x13, 0xFF, 0xA5, 0x5A, 0x02};
+  const auto f = frame(1, l.now - 5000, true, EscapeCommand::right);
+  bytes.insert(bytes.end(), f.begin(), f.end());
+  l.deliver(bytes);
+  EXPECT_TRUE(l.cmd.demand().active);
+  EXPECT_GT(l.cmd.link_stats().framing.garbage_bytes, 0u);
+}
+
+}  // namespace
