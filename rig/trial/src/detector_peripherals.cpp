@@ -7,7 +7,12 @@ namespace rig::trial {
 
 namespace {
 
-constexpr uint64_t kConfigQuietUs = 1000;  // no SCCB traffic for this long: configured
+// The sensor counts as configured once its registers select the camera
+// port's mode and SCCB has been quiet for kConfigQuietUs (the firmware waits
+// 1 ms after the reset before it writes the mode, so the quiet must be
+// longer than that). Quiet for kConfigGiveUpUs with another mode: an error.
+constexpr uint64_t kConfigQuietUs = 5'000;
+constexpr uint64_t kConfigGiveUpUs = 200'000;
 constexpr uint16_t kShmSlots = 4;
 
 rig::render::CameraParams camera_params(const scenario::CameraSpec& c) {
@@ -50,9 +55,12 @@ bool DetectorPeripherals::poll_configuration(uint64_t now_us, std::string& error
   if (sensor_.stats().resets == 0 || now_us < sensor_.last_access_us() + kConfigQuietUs)
     return true;  // not configured yet
   const auto mode = sensor_.mode();
-  if (!mode.supported) return true;  // still being set up, or a fault the firmware reports
-  if (mode.width != kSensorWidth || mode.height != kSensorHeight ||
-      mode.format != emulators::camera::SensorFormat::yuv422) {
+  const bool ours = mode.supported && mode.width == kSensorWidth &&
+                    mode.height == kSensorHeight &&
+                    mode.format == emulators::camera::SensorFormat::yuv422;
+  if (!ours) {
+    if (now_us < sensor_.last_access_us() + kConfigGiveUpUs) return true;  // still setting up
+    if (!mode.supported) return true;  // a fault the firmware itself must report
     error = "lgmd-detector configured the OV7670 for " + std::to_string(mode.width) + "x" +
             std::to_string(mode.height) + ", the camera port carries 160x120 YUV422";
     return false;

@@ -12,8 +12,9 @@ namespace {
 // Separate streams per device, so adding noise to one never moves another.
 uint64_t derive(uint64_t seed, uint64_t salt) { return seed * 0x9E3779B97F4A7C15ull + salt; }
 
-// The ultrasonic ranger looks straight down from just under the frame.
-const Eigen::Vector3d kRangerOrigin_m{0.0, 0.0, -0.05};
+// The ultrasonic ranger looks straight down from the underside of the frame,
+// inside the hull box (a ray starting on the floor's surface would miss it).
+const Eigen::Vector3d kRangerOrigin_m{0.0, 0.0, -0.03};
 const Eigen::Vector3d kDown{0.0, 0.0, -1.0};
 
 }  // namespace

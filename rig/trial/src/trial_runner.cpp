@@ -218,7 +218,14 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   lc.end_a = "detector";
   lc.end_b = "fc";
   lc.line.baud = sc.detector_link.baud;
-  lc.line.latency_ns = static_cast<links::TimeNs>(std::llround(sc.detector_link.latency_s * 1e9));
+  // Both firmwares run a quantum at the same time, so a byte the detector
+  // finishes inside quantum k can reach the FC in quantum k+1 at the
+  // earliest: the rig adds one quantum of latency to the line (1 ms by
+  // default, deterministic), on top of the scenario's. Without it every byte
+  // would be "late" and delivered at the start of the next quantum instead.
+  lc.line.latency_ns =
+      static_cast<links::TimeNs>(std::llround(sc.detector_link.latency_s * 1e9)) +
+      links::ns_from_us(options.quantum_us);
   lc.a_to_b = faults_from(sc.detector_link.faults);
   lc.seed = sc.seed * 31 + 7;
   std::unique_ptr<links::Link> link;

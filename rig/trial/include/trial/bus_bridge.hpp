@@ -15,26 +15,31 @@ class BusBridge final : public rig::sensor_bus::FrameSink {
   void attach(rig::sensor_bus::SensorBusServer& server) { server_ = &server; }
   rig::process::BusHandler handler() {
     return [this](uint8_t, protocols::lockstep::TimeUs now_us, const protocols::CanFrame& in,
-                  std::vector<protocols::CanFrame>& replies) {
+                  rig::process::BusReplies& replies) {
       replies_ = &replies;
+      now_us_ = now_us;
       server_->receive(in, now_us);
       replies_ = nullptr;
     };
   }
-  // A response the server sends. The rig configures no response delays, so
-  // every response is due during the request it answers and goes back at
-  // once; one sent outside a request (a delayed one) is counted, not lost.
-  void send(const protocols::CanFrame& frame, rig::sensor_bus::TimeUs) override {
-    if (replies_ != nullptr)
-      replies_->push_back(frame);
-    else
+  // A response the server sends while it serves a request goes back with
+  // it, due when the server says (a device fault may delay it). The rig
+  // advances the server only inside requests, so a response sent outside one
+  // cannot happen; were it to, it is counted, not lost silently.
+  void send(const protocols::CanFrame& frame, rig::sensor_bus::TimeUs at_us) override {
+    if (replies_ == nullptr) {
       ++late_responses_;
+      return;
+    }
+    replies_->frames.push_back(frame);
+    if (at_us > now_us_ && at_us > replies_->due_us) replies_->due_us = at_us;
   }
   uint64_t late_responses() const { return late_responses_; }
 
  private:
   rig::sensor_bus::SensorBusServer* server_ = nullptr;
-  std::vector<protocols::CanFrame>* replies_ = nullptr;
+  rig::process::BusReplies* replies_ = nullptr;
+  rig::sensor_bus::TimeUs now_us_ = 0;
   uint64_t late_responses_ = 0;
 };
 
