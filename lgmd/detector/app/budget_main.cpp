@@ -10,8 +10,8 @@ int main() {
               unsigned{detector::kCameraWidth}, unsigned{detector::kCameraHeight},
               kFrameBuffersBytes, kDmaSramBytes / 1024);
   std::printf("  lgmd::Model (<=160x120, runs 99x72) = %7zu bytes\n", kModelBytes);
-  std::printf("  Detector (model + 99x72 input + link queue + state) = %zu bytes\n",
-              kDetectorBytes);
+  std::printf("  Detector (model + <=128x96 input + link queue + state) = %zu bytes (in %zu KiB CCM)\n",
+              kDetectorBytes, kCcmBytes / 1024);
   std::printf("  reserve (stack, libc, drivers)      = %7zu bytes\n", kReserveBytes);
   std::printf("  total                               = %7zu bytes of %zu (%.1f %%), %zu free\n",
               kTotalBytes, kRamBytes, 100.0 * double(kTotalBytes) / double(kRamBytes),

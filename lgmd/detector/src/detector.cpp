@@ -24,6 +24,10 @@ DetectorInit Detector::init() {
   link_ = board_.usart(params_.link_usart);
   sccb_ = board_.i2c(params_.sccb_i2c);
   camera_ = board_.camera();
+  const bool in_place = params_.model_width == kCameraWidth && params_.model_height == kCameraHeight;
+  if (!in_place && (params_.model_width > kMaxDownsampledWidth ||
+                    params_.model_height > kMaxDownsampledHeight))
+    return DetectorInit::bad_params;
   if (!model_.configure(params_.model, params_.model_width, params_.model_height))
     return DetectorInit::bad_params;
   if (!downsampler_.configure(kCameraWidth, kCameraHeight, params_.model_width,

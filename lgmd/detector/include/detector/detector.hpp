@@ -53,6 +53,13 @@ enum class DetectorInit : uint8_t {
   bad_params,    // model size or parameters rejected by lgmd::Model
 };
 
+// The down-sampled model input is held here; a model of the camera's own
+// size (160x120) reads the frame in place and needs none. Bounded so that the
+// whole Detector fits the STM32F407's 64 KiB CCM beside nothing else
+// (detector/memory_budget.hpp), leaving the SRAM to the DCMI buffers.
+constexpr uint16_t kMaxDownsampledWidth = 128;
+constexpr uint16_t kMaxDownsampledHeight = 96;
+
 class Detector {
  public:
   Detector(hal::Board& board, const DetectorParams& params);
@@ -82,7 +89,7 @@ class Detector {
 
   lgmd::Model model_;
   LumaDownsampler downsampler_;
-  uint8_t model_input_[lgmd::Model::max_width * lgmd::Model::max_height] = {};
+  uint8_t model_input_[kMaxDownsampledWidth * kMaxDownsampledHeight] = {};
   TxQueue tx_;
 
   bool camera_ready_ = false;

@@ -10,7 +10,8 @@
 namespace detector {
 
 struct DetectorParams {
-  // Model size.  [px], 1..160 x 1..120 (lgmd::Model's maximum), <= camera size.
+  // Model size.  [px], 1..128 x 1..96 (box down-sampled from the camera's
+  // 160x120), or exactly 160x120 (the frame read in place).
   // Source: Colias LGMD board code, 99x72 (docs/LGMD_MODEL.md).
   uint16_t model_width = lgmd::kDefaultWidth;
   uint16_t model_height = lgmd::kDefaultHeight;

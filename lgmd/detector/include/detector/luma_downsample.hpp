@@ -18,7 +18,7 @@ namespace detector {
 
 class LumaDownsampler {
  public:
-  static constexpr uint16_t kMaxSourceWidth = 640;
+  static constexpr uint16_t kMaxSourceWidth = 160;  // QQVGA, the camera mode
   static constexpr uint16_t kMaxModelWidth = 160;
 
   // False when a size is 0, the model is larger than the source, or a width

@@ -13,6 +13,7 @@ namespace detector::budget {
 
 constexpr size_t kRamBytes = 192 * 1024;
 constexpr size_t kDmaSramBytes = 128 * 1024;
+constexpr size_t kCcmBytes = 64 * 1024;
 // QQVGA YUV422, two buffers (DCMI double-buffer mode: the DMA fills one while
 // the firmware reads the other).
 constexpr size_t kFrameBufferBytes = size_t{kCameraWidth} * kCameraHeight * 2;
@@ -27,5 +28,7 @@ constexpr size_t kTotalBytes = kFrameBuffersBytes + kDetectorBytes + kReserveByt
 
 static_assert(kFrameBuffersBytes <= kDmaSramBytes, "DCMI buffers must fit DMA-reachable SRAM");
 static_assert(kTotalBytes <= kRamBytes, "model and frame buffers must fit the STM32F407's RAM");
+// The board image puts the static Detector (firmware_main.cpp) in CCM.
+static_assert(kDetectorBytes + 1024 <= kCcmBytes, "the Detector must fit the 64 KiB CCM");
 
 }  // namespace detector::budget
