@@ -1,0 +1,105 @@
+#include "emulators/nrf24l01/nrf24l01_emulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace {
+
+using emulators::nrf24l01::Nrf24l01Emulator;
+
+uint8_t xfer(Nrf24l01Emulator& e, uint64_t t, std::vector<uint8_t> tx, std::vector<uint8_t>* rx_out = nullptr) {
+  std::vector<uint8_t> rx(tx.size());
+  e.transfer(t, tx.data(), rx.data(), tx.size());
+  if (rx_out) *rx_out = rx;
+  return rx[0];  // STATUS
+}
+
+// Power up as PTX with auto-ack, ready to send (the bare register sequence).
+void bring_up(Nrf24l01Emulator& e, uint8_t retries = 0x13) {
+  xfer(e, 0, {0x20 | 0x00, 0x0E});  // CONFIG: EN_CRC, CRCO, PWR_UP
+  xfer(e, 0, {0x20 | 0x04, retries});
+  xfer(e, 0, {0x20 | 0x05, 76});
+  xfer(e, 0, {0x20 | 0x06, 0x07});
+  e.set_input_pin(emulators::nrf24l01::kPinCe, true, 2000);
+}
+
+TEST(Nrf24l01Emulator, StatusComesFirstWithResetValues) {
+  Nrf24l01Emulator e(1);
+  std::vector<uint8_t> rx;
+  EXPECT_EQ(xfer(e, 0, {0x00 | 0x07, 0xFF}, &rx), 0x0E);
+  EXPECT_EQ(xfer(e, 0, {0x00 | 0x05, 0xFF}, &rx), 0x0E);
+  EXPECT_EQ(rx[1], 0x02);  // RF_CH reset value
+  xfer(e, 0, {0x00 | 0x10, 0, 0, 0, 0, 0}, &rx);
+  for (int i = 1; i <= 5; ++i) EXPECT_EQ(rx[i], 0xE7);
+}
+
+TEST(Nrf24l01Emulator, PayloadGoesOutAfterSettlingAndAirTime) {
+  Nrf24l01Emulator e(1);
+  bring_up(e);
+  std::vector<uint8_t> payload(33, 0x5A);
+  payload[0] = 0xA0;
+  xfer(e, 10000, payload);
+  e.advance_to(20000);
+  ASSERT_EQ(e.received().size(), 1u);
+  EXPECT_EQ(e.received()[0].received_us, 10000u + 130u + (8u * (1 + 5 + 32 + 2) + 9u));
+  EXPECT_EQ(xfer(e, 20000, {0xFF}) & 0x20, 0x20);  // TX_DS
+  EXPECT_FALSE(e.output_pin(emulators::nrf24l01::kPinIrq));  // IRQ low
+  xfer(e, 20000, {0x20 | 0x07, 0x20});  // clear TX_DS
+  EXPECT_TRUE(e.output_pin(emulators::nrf24l01::kPinIrq));
+}
+
+TEST(Nrf24l01Emulator, NoStationMeansRetriesThenMaxRtAndThePayloadStays) {
+  Nrf24l01Emulator e(1);
+  auto st = e.station();
+  st.channel = 10;  // listening elsewhere
+  e.set_station(0, st);
+  bring_up(e, 0x25);  // ARD 750 us, ARC 5
+  xfer(e, 10000, {0xA0, 1, 2, 3});
+  e.advance_to(30000);
+  EXPECT_EQ(e.attempts(), 6u);  // first try + 5 retries
+  EXPECT_EQ(xfer(e, 30000, {0xFF}) & 0x10, 0x10);  // MAX_RT
+  std::vector<uint8_t> rx;
+  xfer(e, 30000, {0x17, 0}, &rx);
+  EXPECT_EQ(rx[1] & 0x10, 0);  // TX FIFO not empty
+  xfer(e, 30000, {0x08, 0}, &rx);
+  EXPECT_EQ(rx[1] >> 4, 1);    // PLOS_CNT
+  EXPECT_TRUE(e.received().empty());
+}
+
+TEST(Nrf24l01Emulator, WithoutRxAddrP0EqualToTxAddrTheAckIsNeverHeard) {
+  Nrf24l01Emulator e(1);
+  bring_up(e);
+  xfer(e, 0, {0x20 | 0x0A, 1, 2, 3, 4, 5});  // RX_ADDR_P0 differs from TX_ADDR
+  xfer(e, 10000, {0xA0, 9});
+  e.advance_to(30000);
+  EXPECT_EQ(e.received().size(), 1u);               // the station got it once (duplicates dropped)
+  EXPECT_EQ(xfer(e, 30000, {0xFF}) & 0x10, 0x10);  // but the radio saw no ACK
+}
+
+TEST(Nrf24l01Emulator, SameSeedSameLosses) {
+  auto run = [](uint64_t seed) {
+    Nrf24l01Emulator e(seed);
+    auto st = e.station();
+    st.loss_probability = 0.5;
+    e.set_station(0, st);
+    bring_up(e, 0x00);  // no retries
+    std::vector<uint64_t> times;
+    for (int i = 0; i < 40; ++i) {
+      const uint64_t t = 10000u + 5000u * i;
+      xfer(e, t, {0xFF});
+      xfer(e, t, {0x20 | 0x07, 0x70});
+      xfer(e, t, {0xE1});
+      xfer(e, t, {0xA0, static_cast<uint8_t>(i)});
+    }
+    e.advance_to(400000);
+    for (const auto& p : e.received()) times.push_back(p.received_us);
+    return times;
+  };
+  const auto a = run(8);
+  EXPECT_EQ(a, run(8));
+  EXPECT_GT(a.size(), 8u);
+  EXPECT_LT(a.size(), 32u);
+}
+
+}  // namespace
