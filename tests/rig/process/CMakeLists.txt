@@ -23,3 +23,11 @@ add_dependencies(rig_process_test echo_firmware hang_firmware crash_firmware exi
                  camera_firmware rig_process_guard_helper)
 rig_warnings(rig_process_test)
 gtest_discover_tests(rig_process_test PROPERTIES LABELS trial TIMEOUT 60)
+
+# The same process with its sensor bus on vcan0 (label socketcan).
+add_executable(rig_process_socketcan_test socketcan_process_test.cpp)
+target_link_libraries(rig_process_socketcan_test PRIVATE rig_process hal emulators_bus protocols GTest::gtest_main)
+target_compile_definitions(rig_process_socketcan_test PRIVATE ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>")
+add_dependencies(rig_process_socketcan_test echo_firmware)
+rig_warnings(rig_process_socketcan_test)
+gtest_discover_tests(rig_process_socketcan_test PROPERTIES LABELS socketcan TIMEOUT 120)
