@@ -142,9 +142,12 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   auto fw = rig::process::FirmwareProcess::launch(spec, error);
   if (!fw) return fail(error);
   fw->set_bus_handler([&](uint8_t, TimeUs now_us, const protocols::CanFrame& in,
-                          std::vector<protocols::CanFrame>& replies) {
+                          rig::process::BusReplies& replies) {
     server.receive(in, now_us);
-    for (const auto& f : responses.frames) replies.push_back(f.frame);
+    for (const auto& f : responses.frames) {
+      replies.frames.push_back(f.frame);
+      if (f.at_us > now_us && f.at_us > replies.due_us) replies.due_us = f.at_us;
+    }
     responses.frames.clear();
   });
 

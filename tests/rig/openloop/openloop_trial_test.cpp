@@ -136,6 +136,32 @@ TEST(OpenloopTrial, LinkBudgetHoldsForAMinuteAt30Fps) {
               static_cast<unsigned long long>(worst), s.heartbeats.size());
 }
 
+TEST(OpenloopTrial, SameInputsGiveTheSameBytes) {
+  const std::string video = make_stimulus("twice", 30);
+  openloop::OpenloopSummary a, b;
+  std::ostringstream out, err;
+  ASSERT_EQ(openloop::run_openloop(
+                openloop_test::trial_options(video, testing::TempDir() + "/twice_a.csv"), out, err, &a),
+            0)
+      << err.str();
+  ASSERT_EQ(openloop::run_openloop(
+                openloop_test::trial_options(video, testing::TempDir() + "/twice_b.csv"), out, err, &b),
+            0)
+      << err.str();
+  EXPECT_EQ(openloop_test::read_text(testing::TempDir() + "/twice_a.csv"),
+            openloop_test::read_text(testing::TempDir() + "/twice_b.csv"));
+  ASSERT_EQ(a.decoded.size(), b.decoded.size());
+  for (size_t k = 0; k < a.decoded.size(); ++k) {
+    // Timing fields too: processing time comes from the lockstep clock.
+    EXPECT_EQ(a.decoded[k].capture_time_us, b.decoded[k].capture_time_us) << k;
+    EXPECT_EQ(a.decoded[k].processing_time_us, b.decoded[k].processing_time_us) << k;
+    EXPECT_EQ(a.decoded[k].status, b.decoded[k].status) << k;
+    EXPECT_EQ(a.result_done_us[k], b.result_done_us[k]) << k;
+  }
+  EXPECT_EQ(a.heartbeat_done_us, b.heartbeat_done_us);
+  EXPECT_EQ(a.sccb_writes, b.sccb_writes);
+}
+
 TEST(OpenloopTrial, BadInputIsAClearErrorAndLeavesNoCsv) {
   const std::string csv = testing::TempDir() + "/bad.csv";
   fs::remove(csv);
