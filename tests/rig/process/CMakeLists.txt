@@ -31,3 +31,12 @@ target_compile_definitions(rig_process_socketcan_test PRIVATE ECHO_FIRMWARE="$<T
 add_dependencies(rig_process_socketcan_test echo_firmware)
 rig_warnings(rig_process_socketcan_test)
 gtest_discover_tests(rig_process_socketcan_test PROPERTIES LABELS socketcan TIMEOUT 120)
+
+# What a quantum costs (prints figures; not a test).
+if(RIG_BUILD_BENCHMARKS AND TARGET benchmark::benchmark)
+  add_executable(rig_process_bench lockstep_bench.cpp)
+  target_link_libraries(rig_process_bench PRIVATE rig_process emulators_bus protocols benchmark::benchmark)
+  target_compile_definitions(rig_process_bench PRIVATE ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>")
+  add_dependencies(rig_process_bench echo_firmware)
+  rig_warnings(rig_process_bench)
+endif()
