@@ -117,7 +117,7 @@ void SensorBusServer::answer_bad_header(const protocols::CanFrame& frame,
   r.status = BusReply::bad_request;
   r.rx_len = 0;
   ++stats_.bad_requests;
-  emit(r, now_us + global_delay_us_);
+  respond(r, now_us, global_delay_us_);
 }
 
 void SensorBusServer::serve(const protocols::SensorRequest& q, TimeUs now_us) {
@@ -134,6 +134,7 @@ void SensorBusServer::serve(const protocols::SensorRequest& q, TimeUs now_us) {
   if (fault.silent) {
     ++stats_.silenced;
     ++stats_.faults_applied;
+    out_.no_response(q.node, q.txn, now_us);
     return;
   }
 
@@ -159,14 +160,21 @@ void SensorBusServer::serve(const protocols::SensorRequest& q, TimeUs now_us) {
   }
   count_reply(reply);
 
-  const uint64_t delay_us = global_delay_us_ + fault.response_delay_us;
   if (fault.response_delay_us > 0) ++stats_.faults_applied;
+  respond(r, now_us, global_delay_us_ + fault.response_delay_us);
+}
+
+void SensorBusServer::respond(const protocols::SensorResponse& r, TimeUs now_us, uint64_t delay_us) {
   if (delay_us == 0) {
     emit(r, now_us);
     return;
   }
   ++stats_.delayed;
   const TimeUs due = now_us + delay_us;
+  if (!hold_delayed_) {
+    emit(r, due);
+    return;
+  }
   auto at = pending_.end();
   while (at != pending_.begin() && std::prev(at)->due_us > due) --at;
   pending_.insert(at, PendingResponse{due, r});

@@ -65,13 +65,36 @@ TEST(DeviceFaults, ASilentDeviceGetsNoResponseAtAll) {
   DeviceFault silent;
   silent.silent = true;
   rig.server.set_fault({SensorBusId::i2c1, 0x68}, silent);
-  EXPECT_FALSE(transact(rig.server, rig.bus, i2c_read(1, 0x68, 0x3B, 6), 0));
+  EXPECT_FALSE(transact(rig.server, rig.bus, i2c_read(1, 0x68, 0x3B, 6), 25));
   EXPECT_TRUE(rig.bus.frames.empty());
   EXPECT_EQ(rig.server.stats().silenced, 1u);
+  EXPECT_EQ(rig.imu.calls, 0);
+  // The transport hears that no answer will come, to tell the master at once.
+  ASSERT_EQ(rig.bus.unanswered.size(), 1u);
+  EXPECT_EQ(rig.bus.unanswered[0].node, protocols::sensor_node::flight_controller);
+  EXPECT_EQ(rig.bus.unanswered[0].txn, 1);
+  EXPECT_EQ(rig.bus.unanswered[0].at_us, 25u);
 }
 
-TEST(DeviceFaults, ADelayedResponseIsDueLaterAndLeavesOnlyWhenTimeGetsThere) {
+TEST(DeviceFaults, ADelayedResponseLeavesWithItsRequestStampedWithItsDueTime) {
   Rig rig;
+  DeviceFault slow;
+  slow.response_delay_us = 700;
+  rig.server.set_fault({SensorBusId::i2c1, 0x68}, slow);
+  const auto r = transact(rig.server, rig.bus, i2c_read(1, 0x68, 0x3B, 6), 1'000);
+  ASSERT_TRUE(r) << "in lockstep the response goes back inside the request's receive()";
+  EXPECT_EQ(r->status, BusReply::ack);
+  ASSERT_EQ(rig.bus.frames.size(), protocols::sensor_frames_for(6));
+  for (const FrameQueue::Timed& t : rig.bus.frames) EXPECT_EQ(t.at_us, 1'700u);
+  TimeUs due = 0;
+  EXPECT_FALSE(rig.server.next_due_us(due)) << "nothing held";
+  EXPECT_EQ(rig.imu.calls, 1);
+  EXPECT_EQ(rig.server.stats().delayed, 1u);
+}
+
+TEST(DeviceFaults, AHeldDelayedResponseLeavesOnlyWhenTimeGetsThere) {
+  Rig rig;
+  rig.server.set_hold_delayed_responses(true);
   DeviceFault slow;
   slow.response_delay_us = 700;
   rig.server.set_fault({SensorBusId::i2c1, 0x68}, slow);
@@ -88,8 +111,9 @@ TEST(DeviceFaults, ADelayedResponseIsDueLaterAndLeavesOnlyWhenTimeGetsThere) {
   EXPECT_EQ(rig.server.stats().delayed, 1u);
 }
 
-TEST(DeviceFaults, DelayedResponsesLeaveInDueOrderBeforeALaterFrameIsHandled) {
+TEST(DeviceFaults, HeldResponsesLeaveInDueOrderBeforeALaterFrameIsHandled) {
   Rig rig;
+  rig.server.set_hold_delayed_responses(true);
   rig.server.set_response_delay_us(100);
   DeviceFault slower;
   slower.response_delay_us = 400;  // on top of the server's 100

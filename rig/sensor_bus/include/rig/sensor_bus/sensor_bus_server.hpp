@@ -44,7 +44,7 @@ struct ServerStats {
   uint64_t replies_nack_data = 0;
   uint64_t replies_stuck = 0;
   uint64_t silenced = 0;         // requests left unanswered by a `silent` fault
-  uint64_t delayed = 0;          // responses held by a response delay
+  uint64_t delayed = 0;          // responses due later than their request's bus time
   uint64_t faults_applied = 0;   // DeviceFault knobs that changed a reply or its time
   uint64_t unencodable = 0;      // responses the encoder refused (never expected)
   // Sum over the per-node assemblers (protocols::SensorAssemblerStats).
@@ -70,13 +70,20 @@ class SensorBusServer {
   void clear_fault(const DeviceKey& device);
   // Added to every response's due time (a slow bridge). Unit: us.
   void set_response_delay_us(uint64_t delay_us) { global_delay_us_ = delay_us; }
+  // How a delayed response leaves. false (the default, for lockstep): at
+  // once, inside the receive() of its request, stamped with its due time, so
+  // the transport can hand it back with that request (a BusReplyDue ahead
+  // of it). true: held in the server until advance_to() reaches its due time
+  // (for a transport that puts frames on a bus in real time).
+  void set_hold_delayed_responses(bool hold) { hold_delayed_ = hold; }
 
   // One frame from a node, seen on the bus at simulated time now_us (the
-  // node's BusTime for its request). A response due by now_us goes out at once.
+  // node's BusTime for its request). Its response, if any, goes to the sink
+  // before this returns (unless held, above).
   void receive(const protocols::CanFrame& frame, TimeUs now_us);
-  // Sends the delayed responses due at or before now_us.
+  // Sends the held responses due at or before now_us.
   void advance_to(TimeUs now_us);
-  // When the next delayed response is due (for the scheduler), if any.
+  // When the next held response is due (for the scheduler), if any.
   bool next_due_us(TimeUs& out) const;
 
   // A node restarted: forget its transaction in progress and its last one.
@@ -99,6 +106,7 @@ class SensorBusServer {
   protocols::BusReply run_spi(const protocols::SensorRequest& q, protocols::SensorResponse& r, TimeUs now_us);
   protocols::BusReply run_gpio(const protocols::SensorRequest& q, protocols::SensorResponse& r, TimeUs now_us);
   void answer_bad_header(const protocols::CanFrame& frame, const protocols::SensorCanId& id, TimeUs now_us);
+  void respond(const protocols::SensorResponse& response, TimeUs now_us, uint64_t delay_us);
   void emit(const protocols::SensorResponse& response, TimeUs at_us);
   void count_reply(protocols::BusReply reply);
 
@@ -111,6 +119,7 @@ class SensorBusServer {
   std::map<uint8_t, protocols::SensorRequestAssembler> assemblers_;  // by node id
   std::deque<PendingResponse> pending_;  // sorted by due time, stable
   uint64_t global_delay_us_ = 0;
+  bool hold_delayed_ = false;
   ServerStats stats_;
 };
 
