@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <optional>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ constexpr const char* kUsage =
     "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
     "                           (default: beside lgmd-rig)\n"
     "  --quantum-us N           run: lockstep quantum and physics step (default 1000)\n"
+    "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  -h, --help               this text\n"
@@ -58,6 +60,7 @@ struct Options {
   std::string out_dir;
   std::string firmware_dir;
   uint32_t quantum_us = 1000;
+  std::optional<double> duration_s;
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
 };
@@ -84,7 +87,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
     }
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
-                             a == "--min-pass";
+                             a == "--min-pass" || a == "--duration-s";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -102,6 +105,14 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.seed = v;
+    } else if (a == "--duration-s") {
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !(v >= 0.01 && v <= 3600.0)) {
+        error = std::string("--duration-s '") + argv[i] + "': expected seconds in [0.01, 3600]";
+        return false;
+      }
+      o.duration_s = v;
     } else if (a == "--seeds" || a == "--min-pass") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
@@ -200,6 +211,8 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
     std::fprintf(stderr, "%s", diag.joined().c_str());
     return 1;
   }
+  rig::scenario::Scenario sc = *scenario;
+  if (o.duration_s) sc.duration_s = *o.duration_s;
   rig::trial::TrialOptions t;
   t.out_dir = out_dir.empty() ? "out/" + scenario->name : out_dir;
   t.seed = seed;
@@ -208,7 +221,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
   std::string error;
-  const auto report = rig::trial::run_trial(*scenario, t, error);
+  const auto report = rig::trial::run_trial(sc, t, error);
   if (!report) {
     std::fprintf(stderr, "lgmd-rig run %s: %s\n", scenario->name.c_str(), error.c_str());
     return 1;

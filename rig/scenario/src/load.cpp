@@ -185,10 +185,10 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
   }
   if (auto lgmd = top.opt_map("lgmd")) {
     s.lgmd.avoidance = lgmd->bool_or("avoidance", true);
-    const std::string params = lgmd->string_or("params", "");
-    s.lgmd.params_file = resolve_relative(path, params);
-    if (!params.empty() && !fs::exists(s.lgmd.params_file))
-      lgmd->error("params", "no parameter file at " + s.lgmd.params_file);
+    if (lgmd->has("params"))
+      lgmd->error("params",
+                  "not supported yet: lgmd-detector runs its compiled-in lgmd::Params, and no "
+                  "message carries parameters to it (use lgmd-replay --params for the model alone)");
     lgmd->finish();
   }
   if (auto pass = top.opt_map("pass")) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
 
 #include "lgmd/params.hpp"
 #include "protocols/detector_link.hpp"
@@ -321,6 +322,13 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
     if (det_io->streaming() && det_io->next_frame_us() <= t_next) {
       const TimeUs before = det_io->next_frame_us();
       det_io->deliver_frame(state, *det);
+      const uint32_t n = det_io->frames_delivered();
+      if (options.save_camera_every > 0 && n > 0 && (n - 1) % options.save_camera_every == 0) {
+        char name[48];
+        std::snprintf(name, sizeof name, "frame_%05u.png", n - 1);
+        fs::create_directories(out / "camera", ec);
+        cv::imwrite((out / "camera" / name).string(), det_io->last_image());
+      }
       if (det_io->next_frame_us() <= before) {  // the injector must move on
         o.firmware_failure = "camera: the frame schedule did not advance";
         failed = true;

@@ -2,3 +2,12 @@ add_executable(rig_trial_test verdict_test.cpp plots_test.cpp)
 target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTest::gtest_main)
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
+
+# Whole-system trials (label "trial"): both firmware processes, the Bullet
+# world and every emulator, through lgmd-rig.
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  add_test(NAME trial.determinism
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:lgmd-rig>
+                   hover-push-left ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+  set_tests_properties(trial.determinism PROPERTIES LABELS trial TIMEOUT 600)
+endif()

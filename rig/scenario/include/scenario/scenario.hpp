@@ -82,7 +82,6 @@ enum class SensorBus { internal, socketcan };
 
 struct LgmdSpec {
   bool avoidance = true;        // false: the FC ignores escape commands (a control run)
-  std::string params_file;      // optional lgmd::Params YAML, relative to the scenario file
 };
 
 // What a collision does to the verdict: forbidden (the normal trial),

@@ -35,6 +35,9 @@ struct TrialOptions {
   uint32_t reply_timeout_ms = 5000;    // wall bound on a firmware's answer
   double stop_after_collision_s = 0.5;
   bool write_plots = true;
+  // Every n-th camera frame is saved as out/camera/frame_NNNNN.png (what the
+  // detector's sensor saw); 0: none.
+  uint32_t save_camera_every = 30;
 };
 
 struct TrialReport {
