@@ -6,15 +6,14 @@
 namespace rig::render {
 namespace {
 
-// A 32-bit integer hash (Chris Wellons' "lowbias32") of a lattice cell:
-// deterministic value noise without any generator state.
+// A lattice cell's hash: one multiply per coordinate, then a 32-bit
+// xorshift-multiply finaliser (the second half of MurmurHash3's fmix32).
+// Deterministic value noise without any generator state.
 uint32_t hash_cell(int64_t x, int64_t y, uint32_t seed) {
-  uint32_t h = seed * 0x9E3779B9u ^ static_cast<uint32_t>(x) * 0x85EBCA6Bu ^ static_cast<uint32_t>(y) * 0xC2B2AE35u;
+  uint32_t h = static_cast<uint32_t>(x) * 0x8DA6B343u ^ static_cast<uint32_t>(y) * 0xD8163841u ^ seed * 0xCB1AB31Fu;
   h ^= h >> 16;
-  h *= 0x7FEB352Du;
-  h ^= h >> 15;
-  h *= 0x846CA68Bu;
-  h ^= h >> 16;
+  h *= 0x85EBCA6Bu;
+  h ^= h >> 13;
   return h;
 }
 
