@@ -7,6 +7,9 @@
 //     'W' I2C1 write 0x6B <- 0x01 at 0x68     -> status
 //     'N' I2C1 read at 0x50 (nobody there)    -> status
 //     'S' USART1 state                         -> status
+//     'P' PWM channel 2 <- 1500 us             -> 'p'
+//     'L' GPIO led_status <- high, then low     -> 'l'
+//     'R' GPIO radio_irq level                 -> 0 or 1
 //   and 'X' once, on its own, when USART1's other end hangs up.
 // It polls every 10 us of simulated time and returns when the board stops.
 #include "hal/board.hpp"
@@ -50,6 +53,20 @@ void command(hal::Board& board, hal::Uart& reply, uint8_t cmd) {
     }
     case 'S':
       put(reply, static_cast<uint8_t>(board.usart(1)->state()));
+      break;
+    case 'P':
+      board.pwm()->configure(400);
+      board.pwm()->set_pulse_us(2, 1500);
+      put(reply, 'p');
+      break;
+    case 'L':
+      board.gpio()->write(hal::Pin::led_status, true);
+      board.clock().sleep_until_us(board.clock().now_us() + 5);
+      board.gpio()->write(hal::Pin::led_status, false);
+      put(reply, 'l');
+      break;
+    case 'R':
+      put(reply, board.gpio()->read(hal::Pin::radio_irq) ? 1 : 0);
       break;
     default:
       put(reply, '?');

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <utility>
 
+#include "hal/gpio.hpp"
 #include "hal/status.hpp"
 #include "rig/process/camera_writer.hpp"
 #include "test_sensor_server.hpp"
@@ -220,6 +221,57 @@ TEST(FirmwareProcess, ALateReplyHoldsTheMasterAndASilentDeviceTimesOut) {
   ASSERT_EQ(silent.size(), 10u);
   EXPECT_EQ(silent[0], static_cast<uint8_t>(hal::Status::timeout));
   EXPECT_EQ(le64(&silent[2]), 1000u);  // the firmware's timeout, in simulated time
+}
+
+TEST(FirmwareProcess, PwmAndPinOutputsCarryTheirSimulatedTimes) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  std::string error;
+  const uint8_t p = 'P', l = 'L';
+  ASSERT_TRUE(fw->deliver_usart(3, &p, 1, 200, kSpacingNs, error));
+  ASSERT_TRUE(fw->deliver_usart(3, &l, 1, 600, kSpacingNs, error));
+  const rp::QuantumResult r = fw->run_until(1000);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.done.n_pwm_events, 1u);
+  EXPECT_EQ(r.done.pwm_events[0].channel, 2);
+  EXPECT_EQ(r.done.pwm_events[0].pulse_us, 1500);
+  EXPECT_GE(r.done.pwm_events[0].time_us, 200u);
+  EXPECT_LT(r.done.pwm_events[0].time_us, 210u);
+  ASSERT_EQ(r.done.n_pin_events, 2u);
+  EXPECT_EQ(r.done.pin_events[0].pin, static_cast<uint8_t>(hal::Pin::led_status));
+  EXPECT_TRUE(r.done.pin_events[0].high);
+  EXPECT_GE(r.done.pin_events[0].time_us, 600u);
+  EXPECT_LT(r.done.pin_events[0].time_us, 610u);
+  EXPECT_FALSE(r.done.pin_events[1].high);
+  EXPECT_EQ(r.done.pin_events[1].time_us, r.done.pin_events[0].time_us + 5);
+}
+
+TEST(FirmwareProcess, InputPinEdgesShowAtTheirTime) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  fw->deliver_pin({static_cast<uint8_t>(hal::Pin::radio_irq), true, 2500});
+  EXPECT_EQ(command(*fw, 'R', 1500, 3000), std::vector<uint8_t>{0});  // read at ~1500: still low
+  EXPECT_EQ(command(*fw, 'R', 3500, 6000), std::vector<uint8_t>{1});
+}
+
+TEST(FirmwareProcess, GpioOverTheSensorBus) {
+  rp::FirmwareSpec spec = echo_spec();
+  spec.extra_args.push_back("--gpio=can1");
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  auto server = std::make_shared<SensorServer>();
+  fw->set_bus_handler([server](uint8_t bus, uint64_t t, const protocols::CanFrame& in,
+                               rp::BusReplies& out) { (*server)(bus, t, in, out); });
+  EXPECT_EQ(command(*fw, 'L', 500, 3000), std::vector<uint8_t>{'l'});
+  ASSERT_EQ(server->pin_writes.size(), 2u);
+  EXPECT_EQ(server->pin_writes[0].pin, static_cast<uint8_t>(hal::Pin::led_status));
+  EXPECT_EQ(server->pin_writes[0].level, 1);
+  EXPECT_GE(server->pin_writes[0].time_us, 500u);
+  EXPECT_LT(server->pin_writes[0].time_us, 510u);
+  EXPECT_EQ(server->pin_writes[1].level, 0);
+  EXPECT_EQ(server->pin_writes[1].time_us, server->pin_writes[0].time_us + 5);
+  server->pins[static_cast<uint8_t>(hal::Pin::radio_irq)] = 1;
+  EXPECT_EQ(command(*fw, 'R', 3500, 6000), std::vector<uint8_t>{1});
 }
 
 TEST(FirmwareProcess, HangUpOfTheOtherEndIsReported) {

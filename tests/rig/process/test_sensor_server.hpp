@@ -40,6 +40,13 @@ struct SensorServer {
   std::vector<uint64_t> request_times_us;
   SensorServer() { bus.attach(target); }
 
+  struct PinWrite {
+    uint8_t pin;
+    uint8_t level;
+    uint64_t time_us;
+  };
+  std::vector<PinWrite> pin_writes;
+  uint8_t pins[8] = {};
   uint64_t delay_us = 0;  // injected: the reply is complete this much later
   bool silent = false;    // injected: no reply at all
 
@@ -58,7 +65,15 @@ struct SensorServer {
     resp.op = req.op;
     resp.bus = req.bus;
     resp.address = req.address;
-    const auto reply = bus.transfer(now_us, req.address, req.tx, req.tx_len, resp.rx, req.rx_len);
+    emulators::bus::Reply reply = emulators::bus::Reply::ack;
+    if (req.op == protocols::SensorOp::gpio_write) {
+      pin_writes.push_back({req.address, req.tx[0], now_us});
+      pins[req.address & 7] = req.tx[0];
+    } else if (req.op == protocols::SensorOp::gpio_read) {
+      resp.rx[0] = pins[req.address & 7];
+    } else {
+      reply = bus.transfer(now_us, req.address, req.tx, req.tx_len, resp.rx, req.rx_len);
+    }
     resp.status = static_cast<protocols::BusReply>(reply);
     resp.rx_len = reply == emulators::bus::Reply::ack ? req.rx_len : 0;
     protocols::CanFrame frames[protocols::kSensorMaxFrames];
