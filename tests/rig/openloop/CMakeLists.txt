@@ -38,4 +38,6 @@ target_link_libraries(openloop_stimuli_test PRIVATE openloop_trial_support GTest
 add_dependencies(openloop_stimuli_test lgmd-detector)
 target_compile_definitions(openloop_stimuli_test PRIVATE LGMD_STIMULI_DIR="${LGMD_STIMULI_DIR}")
 rig_warnings(openloop_stimuli_test)
-gtest_discover_tests(openloop_stimuli_test PROPERTIES LABELS "trial;stimuli" DISCOVERY_TIMEOUT 30)
+# One CTest test for the six (gtest_discover_tests cannot carry two labels).
+add_test(NAME openloop_shared_stimuli COMMAND openloop_stimuli_test)
+set_tests_properties(openloop_shared_stimuli PROPERTIES LABELS "trial;stimuli" TIMEOUT 600)
