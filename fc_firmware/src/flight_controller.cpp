@@ -130,6 +130,7 @@ void FlightController::step() {
   const uint32_t c0 = board_.cycles().cycles();
   const hal::TimeUs now = board_.clock().now_us();
   read_sensors(now);
+  poll_console();
   if (detector_uart_ != nullptr) commands_.poll(*detector_uart_, now);
   commands_.update(now);
 
@@ -222,6 +223,105 @@ void FlightController::send_telemetry(hal::TimeUs) {
   uint8_t frame[protocols::kNrf24MaxPayloadBytes];
   const size_t n = telemetry_.next(snapshot(), frame, sizeof frame);
   if (n > 0 && radio_.send(frame, n)) ++telemetry_sent_;
+}
+
+void FlightController::poll_console() {
+  if (console_uart_ == nullptr) return;
+  uint8_t buf[32];
+  for (size_t n = console_uart_->read(buf, sizeof buf); n > 0; n = console_uart_->read(buf, sizeof buf)) {
+    for (size_t i = 0; i < n; ++i) {
+      const char ch = static_cast<char>(buf[i]);
+      if (ch == '\n' || ch == '\r') {
+        if (console_overflow_) {
+          console_.text("error: line longer than ").number(static_cast<int64_t>(sizeof console_line_)).text(" characters");
+          console_.send(console_uart_);
+        } else if (console_len_ > 0) {
+          execute(console::parse_command(console_line_, console_len_));
+        }
+        console_len_ = 0;
+        console_overflow_ = false;
+      } else if (console_len_ < sizeof console_line_) {
+        console_line_[console_len_++] = ch;
+      } else {
+        console_overflow_ = true;
+      }
+    }
+  }
+}
+
+void FlightController::execute(const console::Command& c) {
+  using console::CommandKind;
+  auto reply_error = [&](const char* what) {
+    console_.text("error: ").text(what);
+    console_.send(console_uart_);
+  };
+  const float alt_min = 0.3f, alt_max = params_.flow_max_height_m;
+  auto altitude_ok = [&](float a) {
+    if (a >= alt_min && a <= alt_max) return true;
+    console_.text("error: altitude ").number(static_cast<int64_t>(a * 100.0f)).text(" cm out of range [")
+        .number(static_cast<int64_t>(alt_min * 100.0f)).text(", ").number(static_cast<int64_t>(alt_max * 100.0f))
+        .text("] cm");
+    console_.send(console_uart_);
+    return false;
+  };
+  auto install = [&](const mission::Mission& m, const char* what) {
+    if (!sequencer_.set_mission(m)) { reply_error("mission can only change on the ground"); return; }
+    console_.text("ok mission ").text(what).text(" legs=").number(m.count)
+        .text(" altitude_cm=").number(static_cast<int64_t>(m.altitude_m * 100.0f));
+    console_.send(console_uart_);
+  };
+  switch (c.kind) {
+    case CommandKind::empty: return;
+    case CommandKind::invalid: reply_error(c.error); return;
+    case CommandKind::arm:
+      if (!sequencer_.request_arm()) { reply_error("arm: already armed or flying"); return; }
+      console_.text("ok arm: arming once the pre-arm checks pass (failsafe flags now ")
+          .hex16(decision_.flags).text(")");
+      console_.send(console_uart_);
+      return;
+    case CommandKind::avoid:
+      sequencer_.set_avoidance(c.on);
+      console_.text("ok avoid ").text(c.on ? "on" : "off");
+      console_.send(console_uart_);
+      return;
+    case CommandKind::mission_hover: {
+      if (!altitude_ok(c.value[0])) return;
+      mission::Mission m;
+      m.altitude_m = c.value[0];
+      m.land_at_end = false;
+      m.add({mission::LegKind::hover, 0.0f, 0.0f, 1e9f, 0.0f});
+      install(m, "hover");
+      return;
+    }
+    case CommandKind::mission_forward: {
+      if (!altitude_ok(c.value[0])) return;
+      if (c.value[1] < 0.0f || c.value[1] > 2.0f) { reply_error("mission forward: speed out of range [0, 2] m/s"); return; }
+      if (c.value[2] < 0.0f) { reply_error("mission forward: start time must be >= 0 s"); return; }
+      mission::Mission m;
+      m.altitude_m = c.value[0];
+      m.land_at_end = false;
+      m.add({mission::LegKind::hover_until, 0.0f, 0.0f, c.value[2], 0.0f});
+      m.add({mission::LegKind::hold_velocity, c.value[1], 0.0f, 1e9f, 0.0f});
+      install(m, "forward");
+      return;
+    }
+    case CommandKind::mission_waypoints:
+      if (!altitude_ok(c.value[0])) return;
+      console_mission_ = mission::Mission{};
+      console_mission_.altitude_m = c.value[0];
+      console_mission_.land_at_end = false;
+      install(console_mission_, "waypoints");
+      return;
+    case CommandKind::waypoint:
+      if (console_mission_.altitude_m <= 0.0f) { reply_error("waypoint before 'mission waypoints ALT_M'"); return; }
+      if (c.value[2] != 0.0f && !altitude_ok(c.value[2])) return;
+      if (!console_mission_.add({mission::LegKind::waypoint, c.value[0], c.value[1], 0.0f, c.value[2]})) {
+        reply_error("waypoint: the mission is full (16 legs)");
+        return;
+      }
+      install(console_mission_, "waypoints");
+      return;
+  }
 }
 
 void FlightController::report_changes(hal::TimeUs now) {

@@ -11,12 +11,15 @@
 //                 mixer -> four ESC pulses
 //   every 5th     PX4Flow integral frame (100 Hz) -> velocity correction
 //   at telemetry_rate_hz  one telemetry frame to the nRF24L01
+//   every cycle   debug console (USART3): commands in (fc/console/command_parser.hpp),
+//                 boot report, phase and failsafe changes out
 // cycle() paces it: sleep_until_us(next tick), then step(); a tick already
 // past counts as an overrun and the schedule restarts from now (it never
 // tries to catch up with a burst of cycles).
 #include <cstdint>
 
 #include "fc/command/detector_commands.hpp"
+#include "fc/console/command_parser.hpp"
 #include "fc/console/console.hpp"
 #include "fc/control/attitude_controller.hpp"
 #include "fc/control/mixer.hpp"
@@ -45,6 +48,8 @@ class FlightController {
   void init();
   void cycle();
   void step();
+  // What the console's "arm" does: arm as soon as the pre-arm checks pass.
+  bool request_arm() { return sequencer_.request_arm(); }
 
   // --- inspection (telemetry, tests) ---
   const estimation::StateEstimate& estimate() const { return estimator_.state(); }
@@ -69,6 +74,8 @@ class FlightController {
   void read_sensors(hal::TimeUs now);
   void send_telemetry(hal::TimeUs now);
   void report_changes(hal::TimeUs now);
+  void poll_console();
+  void execute(const console::Command& c);
 
   hal::Board& board_;
   Params params_;
@@ -95,6 +102,10 @@ class FlightController {
   control::Mixer mixer_;
   telemetry::TelemetryCycle telemetry_;
   console::LineWriter console_;
+  char console_line_[96] = {};
+  size_t console_len_ = 0;
+  bool console_overflow_ = false;
+  mission::Mission console_mission_{};  // a waypoint mission being typed in
 
   failsafe::Decision decision_{};
   control::MotorOutput motors_{};

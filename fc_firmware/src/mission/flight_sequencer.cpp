@@ -19,13 +19,26 @@ Vec3 heading_to_world(float yaw, float x, float y) {
 
 }  // namespace
 
-void FlightSequencer::begin_leg(const estimation::StateEstimate& est) {
-  leg_elapsed_s_ = 0.0f;
-  hold_point_ = {est.position_m.x, est.position_m.y, p_.takeoff_height_m};
+bool FlightSequencer::set_mission(const Mission& m) {
+  if (phase_ != Phase::idle && phase_ != Phase::esc_arming && phase_ != Phase::landed) return false;
+  mission_ = m;
+  return true;
 }
 
-bool FlightSequencer::leg_done(const estimation::StateEstimate& est) const {
+bool FlightSequencer::request_arm() {
+  if (phase_ != Phase::idle) return false;
+  arm_requested_ = true;
+  return true;
+}
+
+void FlightSequencer::begin_leg(const estimation::StateEstimate& est) {
+  leg_elapsed_s_ = 0.0f;
+  hold_point_ = {est.position_m.x, est.position_m.y, altitude_m()};
+}
+
+bool FlightSequencer::leg_done(const estimation::StateEstimate& est, hal::TimeUs now_us) const {
   const Leg& leg = mission_.legs[leg_];
+  if (leg.kind == LegKind::hover_until) return static_cast<float>(now_us) * 1e-6f >= leg.duration_s;
   if (leg.kind == LegKind::waypoint) {
     const float dx = leg.x - est.position_m.x, dy = leg.y - est.position_m.y;
     return std::sqrt(dx * dx + dy * dy) < p_.waypoint_radius_m;
@@ -40,7 +53,8 @@ Setpoint FlightSequencer::leg_setpoint() const {
   sp.max_speed_mps = p_.cruise_speed_mps > 0.1f ? p_.cruise_speed_mps : 0.1f;
   const Leg& leg = mission_.legs[leg_];
   switch (leg.kind) {
-    case LegKind::hover: sp.horizontal = HorizontalMode::position; break;
+    case LegKind::hover:
+    case LegKind::hover_until: sp.horizontal = HorizontalMode::position; break;
     case LegKind::hold_velocity:
       sp.horizontal = HorizontalMode::velocity;
       sp.velocity_mps = heading_to_world(yaw0_, leg.x, leg.y);
@@ -52,7 +66,7 @@ Setpoint FlightSequencer::leg_setpoint() const {
       break;
   }
   sp.vertical = VerticalMode::height;
-  sp.position_m.z = p_.takeoff_height_m;
+  sp.position_m.z = (leg.kind == LegKind::waypoint && leg.z > 0.0f) ? leg.z : altitude_m();
   return sp;
 }
 
@@ -67,15 +81,17 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
 
   switch (phase_) {
     case Phase::idle:
-      if (fs.armable) enter(Phase::esc_arming);
+      if (fs.armable && arm_requested_) enter(Phase::esc_arming);
       return out;
     case Phase::esc_arming: {
       const bool still = math::norm(est.rate_radps) < 0.1f;
-      if (!fs.armable || !still) { enter(Phase::idle); return out; }
+      if (!fs.armable || !still) { enter(Phase::idle); return out; }  // still requested: tries again
       if (in_phase_s >= p_.arm_settle_s) {
         yaw0_ = est.attitude.yaw();
         hold_point_ = {est.position_m.x, est.position_m.y, 0.0f};
         height_sp_ = est.height_m;
+        arm_requested_ = false;
+        mission_done_ = false;
         enter(Phase::takeoff);
       }
       return out;
@@ -94,16 +110,25 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   if (phase_ == Phase::takeoff) {
     out.mode = FlightMode::takeoff;
     const float rise = 0.5f * p_.climb_rate_max_mps * dt;
-    height_sp_ = height_sp_ + rise < p_.takeoff_height_m ? height_sp_ + rise : p_.takeoff_height_m;
+    const float target = altitude_m();
+    height_sp_ = height_sp_ + rise < target ? height_sp_ + rise : target;
     sp.horizontal = HorizontalMode::position;
     sp.position_m = {hold_point_.x, hold_point_.y, height_sp_};
-    if (height_sp_ >= p_.takeoff_height_m && std::fabs(est.height_m - p_.takeoff_height_m) < 0.1f) {
+    if (height_sp_ >= target && std::fabs(est.height_m - target) < 0.1f) {
       leg_ = 0;
-      if (mission_.count == 0) enter(Phase::land);
+      if (mission_.count == 0) {
+        if (mission_.land_at_end) enter(Phase::land);
+        else { enter(Phase::legs); mission_done_ = true; hold_point_ = {est.position_m.x, est.position_m.y, target}; }
+      }
       else { enter(Phase::legs); begin_leg(est); }
     }
+  } else if (phase_ == Phase::legs && mission_done_) {
+    out.mode = FlightMode::hover;
+    sp.horizontal = HorizontalMode::position;
+    sp.position_m = hold_point_;
   } else if (phase_ == Phase::legs) {
-    out.mode = mission_.legs[leg_].kind == LegKind::hover ? FlightMode::hover : FlightMode::cruise;
+    const LegKind kind = mission_.legs[leg_].kind;
+    out.mode = (kind == LegKind::hover || kind == LegKind::hover_until) ? FlightMode::hover : FlightMode::cruise;
     sp = leg_setpoint();
   } else {  // land
     out.mode = FlightMode::land;
@@ -126,7 +151,8 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   // --- overrides: escape, then failsafe holds ---
   const bool flying = phase_ == Phase::legs;
   bool paused = false;
-  if (flying && escape.active) {
+  const bool escaping = flying && escape.active && avoidance_;
+  if (escaping) {
     out.mode = FlightMode::escape;
     paused = true;
     const float yaw = est.attitude.yaw();
@@ -146,8 +172,8 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   // Any failsafe hold pauses the mission where the vehicle is; the escape
   // still wins while the detector link is alive (it cannot be otherwise).
   const bool hold = fs.hover || fs.hold_climb_rate || fs.hold_level;
-  if (flying && hold && !escape.active) {
-    if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, p_.takeoff_height_m};
+  if (flying && hold && !escaping) {
+    if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, altitude_m()};
     failsafe_hold_ = true;
     paused = true;
     out.mode = FlightMode::failsafe;
@@ -165,13 +191,21 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   if (fs.hold_level && phase_ != Phase::takeoff) sp.horizontal = HorizontalMode::level;
   out.setpoint = sp;
 
-  if (flying && !paused) {
+  if (flying && !paused && !mission_done_) {
     leg_elapsed_s_ += dt;
-    if (leg_done(est)) {
+    if (leg_done(est, now_us)) {
       if (++leg_ >= mission_.count) {
-        hold_point_ = {est.position_m.x, est.position_m.y, 0.0f};
-        landed_for_s_ = 0.0f;
-        enter(Phase::land);
+        const Leg& last = mission_.legs[mission_.count - 1];
+        hold_point_ = {est.position_m.x, est.position_m.y,
+                       (last.kind == LegKind::waypoint && last.z > 0.0f) ? last.z : altitude_m()};
+        if (mission_.land_at_end) {
+          hold_point_.z = 0.0f;
+          landed_for_s_ = 0.0f;
+          enter(Phase::land);
+        } else {
+          mission_done_ = true;
+          leg_ = static_cast<uint8_t>(mission_.count - 1);
+        }
       } else {
         begin_leg(est);
       }

@@ -51,10 +51,14 @@ SimVehicle::SimVehicle(const fc::Params& params, const fc::mission::Mission& mis
   board.set_usart(3, &console_uart);
   board.set_pwm(&pwm);
   clock.set_stepper([this](uint64_t from, uint64_t to) { physics(from, to); });
+
   physics(0, 0);
   if (before_boot) before_boot(*this);
   fc = std::make_unique<fc::FlightController>(board, params, mission);
   fc->init();
+  // the operator arms it from the console, as on a real board
+  const uint8_t arm[] = {'a', 'r', 'm', '\n'};
+  console_uart.inject(arm, sizeof arm, clock.now_us());
 }
 
 void SimVehicle::physics(uint64_t, uint64_t to_us) {

@@ -1,6 +1,7 @@
 #pragma once
 // The flight's phases and the setpoint of every cycle:
-//   idle -> esc_arming (minimum pulses for arm_settle_s, standing still) ->
+//   idle (until arming is requested: the console's "arm") ->
+//   esc_arming (minimum pulses for arm_settle_s, standing still) ->
 //   takeoff (height setpoint rising at half the climb limit) -> the mission's
 //   legs -> land (descend at land_speed_mps until the land detector fires)
 //   -> landed (disarmed).
@@ -37,13 +38,22 @@ class FlightSequencer {
                        const command::EscapeDemand& escape, const failsafe::Decision& fs,
                        float last_thrust_n);
 
+  // Both only while on the ground and disarmed; false otherwise.
+  bool set_mission(const Mission& m);
+  bool request_arm();
+  // avoid off: escape demands are not acted on (the paper's control runs)
+  void set_avoidance(bool on) { avoidance_ = on; }
+  bool avoidance() const { return avoidance_; }
+  bool arm_requested() const { return arm_requested_; }
+  float altitude_m() const { return mission_.altitude_m > 0.0f ? mission_.altitude_m : p_.takeoff_height_m; }
+
   Phase phase() const { return phase_; }
   uint8_t leg_index() const { return leg_; }
   float leg_elapsed_s() const { return leg_elapsed_s_; }
 
  private:
   void begin_leg(const estimation::StateEstimate& est);
-  bool leg_done(const estimation::StateEstimate& est) const;
+  bool leg_done(const estimation::StateEstimate& est, hal::TimeUs now_us) const;
   control::Setpoint leg_setpoint() const;
 
   Params p_;
@@ -58,6 +68,9 @@ class FlightSequencer {
   float yaw0_ = 0.0f;            // heading at arming: the odometry frame's x axis
   float height_sp_ = 0.0f;
   float landed_for_s_ = 0.0f;
+  bool arm_requested_ = false;
+  bool avoidance_ = true;
+  bool mission_done_ = false;  // after the last leg without land_at_end: hover
 };
 
 }  // namespace fc::mission

@@ -1,0 +1,41 @@
+#pragma once
+// The debug console's commands (USART3, one per line, as an operator types
+// them on a real board, and as the rig's trial runner sends them):
+//   arm                                    arm and fly the mission (on the ground only)
+//   avoid on|off                           act on the detector's escapes, or only log them
+//   mission hover ALT_M                    take off to ALT_M and hover there
+//   mission forward ALT_M SPEED_MPS START_S  hover until START_S after boot, then fly
+//                                          forward (arming heading) at SPEED_MPS
+//   mission waypoints ALT_M                a waypoint mission at ALT_M; the points follow:
+//   waypoint X_M Y_M Z_M                   one point in the flow-odometry frame (Z_M 0:
+//                                          the mission's altitude)
+// Missions end hovering where they end. The console answers every line with
+// "ok ..." or "error: ..." naming what was wrong.
+#include <cstddef>
+#include <cstdint>
+
+namespace fc::console {
+
+enum class CommandKind : uint8_t {
+  empty,
+  arm,
+  avoid,
+  mission_hover,
+  mission_forward,
+  mission_waypoints,
+  waypoint,
+  invalid,
+};
+
+struct Command {
+  CommandKind kind = CommandKind::empty;
+  bool on = false;           // avoid
+  float value[3] = {};       // numeric arguments in the order written
+  const char* error = nullptr;  // invalid: what was wrong (static text)
+};
+
+// Parses one line (without its end-of-line). Numbers: optional sign,
+// digits, optional fraction (no exponents).
+Command parse_command(const char* line, size_t n);
+
+}  // namespace fc::console

@@ -1,0 +1,45 @@
+#include "fc/console/command_parser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace {
+
+using fc::console::CommandKind;
+using fc::console::parse_command;
+
+fc::console::Command parse(const char* s) { return parse_command(s, std::strlen(s)); }
+
+TEST(ConsoleCommands, TheRigsMissionLinesParse) {
+  auto c = parse("mission forward 1.20 0.45 12.50");
+  ASSERT_EQ(c.kind, CommandKind::mission_forward);
+  EXPECT_FLOAT_EQ(c.value[0], 1.2f);
+  EXPECT_FLOAT_EQ(c.value[1], 0.45f);
+  EXPECT_FLOAT_EQ(c.value[2], 12.5f);
+  c = parse("mission hover 1.00");
+  ASSERT_EQ(c.kind, CommandKind::mission_hover);
+  EXPECT_FLOAT_EQ(c.value[0], 1.0f);
+  c = parse("waypoint -2.50 0.75 0.00");
+  ASSERT_EQ(c.kind, CommandKind::waypoint);
+  EXPECT_FLOAT_EQ(c.value[0], -2.5f);
+  EXPECT_FLOAT_EQ(c.value[1], 0.75f);
+  EXPECT_EQ(parse("avoid off").kind, CommandKind::avoid);
+  EXPECT_FALSE(parse("avoid off").on);
+  EXPECT_TRUE(parse("  avoid   on ").on);
+  EXPECT_EQ(parse("arm").kind, CommandKind::arm);
+  EXPECT_EQ(parse("").kind, CommandKind::empty);
+}
+
+TEST(ConsoleCommands, MistakesAreNamed) {
+  EXPECT_STREQ(parse("fly").error, "unknown command (arm, avoid, mission, waypoint)");
+  EXPECT_STREQ(parse("mission hover").error, "usage: mission hover ALT_M");
+  EXPECT_STREQ(parse("mission hover 1.0 2.0").error, "usage: mission hover ALT_M");
+  EXPECT_STREQ(parse("mission hover 1e3").error, "usage: mission hover ALT_M");
+  EXPECT_STREQ(parse("mission orbit 1").error, "unknown mission kind (hover, forward, waypoints)");
+  EXPECT_STREQ(parse("avoid maybe").error, "usage: avoid on|off");
+  EXPECT_STREQ(parse("arm now").error, "arm takes no arguments");
+  EXPECT_EQ(parse("waypoint 1 2").kind, CommandKind::invalid);
+}
+
+}  // namespace
