@@ -77,7 +77,8 @@ bool Core::configure(const Params& params, uint16_t width, uint16_t height) {
 void Core::reset() {
   have_frame_ = false;
   newest_ = 0;
-  k0_prev_ = 0.0f;
+  kbar_prev_ = 0.0f;
+  kbar_prev2_ = 0.0f;
   frame_count_ = 0;
   result_ = FrameResult{};
 }
@@ -277,9 +278,18 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
     res.u = res.d = res.l = res.r = 0.0f;
   }
 
-  res.rising = params_.selectivity == Selectivity::off ||
-               (res.k0 > 0.0f && res.k0 >= params_.rise_ratio * k0_prev_);
-  k0_prev_ = res.k0;
+  // Selectivity (params.hpp): on the smoothed potential Kbar.
+  const float kbar = kbar_prev_ + params_.rise_smoothing * (res.k0 - kbar_prev_);
+  res.kbar = kbar;
+  const bool rises = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_prev_;
+  const bool accelerates = (kbar - kbar_prev_) >= params_.accel_ratio * (kbar_prev_ - kbar_prev2_);
+  switch (params_.selectivity) {
+    case Selectivity::off: res.rising = true; break;
+    case Selectivity::rising_potential: res.rising = rises; break;
+    case Selectivity::rising_accelerating: res.rising = rises && accelerates; break;
+  }
+  kbar_prev2_ = kbar_prev_;
+  kbar_prev_ = kbar;
   res.spike = kappa >= params_.t_s && !res.ffi_active && res.rising;
   if (res.spike) {
     if (res.consecutive_spikes < UINT16_MAX) ++res.consecutive_spikes;

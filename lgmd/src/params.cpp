@@ -17,6 +17,8 @@ const char* check_params(const Params& p) {
       "c2 out of range [0.001, 100]",
       "t_s out of range [0, 255]",
       "rise_ratio out of range [1, 10]",
+      "rise_smoothing out of range [0.05, 1]",
+      "accel_ratio out of range [0, 10]",
       "speed0_m_s out of range [0, 5]",
       "frame_rate_hz out of range [1, 1000]",
   };
@@ -34,7 +36,7 @@ const char* check_params(const Params& p) {
     if (v < spec.min || v > spec.max) return "n_sp out of range [1, 32]";
   }
   if (static_cast<uint8_t>(p.normalisation) > 1) return "normalisation: unknown value";
-  if (static_cast<uint8_t>(p.selectivity) > 1) return "selectivity: unknown value";
+  if (static_cast<uint8_t>(p.selectivity) > 2) return "selectivity: unknown value";
   if (static_cast<uint8_t>(p.escape_policy) > 1) return "escape_policy: unknown value";
   return nullptr;
 }

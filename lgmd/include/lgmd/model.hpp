@@ -78,7 +78,8 @@ struct FrameResult {
   // Unnormalised subfield sums (eq. 4-7) and K0 = u0 + d0 + l0 + r0 (eq. 8-9).
   float u0 = 0.0f, d0 = 0.0f, l0 = 0.0f, r0 = 0.0f, k0 = 0.0f;
   float omega = 0.0f;    // delta_c + max|Ce| / C_w of this frame
-  bool rising = false;   // K0 passed the selectivity rule (true when it is off)
+  float kbar = 0.0f;     // smoothed K0 of the selectivity rule
+  bool rising = false;   // passed the selectivity rule (always true when it is off)
   uint16_t consecutive_spikes = 0;  // saturating count of spiking frames in a row
 };
 
@@ -137,7 +138,8 @@ class Core {
   uint8_t newest_ = 0;  // index into st_.lum of L_{f-1}
   const char* error_ = "not configured";
   FrameResult result_{};
-  float k0_prev_ = 0.0f;
+  float kbar_prev_ = 0.0f;   // Kbar_{f-1} of the selectivity rule
+  float kbar_prev2_ = 0.0f;  // Kbar_{f-2}
   uint32_t frame_count_ = 0;
   uint32_t faults_ = 0;  // process() calls refused (not configured, null input)
 };

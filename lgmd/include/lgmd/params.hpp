@@ -32,17 +32,25 @@ enum class EscapePolicy : uint8_t {
 };
 
 // The selectivity rule that separates approach from recession, translation
-// and onsets (docs/LGMD_MODEL.md, "Known limits").
+// and onsets (docs/LGMD_MODEL.md, "Known limits"). Both rules look at a
+// smoothed potential Kbar_f = Kbar_{f-1} + rise_smoothing * (K_f0 - Kbar_{f-1}),
+// because at 99x72 a small object's edges move less than a pixel per frame and
+// the raw K_f0 saw-tooths from frame to frame.
 enum class Selectivity : uint8_t {
   off = 0,  // the plain model: a spike is kappa >= T_s (and FFI quiet)
-  // A spike counts only while the unnormalised potential K_f0 keeps growing:
-  // K_f0 >= rise_ratio * K_{f-1,0}. Looming edges accelerate, so K grows
-  // frame after frame until contact; a receding object's K falls, a translating
-  // one's stays flat. Source: the "potential keeps rising across the n_sp
-  // frames" rule named in docs/LGMD_MODEL.md (cf. the looming-acceleration
-  // argument of Gabbiani et al. 2002 and the rising-excitation checks in the
-  // LGMD models of Fu et al.).
+  // A spike counts only while the potential keeps rising:
+  // Kbar_f >= rise_ratio * Kbar_{f-1}. Source: the "potential keeps rising
+  // across the n_sp frames" rule named in docs/LGMD_MODEL.md.
   rising_potential = 1,
+  // Rising as above, and not decelerating:
+  // Kbar_f - Kbar_{f-1} >= accel_ratio * (Kbar_{f-1} - Kbar_{f-2}).
+  // An approaching object's edges accelerate (image size ~ 1/distance, so the
+  // excitation ~ size * edge speed grows like 1/(t_c - t)^3: Gabbiani et al.
+  // 2002, the LGMD tracks the accelerating angular expansion), while an
+  // object entering the view at constant speed, or any onset, rises ever more
+  // slowly. This rejects translating discs entering the view, which the
+  // rising rule alone accepts.
+  rising_accelerating = 2,
 };
 
 constexpr const char* to_string(Normalisation n) {
@@ -52,7 +60,9 @@ constexpr const char* to_string(EscapePolicy p) {
   return p == EscapePolicy::algorithm1_least ? "algorithm1_least" : "opposite_of_strongest";
 }
 constexpr const char* to_string(Selectivity s) {
-  return s == Selectivity::off ? "off" : "rising_potential";
+  return s == Selectivity::off               ? "off"
+         : s == Selectivity::rising_potential ? "rising_potential"
+                                              : "rising_accelerating";
 }
 
 struct Params {
@@ -88,16 +98,20 @@ struct Params {
   // -- Spikes and collision (seed eq. 15-16) -----------------------------------
   // T_s: spike threshold on kappa.  [kappa units, 0-255 scale], 0..255.
   // Calibrated (docs/lgmd.md) for small off-centre approaching objects.
-  float t_s = 100.0f;
+  float t_s = 60.0f;
   // n_sp: a collision needs this many consecutive spiking frames.  [frames], 1..32.
   // Source: Colias board code.
   uint8_t n_sp = 4;
 
-  // -- Selectivity (LGMD_MODEL.md "Known limits") ------------------------------
+  // -- Selectivity (LGMD_MODEL.md "Known limits"; docs/lgmd.md) ---------------
   Selectivity selectivity = Selectivity::rising_potential;
-  // rise_ratio: with rising_potential, a frame spikes only if
-  // K_f0 >= rise_ratio * K_{f-1,0}.  [-], 1..10. Calibrated (docs/lgmd.md).
-  float rise_ratio = 1.05f;
+  // rise_ratio: a frame spikes only if Kbar_f >= rise_ratio * Kbar_{f-1}.  [-], 1..10.
+  float rise_ratio = 1.2f;
+  // rise_smoothing: weight of the newest K_f0 in Kbar (1: no smoothing).  [-], 0.05..1.
+  float rise_smoothing = 0.5f;
+  // accel_ratio: rising_accelerating needs the rise of Kbar to be at least this
+  // share of the previous rise (0 turns the acceleration test off).  [-], 0..10.
+  float accel_ratio = 1.0f;
 
   // -- Escape (seed Algorithm 1) -----------------------------------------------
   EscapePolicy escape_policy = EscapePolicy::algorithm1_least;
@@ -131,6 +145,8 @@ inline constexpr FloatParamSpec kFloatParams[] = {
     {"c2", &Params::c2, 0.001f, 100.0f, "sqrt(luminance units)"},
     {"t_s", &Params::t_s, 0.0f, 255.0f, "kappa units"},
     {"rise_ratio", &Params::rise_ratio, 1.0f, 10.0f, "-"},
+    {"rise_smoothing", &Params::rise_smoothing, 0.05f, 1.0f, "-"},
+    {"accel_ratio", &Params::accel_ratio, 0.0f, 10.0f, "-"},
     {"speed0_m_s", &Params::speed0_m_s, 0.0f, 5.0f, "m/s"},
     {"frame_rate_hz", &Params::frame_rate_hz, 1.0f, 1000.0f, "Hz"},
 };

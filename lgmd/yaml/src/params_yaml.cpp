@@ -26,9 +26,9 @@ bool parse_float(const std::string& text, double& out) {
 }
 
 template <typename Enum>
-bool parse_enum(const std::string& text, Enum& out, std::string& names) {
+bool parse_enum(const std::string& text, Enum& out, std::string& names, uint8_t count) {
   names.clear();
-  for (uint8_t i = 0; i <= 1; ++i) {
+  for (uint8_t i = 0; i < count; ++i) {
     const auto e = static_cast<Enum>(i);
     names += (i ? ", " : "");
     names += to_string(e);
@@ -114,13 +114,13 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
     bool enum_ok = true;
     if (key == "normalisation") {
       known = true;
-      enum_ok = parse_enum(value, out.normalisation, names);
+      enum_ok = parse_enum(value, out.normalisation, names, 2);
     } else if (key == "selectivity") {
       known = true;
-      enum_ok = parse_enum(value, out.selectivity, names);
+      enum_ok = parse_enum(value, out.selectivity, names, 3);
     } else if (key == "escape_policy") {
       known = true;
-      enum_ok = parse_enum(value, out.escape_policy, names);
+      enum_ok = parse_enum(value, out.escape_policy, names, 2);
     }
     if (!enum_ok) {
       error = prefix + "'" + value + "' is not one of " + names;
