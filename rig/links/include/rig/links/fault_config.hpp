@@ -5,7 +5,9 @@
 // choice is drawn from the link's seed, one independent stream per fault kind,
 // so switching one kind on never changes where another kind strikes.
 //
-// Parameter table (unit, range, what it models):
+// This is the module's parameter table: each field below carries its unit,
+// range and what it models (docs/links.md has the same as a table).
+#include <cstdint>
 #include <string>
 #include <vector>
 

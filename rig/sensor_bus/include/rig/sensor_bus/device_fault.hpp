@@ -1,7 +1,7 @@
 #pragma once
 // Fault knobs for one device on the sensor bus, addressed as the firmware
 // addresses it: (bus, I2C 7-bit address / SPI chip select / GPIO pin).
-// Parameter table:
+// This is the parameter table: each field carries its unit and effect.
 #include <cstdint>
 
 #include "protocols/sensor_bus.hpp"
