@@ -11,3 +11,12 @@ if(TARGET fc-firmware AND TARGET lgmd-detector)
                    hover-push-left ${CMAKE_CURRENT_BINARY_DIR}/determinism)
   set_tests_properties(trial.determinism PROPERTIES LABELS trial TIMEOUT 600)
 endif()
+
+# The SocketCAN path: a whole trial with the FC's sensor bus on vcan0, seen
+# by candump (label socketcan: .ci/steps/30-socketcan.sh runs it inside UML).
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  add_test(NAME trial.socketcan_vcan0
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_trial.sh $<TARGET_FILE:lgmd-rig>
+                   ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
+  set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
+endif()
