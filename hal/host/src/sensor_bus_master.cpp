@@ -92,9 +92,12 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
       return BusReply::timeout;
     }
     protocols::SensorCanId id;
-    if (!protocols::parse_sensor_can_id(f, id) || id.kind != protocols::SensorFrameKind::response ||
-        id.node != node_) {
-      can_.keep_for_firmware(f);  // not ours: the firmware may read it
+    if (!protocols::parse_sensor_can_id(f, id)) {
+      can_.keep_for_firmware(f);  // not sensor-bus traffic: the firmware may read it
+      continue;
+    }
+    if (id.kind != protocols::SensorFrameKind::response || id.node != node_) {
+      ++stats_.other_nodes;  // another node's transaction on a shared bus
       continue;
     }
     if (assembler_.push(f)) break;

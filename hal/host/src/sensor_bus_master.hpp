@@ -22,6 +22,7 @@ struct SensorBusStats {
   uint32_t bad_responses = 0;   // response frames the assembler rejected
   uint32_t late_replies = 0;    // replies the rig marked late (BusReply)
   uint32_t silent = 0;          // requests the rig said would not be answered
+  uint32_t other_nodes = 0;     // sensor-bus frames of other nodes (shared SocketCAN bus)
 };
 
 class SensorBusMaster {

@@ -13,6 +13,7 @@
 #include <ctime>
 
 #include "hal/host/can_link.hpp"
+#include "protocols/sensor_bus.hpp"
 #include "rig/process/child_guard.hpp"
 #include "rig/process/pty_pair.hpp"
 #include "spawn.hpp"
@@ -170,6 +171,7 @@ bool FirmwareProcess::start(std::string& error) {
       ++next_child_fd;
     } else {
       bus.link = hal::host::open_socketcan(c.socketcan_interface, why);
+      bus.shared = true;
       argv.push_back("--can" + std::to_string(c.bus) + "=" + c.socketcan_interface);
     }
     if (!bus.link) {
@@ -281,7 +283,6 @@ void FirmwareProcess::ended(const std::string& during) {
     waitpid(pid_, &status, 0);
   }
   unregister_child_group(pid_);
-  kill(-pid_, SIGKILL);  // anything it left in its group
   const pid_t was = pid_;
   const std::string tail = stderr_text();
   std::string detail;
@@ -424,6 +425,14 @@ void FirmwareProcess::serve_bus(size_t index) {
   protocols::CanFrame f;
   const hal::host::LinkRecv r = b.link->receive(f, 0);
   if (r != hal::host::LinkRecv::frame) return;
+  if (b.shared) {
+    // On a SocketCAN interface this socket also hears the other nodes and
+    // the rig's answers to them: only this node's requests are its traffic.
+    protocols::SensorCanId id;
+    if (protocols::parse_sensor_can_id(f, id) &&
+        (id.kind != protocols::SensorFrameKind::request || id.node != (spec_.node_id & 0xFF)))
+      return;
+  }
   ++b.received;
   BusReplies replies;
   if (handler_) handler_(b.number, bus_now_us_, f, replies);

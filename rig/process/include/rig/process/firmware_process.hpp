@@ -36,6 +36,10 @@ struct UsartSpec {
   uint32_t baud = 115200;
 };
 
+// On a SocketCAN interface several nodes share the bus: the sensor bus
+// (requests/responses, told apart by node id) works for all of them, but
+// deliver_can() frames reach every node, so use it only on the rig-internal
+// bus (or with one node on the interface).
 struct CanSpec {
   uint8_t bus = 1;                  // 1..2
   std::string socketcan_interface;  // empty: the rig-internal bus
@@ -157,6 +161,7 @@ class FirmwareProcess {
     std::unique_ptr<hal::host::CanLink> link;
     uint16_t pending_due = 0;     // frames delivered for the next grant
     uint16_t received = 0;        // frames from the firmware this quantum
+    bool shared = false;          // a SocketCAN interface other nodes also use
   };
   std::vector<Bus> buses_;
   BusHandler handler_;
