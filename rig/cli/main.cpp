@@ -234,10 +234,11 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.min_clearance_m, out.min_clearance_to.c_str());
   if (out.escapes.empty()) std::printf(" none");
   for (const auto& e : out.escapes) std::printf(" %s@%.2fs", e.command.c_str(), e.t_s);
-  std::printf("\n  %.1f s simulated in %.1f s (%.1fx real time; physics %.1f s, render %.1f s, "
-              "firmware %.1f s, other %.1f s)\n",
+  std::printf("\n  %.1f s simulated in %.1f s (%.1fx real time; physics %.2f s, render %.2f s, "
+              "firmware quanta %.2f s [fc cpu %.2f s, detector cpu %.2f s], links+logs %.2f s)\n",
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
-              report->physics_s, report->render_s, report->firmware_s, report->other_s);
+              report->physics_s, report->render_s, report->firmware_s, report->fc_cpu_s,
+              report->detector_cpu_s, report->other_s);
   std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
               report->out_dir.c_str());
   return report->verdict.passed ? 0 : 1;

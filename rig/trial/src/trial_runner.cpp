@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "lgmd/params.hpp"
@@ -148,6 +149,22 @@ Eigen::Vector3d rpy_deg(const Eigen::Quaterniond& q) {
   const double pitch = std::asin(std::max(-1.0, std::min(1.0, -r(2, 0))));
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   return Eigen::Vector3d(roll, pitch, yaw) * (180.0 / M_PI);
+}
+
+// utime + stime of a live process, from /proc/PID/stat (fields 14 and 15).
+double process_cpu_s(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t paren = stat.rfind(')');
+  if (paren == std::string::npos) return 0;
+  std::istringstream fields(stat.substr(paren + 2));
+  std::string f;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i) {
+    if (i == 14) utime = std::stoull(f);
+    if (i == 15) stime = std::stoull(f);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 void write_text(const fs::path& p, const std::string& text) {
@@ -335,7 +352,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
         break;
       }
     }
-    report.render_s += seconds_since(render0);
+    const double render_this_s = seconds_since(render0);
+    report.render_s += render_this_s;
 
     // Detector -> FC bytes due in this quantum.
     const auto due = link->take_due(links::Direction::a_to_b, links::ns_from_us(t_next));
@@ -344,7 +362,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       failed = true;
       break;
     }
-    report.other_s += seconds_since(phase0) - 0.0;
+    report.other_s += seconds_since(phase0) - render_this_s;
 
     const auto fw0 = Clock::now();
     auto results = lockstep.run_until(t_next);
@@ -451,6 +469,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
     }
   }
 
+  if (fc->alive()) report.fc_cpu_s = process_cpu_s(fc->pid());
+  if (det->alive()) report.detector_cpu_s = process_cpu_s(det->pid());
   // Shut both down and keep what they said.
   for (auto* fw : {fc.get(), det.get()}) {
     if (!failed) {

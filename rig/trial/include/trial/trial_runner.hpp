@@ -47,6 +47,9 @@ struct TrialReport {
   // Where the wall time went, seconds: physics, render, firmware (waiting
   // in lockstep, sensor-bus service included), links and logs.
   double physics_s = 0, render_s = 0, firmware_s = 0, other_s = 0;
+  // CPU time the firmware processes themselves used (user + system, from
+  // /proc); firmware_s minus the larger of them is roughly the lockstep IPC.
+  double fc_cpu_s = 0, detector_cpu_s = 0;
 };
 
 // Runs the trial and writes its outputs. Returns nullopt with `error` set
