@@ -22,6 +22,11 @@ constexpr double kTouchDistance_m = 0.0;
 // to a millimetre (the box-box contact path does not depend on it).
 constexpr double kShapeMargin_m = 0.001;
 
+// Clearances (current, per object, overall) may read high by at most this
+// much: an object whose distance provably has not fallen more than this
+// below its recorded minimum is not measured again.
+constexpr double kClearanceTolerance_m = 1e-4;
+
 btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Matrix3d eig(const btMatrix3x3& m) {
@@ -81,6 +86,12 @@ struct World::Impl {
     const PathSpec* path = nullptr;  // intruders only
     bool touching = false;           // at the last step
     size_t clearance_index = 0;      // into clearances (obstacles and intruders)
+    // The last exact clearance and the poses it was computed at: the
+    // distance cannot have shrunk by more than the motion since.
+    double exact_m = -std::numeric_limits<double>::infinity();
+    btVector3 exact_vehicle_at{0, 0, 0};
+    btQuaternion exact_vehicle_attitude = btQuaternion::getIdentity();
+    btVector3 exact_object_at{0, 0, 0};
   };
 
   enum class RotorInput { loads, speed_commands };
@@ -241,16 +252,39 @@ struct World::Impl {
 
   void update_clearances(double t_s) {
     const btTransform& tv = vehicle->getWorldTransform();
-    double best = std::numeric_limits<double>::infinity();
-    for (auto& o : objects) {
+    const btQuaternion attitude = tv.getRotation();
+    // GJK is needed only where an object could set a new minimum (its own
+    // or this step's) by more than kClearanceTolerance_m. Two lower bounds on
+    // the distance say where not: the bounding spheres', and the last exact
+    // distance less how far any point of the hull (translation + rotation
+    // angle x radius) and the object (intruders only translate) have moved
+    // since. Objects go nearest bound first, so this step's minimum is
+    // known early and far objects are skipped.
+    candidates.clear();
+    for (size_t i = 0; i < objects.size(); ++i) {
+      Object& o = objects[i];
       if (o.role != ObjectRole::obstacle && o.role != ObjectRole::intruder) continue;
-      ObjectClearance& c = clearances[o.clearance_index];
       const btTransform& to = o.body->getWorldTransform();
-      // A bound from the bounding spheres: GJK is needed only when this
-      // object could set a new minimum (its own or this step's).
-      const double lower = (tv.getOrigin() - to.getOrigin()).length() - vehicle_bounding_radius_m - o.bounding_radius_m;
-      if (lower >= c.min_m && lower >= best) continue;
+      const double spheres =
+          (tv.getOrigin() - to.getOrigin()).length() - vehicle_bounding_radius_m - o.bounding_radius_m;
+      const double turned_rad = static_cast<double>(attitude.angleShortestPath(o.exact_vehicle_attitude));
+      const double moved = o.exact_m - (tv.getOrigin() - o.exact_vehicle_at).length() -
+                           turned_rad * vehicle_bounding_radius_m - (to.getOrigin() - o.exact_object_at).length();
+      candidates.push_back({std::max(spheres, moved), i});
+    }
+    std::sort(candidates.begin(), candidates.end());
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [lower, i] : candidates) {
+      Object& o = objects[i];
+      ObjectClearance& c = clearances[o.clearance_index];
+      // Skipped objects cannot lower this step's minimum by more than the tolerance.
+      if (lower >= c.min_m - kClearanceTolerance_m && lower >= best - kClearanceTolerance_m) continue;
+      const btTransform& to = o.body->getWorldTransform();
       const double d = detail::convex_distance_m(*vehicle_shape, tv, *o.shape, to);
+      o.exact_m = d;
+      o.exact_vehicle_at = tv.getOrigin();
+      o.exact_vehicle_attitude = attitude;
+      o.exact_object_at = to.getOrigin();
       best = std::min(best, d);
       if (d < c.min_m) {
         c.min_m = d;
@@ -283,6 +317,7 @@ struct World::Impl {
   Eigen::Vector3d specific_force_body{0, 0, 0};
   std::vector<CollisionEvent> collisions;
   std::vector<ObjectClearance> clearances;
+  std::vector<std::pair<double, size_t>> candidates;  // (lower bound, object index), reused every step
   double clearance_now_m = std::numeric_limits<double>::infinity();
   double min_clearance_m = std::numeric_limits<double>::infinity();
 };

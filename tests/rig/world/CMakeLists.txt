@@ -13,3 +13,10 @@ target_compile_definitions(rig_world_test PRIVATE
   RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
 rig_warnings(rig_world_test)
 gtest_discover_tests(rig_world_test PROPERTIES LABELS unit)
+
+# Prints the cost of one physics step: build/bin/rig-world-bench
+if(RIG_BUILD_BENCHMARKS)
+  add_executable(rig-world-bench world_bench.cpp)
+  target_link_libraries(rig-world-bench PRIVATE rig_world benchmark::benchmark)
+  rig_warnings(rig-world-bench)
+endif()

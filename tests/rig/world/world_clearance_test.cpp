@@ -69,6 +69,34 @@ TEST(WorldClearance, MinimumIsTheClosestOfAllAndKeptOverTime) {
   EXPECT_NEAR(w.clearances()[0].min_m, 3.0 - 0.2 - 0.22, 1e-6);
 }
 
+TEST(WorldClearance, SpinningHullSweepsItsCornerPastAWall) {
+  // Yawing in place beside a box face at x = 0.5: the hull's half-width
+  // faces it at first (0.5 - 0.22), its corner (radius 0.22 sqrt 2) at 45 deg.
+  WorldSpec s = hover_spec();
+  s.vehicle.rotational_drag_nm_s_per_rad.setZero();
+  s.obstacles.push_back(box("slab", {0.75, 0.0, 1.0}, {0.5, 2.0, 1.0}));
+  s.obstacles.push_back(box("far1", {-3.0, 2.0, 1.0}, {0.3, 0.3, 0.3}));
+  s.obstacles.push_back(box("far2", {3.0, -2.0, 1.0}, {0.3, 0.3, 0.3}));
+  World w(s);
+  EXPECT_NEAR(w.clearance_m(), 0.28, 1e-6);
+  const double h = hover_thrust(s);
+  w.set_rotor_thrusts({h - 0.2, h - 0.2, h + 0.2, h + 0.2});
+  double yaw = 0.0;
+  while (yaw < 1.0) {
+    w.step();
+    const Eigen::Vector3d nose = w.true_state().attitude * Eigen::Vector3d::UnitX();
+    yaw = std::atan2(nose.y(), nose.x());
+  }
+  // Corners rounded by the 1 mm margin: (1 - 1/sqrt2) mm less reach.
+  EXPECT_NEAR(w.min_clearance_m(), 0.5 - 0.22 * std::sqrt(2.0), 1.5e-3);
+  EXPECT_NEAR(w.clearances()[0].min_m, w.min_clearance_m(), 1e-12);
+  // far1's nearest corner is at (-2.85, 1.85); a hull corner swings to point at it on the way.
+  EXPECT_NEAR(w.clearances()[1].min_m, std::hypot(2.85, 1.85) - 0.22 * std::sqrt(2.0), 1.5e-3);
+  // At the end (yaw 1 rad) the nearest corner is 1 - pi/4 rad off the slab's normal.
+  EXPECT_NEAR(w.clearance_m(), 0.5 - 0.22 * std::sqrt(2.0) * std::cos(yaw - M_PI / 4), 1.5e-3);
+  EXPECT_GT(w.clearance_m(), w.min_clearance_m() + 0.005);
+}
+
 TEST(WorldClearance, InfiniteWithNothingAround) {
   World w(hover_spec());
   EXPECT_TRUE(std::isinf(w.min_clearance_m()));

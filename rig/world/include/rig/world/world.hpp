@@ -102,7 +102,8 @@ class World {
   const std::vector<CollisionEvent>& collisions() const;
   // Minimum over all steps so far of the distance between the vehicle's hull
   // and any obstacle or intruder (walls, floor, ceiling excluded); negative
-  // when they overlap; +inf with no obstacles or intruders.
+  // when they overlap; +inf with no obstacles or intruders. Exact to 0.1 mm
+  // (an object is measured again only when it may have come that much closer).
   double min_clearance_m() const;
   // The same distance at the current step.
   double clearance_m() const;
