@@ -10,19 +10,30 @@ add_executable(rig_process_guard_helper guard_helper.cpp)
 target_link_libraries(rig_process_guard_helper PRIVATE rig_process)
 rig_warnings(rig_process_guard_helper)
 
-add_executable(rig_process_test firmware_process_test.cpp child_guard_test.cpp free_running_test.cpp)
+add_executable(rig_process_test firmware_process_test.cpp free_running_test.cpp)
 target_link_libraries(rig_process_test PRIVATE rig_process hal emulators_bus protocols GTest::gtest_main)
 target_compile_definitions(rig_process_test PRIVATE
   ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>"
   HANG_FIRMWARE="$<TARGET_FILE:hang_firmware>"
   CRASH_FIRMWARE="$<TARGET_FILE:crash_firmware>"
   EXIT_FIRMWARE="$<TARGET_FILE:exit_firmware>"
-  CAMERA_FIRMWARE="$<TARGET_FILE:camera_firmware>"
-  GUARD_HELPER="$<TARGET_FILE:rig_process_guard_helper>")
+  CAMERA_FIRMWARE="$<TARGET_FILE:camera_firmware>")
 add_dependencies(rig_process_test echo_firmware hang_firmware crash_firmware exit_firmware
-                 camera_firmware rig_process_guard_helper)
+                 camera_firmware)
 rig_warnings(rig_process_test)
 gtest_discover_tests(rig_process_test PROPERTIES LABELS trial TIMEOUT 60)
+
+# Kills a stand-in rig and checks that its firmware and PTY are gone; serial,
+# because a PTY opened by a test running beside it could take the same
+# /dev/pts number.
+add_executable(rig_process_guard_test child_guard_test.cpp)
+target_link_libraries(rig_process_guard_test PRIVATE GTest::gtest_main)
+target_compile_definitions(rig_process_guard_test PRIVATE
+  ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>"
+  GUARD_HELPER="$<TARGET_FILE:rig_process_guard_helper>")
+add_dependencies(rig_process_guard_test echo_firmware rig_process_guard_helper)
+rig_warnings(rig_process_guard_test)
+gtest_discover_tests(rig_process_guard_test PROPERTIES LABELS trial TIMEOUT 60 RUN_SERIAL TRUE)
 
 # The same process with its sensor bus on vcan0 (label socketcan).
 add_executable(rig_process_socketcan_test socketcan_process_test.cpp)

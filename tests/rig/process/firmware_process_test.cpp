@@ -290,6 +290,20 @@ TEST(FirmwareProcess, HangUpOfTheOtherEndIsReported) {
             std::vector<uint8_t>{static_cast<uint8_t>(hal::Status::closed)});
 }
 
+TEST(FirmwareProcess, ShutdownEndsTheFirmwareCleanly) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  const rp::QuantumResult q = fw->run_until(1000);
+  ASSERT_TRUE(q.ok()) << q.message;
+  const rp::QuantumResult r = fw->shutdown();
+  EXPECT_EQ(r.outcome, rp::Outcome::exited) << r.message;
+  EXPECT_EQ(r.exit_status, 0) << r.message;  // firmware_main returned 0 once running() went false
+  EXPECT_FALSE(fw->alive());
+  const rp::QuantumResult after = fw->run_until(2000);
+  EXPECT_EQ(after.outcome, rp::Outcome::exited);
+  EXPECT_NE(after.message.find("not running"), std::string::npos) << after.message;
+}
+
 TEST(FirmwareProcess, AHangingFirmwareIsNamed) {
   rp::FirmwareSpec spec;
   spec.name = "spinner";
