@@ -3,6 +3,9 @@
 add_library(lgmd STATIC src/model.cpp src/params.cpp src/escape.cpp)
 target_include_directories(lgmd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 rig_firmware_flags(lgmd)
+# The row loops are written for the vectoriser; -O2's "very cheap" cost model
+# leaves most of them scalar.
+target_compile_options(lgmd PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
 if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
   add_subdirectory(yaml)

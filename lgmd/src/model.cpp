@@ -8,8 +8,9 @@
 // the working set stays in cache (or in the board's SRAM).
 //
 // The 5x5 inhibition mask of seed eq. 3 has five distinct weights by
-// distance; P_{f-1} is an integer, so the five ring sums are exact integers
-// and I costs five multiplications per pixel.
+// distance; P_{f-1} is an integer, so the five ring sums are exact (small
+// integers in float) and I costs five multiplications per pixel. Every inner
+// loop runs over plain float rows so that the compiler vectorises it.
 #include <cmath>
 #include <cstring>
 
@@ -30,6 +31,18 @@ constexpr int kPRing = 5;
 constexpr int kSRing = 3;
 
 inline int ring_slot(int row, int ring) { return (row % ring + ring) % ring; }
+
+}  // namespace
+
+// On x86-64 hosts the row loops are also compiled for AVX2+FMA and picked at
+// load time (GCC function multi-versioning); the board build is unaffected.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LGMD_ROW_KERNEL __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define LGMD_ROW_KERNEL
+#endif
+
+namespace {
 
 }  // namespace
 
@@ -93,100 +106,133 @@ void Core::copy_input_row(int y, const uint8_t* in, uint32_t stride, uint32_t st
   }
 }
 
-void Core::compute_p_prev_row(int y, int16_t* dst) {
+LGMD_ROW_KERNEL void Core::compute_p_prev_row(int y, float* dst) {
   // dst: w + 4 entries, two zero columns each side (zero borders).
-  dst[0] = dst[1] = 0;
-  dst[w_ + 2] = dst[w_ + 3] = 0;
+  dst[0] = dst[1] = 0.0f;
+  dst[w_ + 2] = dst[w_ + 3] = 0.0f;
   if (y < 0 || y >= h_) {
-    std::memset(dst + 2, 0, sizeof(int16_t) * w_);
+    for (uint32_t x = 0; x < w_; ++x) dst[x + 2] = 0.0f;
     return;
   }
   const size_t off = static_cast<size_t>(y) * w_;
-  const uint8_t* l1 = st_.lum[newest_] + off;       // L_{f-1}
-  const uint8_t* l2 = st_.lum[newest_ ^ 1] + off;   // L_{f-2}
-  int16_t* out = dst + 2;
-  for (uint32_t x = 0; x < w_; ++x) out[x] = static_cast<int16_t>(int{l1[x]} - int{l2[x]});
+  const uint8_t* __restrict l1 = st_.lum[newest_] + off;       // L_{f-1}
+  const uint8_t* __restrict l2 = st_.lum[newest_ ^ 1] + off;   // L_{f-2}
+  float* __restrict out = dst + 2;
+  const uint32_t w = w_;
+  for (uint32_t x = 0; x < w; ++x) out[x] = static_cast<float>(int{l1[x]} - int{l2[x]});
 }
 
-void Core::compute_s_row(int y, const uint8_t* in, uint32_t stride, uint32_t step,
+LGMD_ROW_KERNEL void Core::compute_s_row(int y, const uint8_t* in, uint32_t stride, uint32_t step,
                          float* dst) {
   // dst: w + 2 entries, one zero column each side.
   dst[0] = 0.0f;
   dst[w_ + 1] = 0.0f;
-  float* out = dst + 1;
+  float* __restrict out = dst + 1;
   if (y >= h_) {
     std::memset(out, 0, sizeof(float) * w_);
     return;
   }
   const size_t pad = static_cast<size_t>(st_.max_w) + 4;
-  const int16_t* pm2 = st_.p_prev_rows + pad * ring_slot(y - 2, kPRing);
-  const int16_t* pm1 = st_.p_prev_rows + pad * ring_slot(y - 1, kPRing);
-  const int16_t* p0 = st_.p_prev_rows + pad * ring_slot(y, kPRing);
-  const int16_t* pp1 = st_.p_prev_rows + pad * ring_slot(y + 1, kPRing);
-  const int16_t* pp2 = st_.p_prev_rows + pad * ring_slot(y + 2, kPRing);
-  int16_t* a = st_.col_a;
-  int16_t* b = st_.col_b;
+  const float* __restrict pm2 = st_.p_prev_rows + pad * ring_slot(y - 2, kPRing);
+  const float* __restrict pm1 = st_.p_prev_rows + pad * ring_slot(y - 1, kPRing);
+  const float* __restrict p0 = st_.p_prev_rows + pad * ring_slot(y, kPRing);
+  const float* __restrict pp1 = st_.p_prev_rows + pad * ring_slot(y + 1, kPRing);
+  const float* __restrict pp2 = st_.p_prev_rows + pad * ring_slot(y + 2, kPRing);
+  float* __restrict a = st_.col_a;
+  float* __restrict b = st_.col_b;
   const uint32_t n = static_cast<uint32_t>(w_) + 4;
   for (uint32_t i = 0; i < n; ++i) {
-    a[i] = static_cast<int16_t>(pm1[i] + pp1[i]);
-    b[i] = static_cast<int16_t>(pm2[i] + pp2[i]);
+    a[i] = pm1[i] + pp1[i];
+    b[i] = pm2[i] + pp2[i];
+  }
+  // P_f of this row (the input may be interleaved, e.g. YUV422 with step 2).
+  const uint8_t* __restrict src = in + static_cast<size_t>(y) * stride;
+  const uint8_t* __restrict l1 = st_.lum[newest_] + static_cast<size_t>(y) * w_;
+  float* __restrict pnow = st_.p_now;
+  const uint32_t w = w_;
+  if (step == 1) {
+    for (uint32_t x = 0; x < w; ++x) pnow[x] = static_cast<float>(int{src[x]} - int{l1[x]});
+  } else {
+    for (uint32_t x = 0; x < w; ++x)
+      pnow[x] = static_cast<float>(int{src[static_cast<size_t>(x) * step]} - int{l1[x]});
   }
   const float wi = params_.w_i;
   const float w1 = wi * kWAxial1, wd = wi * kWDiag, w2 = wi * kWAxial2, wk = wi * kWKnight,
               wc = wi * kWCorner;
-  const uint8_t* src = in + static_cast<size_t>(y) * stride;
-  const uint8_t* l1 = st_.lum[newest_] + static_cast<size_t>(y) * w_;
-  for (uint32_t x = 0; x < w_; ++x) {
-    const uint32_t i = x + 2;
-    const int axial1 = a[i] + p0[i - 1] + p0[i + 1];
-    const int diag = a[i - 1] + a[i + 1];
-    const int axial2 = b[i] + p0[i - 2] + p0[i + 2];
-    const int knight = a[i - 2] + a[i + 2] + b[i - 1] + b[i + 1];
-    const int corner = b[i - 2] + b[i + 2];
-    const float inhibition = w1 * static_cast<float>(axial1) + wd * static_cast<float>(diag) +
-                             w2 * static_cast<float>(axial2) + wk * static_cast<float>(knight) +
-                             wc * static_cast<float>(corner);
-    const int p_now = int{src[static_cast<size_t>(x) * step]} - int{l1[x]};
-    out[x] = static_cast<float>(p_now) - inhibition;
+  const float* __restrict ac = a + 2;  // column x of the image
+  const float* __restrict bc = b + 2;
+  const float* __restrict pc = p0 + 2;
+  const int wn = static_cast<int>(w);
+  for (int x = 0; x < wn; ++x) {
+    const float axial1 = ac[x] + pc[x - 1] + pc[x + 1];
+    const float diag = ac[x - 1] + ac[x + 1];
+    const float axial2 = bc[x] + pc[x - 2] + pc[x + 2];
+    const float knight = ac[x - 2] + ac[x + 2] + bc[x - 1] + bc[x + 1];
+    const float corner = bc[x - 2] + bc[x + 2];
+    const float inhibition = w1 * axial1 + wd * diag + w2 * axial2 + wk * knight + wc * corner;
+    out[x] = pnow[x] - inhibition;
   }
 }
 
-void Core::run_pass(const uint8_t* in, uint32_t stride, uint32_t step, bool second,
+LGMD_ROW_KERNEL void Core::run_pass(const uint8_t* in, uint32_t stride, uint32_t step, bool second,
                     float inv_omega, PassOutput& out) {
   const size_t pad_p = static_cast<size_t>(st_.max_w) + 4;
   const size_t pad_s = static_cast<size_t>(st_.max_w) + 2;
-  std::memset(st_.p_prev_rows, 0, sizeof(int16_t) * pad_p * kPRing);
-  std::memset(st_.s_rows, 0, sizeof(float) * pad_s * kSRing);
+  for (size_t i = 0; i < pad_p * kPRing; ++i) st_.p_prev_rows[i] = 0.0f;
+  for (size_t i = 0; i < pad_s * kSRing; ++i) st_.s_rows[i] = 0.0f;
   const float ninth = 1.0f / 9.0f;
   const float c_de = params_.c_de, t_de = params_.t_de;
   float max_abs_ce = 0.0f;
   uint64_t sum_abs_p = 0;
   double sub[4] = {0.0, 0.0, 0.0, 0.0};
   const int h = h_;
+  const bool keep = st_.s_frame != nullptr;
+  if (keep && second) {
+    // S was kept by pass 1: only the input copy is left of steps 1 and 2.
+    for (int r = 0; r < h; ++r)
+      copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
+  }
   for (int r = 0; r <= h + 2; ++r) {
-    // 1. P_{f-1} row r into its ring slot.
-    int16_t* prow = st_.p_prev_rows + pad_p * ring_slot(r, kPRing);
-    compute_p_prev_row(r, prow);
-    if (r < h) {
-      if (!second) {
-        int32_t row_sum = 0;
-        for (uint32_t x = 0; x < w_; ++x) row_sum += prow[x + 2] < 0 ? -prow[x + 2] : prow[x + 2];
-        sum_abs_p += static_cast<uint64_t>(row_sum);
-      } else {
-        // L_{f-2} row r is dead from here on: it becomes L_f (the next L_{f-1}).
-        copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
-      }
-    }
-    // 2. S row r - 2 (needs P rows r-4 .. r).
     const int s = r - 2;
-    if (s < 0 || s > h) continue;
-    compute_s_row(s, in, stride, step, st_.s_rows + pad_s * ring_slot(s, kSRing));
+    if (!(keep && second)) {
+      // 1. P_{f-1} row r into its ring slot.
+      float* prow = st_.p_prev_rows + pad_p * ring_slot(r, kPRing);
+      compute_p_prev_row(r, prow);
+      if (r < h) {
+        if (!second) {
+          // Exact: |P| <= 255 per cell, so a row of up to 4096 sums below 2^24.
+          float row_sum = 0.0f;
+          for (uint32_t x = 0; x < w_; ++x) row_sum += std::fabs(prow[x + 2]);
+          sum_abs_p += static_cast<uint64_t>(row_sum);
+        } else {
+          // L_{f-2} row r is dead from here on: it becomes L_f (the next L_{f-1}).
+          copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
+        }
+      }
+      // 2. S row r - 2 (needs P rows r-4 .. r).
+      if (s < 0 || s > h) continue;
+      float* srow = st_.s_rows + pad_s * ring_slot(s, kSRing);
+      compute_s_row(s, in, stride, step, srow);
+      if (keep && s < h) {
+        float* kept = st_.s_frame + pad_s * static_cast<size_t>(s);
+        for (size_t i = 0; i < static_cast<size_t>(w_) + 2; ++i) kept[i] = srow[i];
+      }
+    } else if (s < 0 || s > h) {
+      continue;
+    }
     // 3. Ce (and G) of row s - 1 (needs S rows s-2 .. s).
     const int g = s - 1;
     if (g < 0) continue;
     const float* sm = st_.s_rows + pad_s * ring_slot(g - 1, kSRing);
     const float* s0 = st_.s_rows + pad_s * ring_slot(g, kSRing);
     const float* sp = st_.s_rows + pad_s * ring_slot(g + 1, kSRing);
+    if (keep && second) {
+      // Rows outside the image: the ring's slots are all zero in this pass.
+      const float* zero = st_.s_rows;
+      sm = g - 1 >= 0 ? st_.s_frame + pad_s * static_cast<size_t>(g - 1) : zero;
+      s0 = st_.s_frame + pad_s * static_cast<size_t>(g);
+      sp = g + 1 < h ? st_.s_frame + pad_s * static_cast<size_t>(g + 1) : zero;
+    }
     float* col = st_.ce_col;
     const uint32_t n = static_cast<uint32_t>(w_) + 2;
     for (uint32_t i = 0; i < n; ++i) col[i] = sm[i] + s0[i] + sp[i];

@@ -209,3 +209,26 @@ TEST(LgmdModel, SameInputsGiveTheSameOutputs) {
 }
 
 }  // namespace
+
+namespace {
+
+// Keeping S between the passes (host) changes the memory, not the results.
+TEST(LgmdModel, KeepSGivesTheSameResultsAsRecompute) {
+  static lgmd::Model board;
+  static lgmd::HostModel host;
+  ASSERT_TRUE(board.configure(Params{}, 99, 72));
+  ASSERT_TRUE(host.configure(Params{}, 99, 72));
+  for (int f = 0; f < 12; ++f) {
+    const auto img = square(99, 72, 30 + f, 36, 6 + 3 * f);
+    const FrameResult a = board.process(img.data(), 99);
+    const FrameResult b = host.process(img.data(), 99);
+    EXPECT_EQ(a.k0, b.k0) << f;
+    EXPECT_EQ(a.u0, b.u0);
+    EXPECT_EQ(a.l0, b.l0);
+    EXPECT_EQ(a.kappa, b.kappa);
+    EXPECT_EQ(a.ffi, b.ffi);
+    EXPECT_EQ(a.spike, b.spike);
+  }
+}
+
+}  // namespace

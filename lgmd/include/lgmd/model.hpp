@@ -14,7 +14,7 @@
 //
 // Memory: BasicModel<MaxW, MaxH> holds all its storage inline (no heap, no
 // OS calls, no exceptions): two luminance frames (2 bytes per pixel of the
-// maximum size) plus a few row buffers. Nothing whole-frame is stored as float:
+// maximum size) plus a few float row buffers. Nothing whole-frame is stored as float:
 // omega needs max|Ce| of the whole frame before any G is known, so process()
 // makes two fused row passes over the frame (pass 1: max|Ce| and FFI; pass 2:
 // G and the subfield sums), recomputing S from the integer P rows. That keeps
@@ -88,14 +88,16 @@ namespace detail {
 // Buffers a Core works in; BasicModel owns them.
 struct Storage {
   uint8_t* lum[2];          // L_{f-1}, L_{f-2} (roles swap every frame), max_w*max_h
-  int16_t* p_prev_rows;     // 5 rows of P_{f-1}, each max_w + 4 (2 zero columns per side)
-  int16_t* col_a;           // max_w + 4: P(y-1) + P(y+1) per column
-  int16_t* col_b;           // max_w + 4: P(y-2) + P(y+2) per column
+  float* p_prev_rows;       // 5 rows of P_{f-1}, each max_w + 4 (2 zero columns per side)
+  float* col_a;             // max_w + 4: P(y-1) + P(y+1) per column
+  float* col_b;             // max_w + 4: P(y-2) + P(y+2) per column
+  float* p_now;             // max_w: P_f of the row being computed
   float* s_rows;            // 3 rows of S, each max_w + 2 (1 zero column per side)
   float* ce_col;            // max_w + 2: vertical 3-sums of S (padded like s_rows)
   float* g_row;             // max_w: G~ of the row being summed
   uint16_t* row_left_end;   // max_h: [0, left_end) is Left
   uint16_t* row_right_begin;  // max_h: [right_begin, w) is Right; between: Up or Down
+  float* s_frame;           // nullptr, or max_h rows of S, each max_w + 2 (FrameStorage::keep_s)
   uint16_t max_w;
   uint16_t max_h;
 };
@@ -125,7 +127,7 @@ class Core {
   };
   void run_pass(const uint8_t* in, uint32_t stride, uint32_t step, bool second,
                 float inv_omega, PassOutput& out);
-  void compute_p_prev_row(int y, int16_t* dst);
+  void compute_p_prev_row(int y, float* dst);
   void compute_s_row(int y, const uint8_t* in, uint32_t stride, uint32_t step, float* dst);
   void copy_input_row(int y, const uint8_t* in, uint32_t stride, uint32_t step, uint8_t* dst);
   void finish_frame(const PassOutput& sums, float max_abs_ce, double sum_abs_p_prev);
@@ -146,7 +148,17 @@ class Core {
 
 }  // namespace detail
 
-template <uint16_t MaxWidth, uint16_t MaxHeight>
+// Whether S is kept for the whole frame between the two passes.
+enum class FrameStorage : uint8_t {
+  // Pass 2 recomputes S from the P rows: 2 bytes per pixel in all. The board.
+  recompute_s = 0,
+  // Pass 1 keeps S (4 more bytes per pixel, padded rows) and pass 2 only reads
+  // it: about 1.6x faster, for hosts with memory to spare. Same results.
+  keep_s = 1,
+};
+
+template <uint16_t MaxWidth, uint16_t MaxHeight,
+          FrameStorage Frame = FrameStorage::recompute_s>
 class BasicModel {
   static_assert(MaxWidth >= 1 && MaxHeight >= 1, "empty model");
   static_assert(MaxWidth <= 4096 && MaxHeight <= 4096, "sizes are 16-bit with headroom");
@@ -154,6 +166,7 @@ class BasicModel {
  public:
   static constexpr uint16_t max_width = MaxWidth;
   static constexpr uint16_t max_height = MaxHeight;
+  static constexpr FrameStorage frame_storage = Frame;
 
   BasicModel() : core_(storage()) {}
   BasicModel(const BasicModel&) = delete;  // the core points into this object
@@ -189,26 +202,30 @@ class BasicModel {
   static constexpr size_t kPadS = size_t{MaxWidth} + 2;
 
   detail::Storage storage() {
-    return detail::Storage{{lum0_, lum1_}, p_prev_rows_, col_a_, col_b_, s_rows_,
+    return detail::Storage{{lum0_, lum1_}, p_prev_rows_, col_a_, col_b_, p_now_, s_rows_,
                            ce_col_, g_row_, row_left_end_, row_right_begin_,
-                           MaxWidth, MaxHeight};
+                           Frame == FrameStorage::keep_s ? s_frame_ : nullptr, MaxWidth, MaxHeight};
   }
 
   uint8_t lum0_[kPixels];
   uint8_t lum1_[kPixels];
-  int16_t p_prev_rows_[5 * kPadP];
-  int16_t col_a_[kPadP];
-  int16_t col_b_[kPadP];
+  float p_prev_rows_[5 * kPadP];
+  float col_a_[kPadP];
+  float col_b_[kPadP];
+  float p_now_[MaxWidth];
   float s_rows_[3 * kPadS];
   float ce_col_[kPadS];
   float g_row_[MaxWidth];
   uint16_t row_left_end_[MaxHeight];
   uint16_t row_right_begin_[MaxHeight];
+  float s_frame_[Frame == FrameStorage::keep_s ? size_t{MaxHeight} * kPadS : 1];
   detail::Core core_;
 };
 
 // The board's model: 99x72 at run time by default, up to 160x120.
 using Model = BasicModel<160, 120>;
+// The same, keeping S between the passes (host tools: faster, +77 KB).
+using HostModel = BasicModel<160, 120, FrameStorage::keep_s>;
 
 inline constexpr uint16_t kDefaultWidth = 99;
 inline constexpr uint16_t kDefaultHeight = 72;
