@@ -45,6 +45,7 @@ constexpr const char* kUsage =
     "                           (default: beside lgmd-rig)\n"
     "  --quantum-us N           run: lockstep quantum and physics step (default 1000)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
+    "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  -h, --help               this text\n"
@@ -61,6 +62,7 @@ struct Options {
   std::string firmware_dir;
   uint32_t quantum_us = 1000;
   std::optional<double> duration_s;
+  uint32_t save_camera_every = 30;
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
 };
@@ -87,7 +89,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
     }
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
-                             a == "--min-pass" || a == "--duration-s";
+                             a == "--min-pass" || a == "--duration-s" ||
+                             a == "--save-camera-every";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -113,6 +116,13 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.duration_s = v;
+    } else if (a == "--save-camera-every") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 1000000, v)) {
+        error = std::string("--save-camera-every '") + argv[i] + "': expected a count";
+        return false;
+      }
+      o.save_camera_every = static_cast<uint32_t>(v);
     } else if (a == "--seeds" || a == "--min-pass") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
@@ -217,6 +227,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.out_dir = out_dir.empty() ? "out/" + scenario->name : out_dir;
   t.seed = seed;
   t.quantum_us = o.quantum_us;
+  t.save_camera_every = o.save_camera_every;
   const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";

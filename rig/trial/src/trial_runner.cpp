@@ -13,6 +13,7 @@
 
 #include "lgmd/params.hpp"
 #include "protocols/detector_link.hpp"
+#include "rig/links/byte_runs.hpp"
 #include "rig/links/link.hpp"
 #include "rig/process/firmware_process.hpp"
 #include "rig/world/vehicle_params_file.hpp"
@@ -82,29 +83,19 @@ links::FaultConfig faults_from(const scenario::LinkFaults& f) {
   return c;
 }
 
-// Hands the link's deliveries to a firmware as lockstep byte runs: bytes
-// back to back at one spacing share a run (a grant holds at most 64 runs).
+// Hands the link's deliveries to a firmware as lockstep byte runs (exact to
+// the microsecond, never early: rig/links/byte_runs.hpp).
 bool deliver_bytes(rig::process::FirmwareProcess& fw, uint8_t usart,
-                   const std::vector<links::Delivery>& d, std::string& error) {
-  size_t i = 0;
-  while (i < d.size()) {
-    const TimeUs first_us = (d[i].at_ns + 999) / 1000;  // never before its stop bit
-    size_t n = 1;
-    uint32_t spacing_ns = 0;
-    if (i + 1 < d.size()) {
-      spacing_ns = static_cast<uint32_t>(d[i + 1].at_ns - d[i].at_ns);
-      while (i + n < d.size()) {
-        const uint64_t expect = d[i].at_ns + uint64_t{n} * spacing_ns;
-        const uint64_t got = d[i + n].at_ns;
-        if ((got > expect ? got - expect : expect - got) >= 1000) break;
-        ++n;
-      }
-    }
-    std::vector<uint8_t> bytes(n);
-    for (size_t k = 0; k < n; ++k) bytes[k] = d[i + k].value;
-    if (!fw.deliver_usart(usart, bytes.data(), n, first_us, n > 1 ? spacing_ns : 0, error))
+                   const std::vector<links::Delivery>& d, const links::LineConfig& line,
+                   std::string& error) {
+  std::vector<uint8_t> bytes;
+  size_t at = 0;
+  for (const auto& run : links::to_byte_runs(d, usart, links::char_spacing_ns(line))) {
+    bytes.resize(run.count);
+    for (uint16_t k = 0; k < run.count; ++k) bytes[k] = d[at + k].value;
+    if (!fw.deliver_usart(usart, bytes.data(), run.count, run.first_us, run.spacing_ns, error))
       return false;
-    i += n;
+    at += run.count;
   }
   return true;
 }
@@ -316,7 +307,6 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   std::string console_line;
   const TimeUs q = options.quantum_us;
   const TimeUs end_us = static_cast<TimeUs>(std::llround(sc.duration_s * 1e6));
-  const uint32_t byte_ns = static_cast<uint32_t>(10'000'000'000ull / sc.detector_link.baud);
   TimeUs t = 0;
   TimeUs next_row_us = 0;
   TimeUs stop_us = end_us;
@@ -357,7 +347,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
 
     // Detector -> FC bytes due in this quantum.
     const auto due = link->take_due(links::Direction::a_to_b, links::ns_from_us(t_next));
-    if (!deliver_bytes(*fc, kFcDetectorUsart, due, error)) {
+    if (!deliver_bytes(*fc, kFcDetectorUsart, due, lc.line, error)) {
       o.firmware_failure = "fc-firmware USART2: " + error;
       failed = true;
       break;
@@ -385,9 +375,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       for (uint8_t r = 0; r < d.n_tx_runs; ++r) {
         const auto& run = d.tx_runs[r];
         if (run.usart != kDetectorUsart) continue;
-        const links::TimeNs first_end_ns = links::ns_from_us(run.first_us);
-        const links::TimeNs start_ns = first_end_ns > byte_ns ? first_end_ns - byte_ns : 0;
-        link->send(links::Direction::a_to_b, start_ns,
+        link->send(links::Direction::a_to_b, links::sent_ns_of_run(run, lc.line),
                    std::span<const uint8_t>(bytes.data() + at, run.count));
         tap.push(bytes.data() + at, run, o);
         at += run.count;

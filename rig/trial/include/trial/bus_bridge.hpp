@@ -34,6 +34,11 @@ class BusBridge final : public rig::sensor_bus::FrameSink {
     replies_->frames.push_back(frame);
     if (at_us > now_us_ && at_us > replies_->due_us) replies_->due_us = at_us;
   }
+  // A silent device (a fault knob) will never answer: tell the port at once
+  // instead of letting it wait out its wall-time bound.
+  void no_response(uint8_t, uint8_t, rig::sensor_bus::TimeUs) override {
+    if (replies_ != nullptr) replies_->due_us = protocols::lockstep::kBusReplyNever;
+  }
   uint64_t late_responses() const { return late_responses_; }
 
  private:
