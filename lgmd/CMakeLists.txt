@@ -11,6 +11,16 @@ if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
   add_subdirectory(yaml)
 endif()
 
+# Board build only: a probe that links one lgmd::Model configured for 99x72,
+# measured by .ci/steps/20-lgmd-board-size.sh (arm-none-eabi-size).
+if(RIG_BOARD_BUILD)
+  add_executable(lgmd-size-probe probe/size_probe.cpp)
+  target_link_libraries(lgmd-size-probe PRIVATE lgmd)
+  target_link_options(lgmd-size-probe PRIVATE --specs=nosys.specs -Wl,--gc-sections
+                      -Wl,-Map=$<TARGET_FILE:lgmd-size-probe>.map)
+  rig_firmware_flags(lgmd-size-probe)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detector/CMakeLists.txt)
   add_subdirectory(detector)
 endif()
