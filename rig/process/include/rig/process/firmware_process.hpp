@@ -111,6 +111,9 @@ class FirmwareProcess {
 
   // What is due in the next quantum. Bytes: byte i complete at
   // first_us + i * spacing_ns / 1000 (protocols::lockstep::byte_time_us).
+  // They are written to the PTY master now, so keep what one grant carries
+  // under the PTY's buffer (4 KiB); at most kMaxByteRuns runs, kMaxFrameEvents
+  // frames and kMaxPinEvents edges per grant.
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
                      uint32_t spacing_ns, std::string& error);
   bool deliver_can(uint8_t bus, const protocols::CanFrame& frame, std::string& error);
