@@ -176,6 +176,7 @@ void FlightController::step() {
     if (next_telemetry_us_ <= now) next_telemetry_us_ = now + 1;
   }
   report_changes(now);
+  console_.flush(console_uart_);
   ++cycles_;
   const uint32_t used = board_.cycles().cycles() - c0;
   const uint32_t per_us = board_.cycles().cycles_per_second() / 1000000u;

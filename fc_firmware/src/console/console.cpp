@@ -29,13 +29,31 @@ LineWriter& LineWriter::hex16(uint16_t v) {
 
 bool LineWriter::send(hal::Uart* uart) {
   buf_[n_++] = '\n';
-  bool ok = false;
-  if (uart != nullptr && uart->tx_free() >= n_) {
-    ok = uart->write(reinterpret_cast<const uint8_t*>(buf_), n_) == n_;
+  const bool fits = uart != nullptr && kQueue - count_ >= n_;
+  if (fits) {
+    for (size_t i = 0; i < n_; ++i) queue_[(head_ + count_ + i) % kQueue] = static_cast<uint8_t>(buf_[i]);
+    count_ += n_;
+    flush(uart);
+  } else {
+    ++dropped_;
   }
-  if (!ok) ++dropped_;
   n_ = 0;
-  return ok;
+  return fits;
+}
+
+void LineWriter::flush(hal::Uart* uart) {
+  if (uart == nullptr) return;
+  while (count_ > 0) {
+    size_t chunk = kQueue - head_;  // contiguous part
+    if (chunk > count_) chunk = count_;
+    const size_t room = uart->tx_free();
+    if (chunk > room) chunk = room;
+    if (chunk == 0) return;
+    const size_t taken = uart->write(queue_ + head_, chunk);
+    head_ = (head_ + taken) % kQueue;
+    count_ -= taken;
+    if (taken < chunk) return;
+  }
 }
 
 }  // namespace fc::console

@@ -6,7 +6,21 @@ void FakeUart::inject(const uint8_t* data, size_t n, hal::TimeUs at_us) {
   for (size_t i = 0; i < n; ++i) pending_.push_back({data[i], at_us});
 }
 
+size_t FakeUart::tx_free() const {
+  const hal::TimeUs now = clock_.now_us();
+  if (tx_idle_at_us_ <= now) return tx_fifo_bytes_;
+  const hal::TimeUs byte_us = 10000000u / baud_;
+  const size_t unsent = static_cast<size_t>((tx_idle_at_us_ - now + byte_us - 1) / byte_us);
+  return unsent >= tx_fifo_bytes_ ? 0 : tx_fifo_bytes_ - unsent;
+}
+
 size_t FakeUart::write(const uint8_t* data, size_t n) {
+  const size_t room = tx_free();
+  if (n > room) n = room;
+  const hal::TimeUs byte_us = 10000000u / baud_;
+  const hal::TimeUs now = clock_.now_us();
+  if (tx_idle_at_us_ < now) tx_idle_at_us_ = now;
+  tx_idle_at_us_ += byte_us * n;
   tx_.insert(tx_.end(), data, data + n);
   stats_.tx_bytes += static_cast<uint32_t>(n);
   return n;
