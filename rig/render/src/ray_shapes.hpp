@@ -31,26 +31,6 @@ inline BoxFaces faces_towards(const Eigen::Vector3d& o, const Eigen::Vector3d& h
   return f;
 }
 
-// Entry t > 0 through one of `faces`, and which face (index into faces), or
-// a negative t for a miss. A ray enters a convex box through one face only,
-// so the first face whose rectangle contains the crossing is the answer.
-inline double ray_box_faces(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
-                            const BoxFaces& faces, int& face) {
-  for (int k = 0; k < faces.count; ++k) {
-    const int i = faces.axis[k];
-    const double gap = faces.value[k] - o[i];
-    if (gap * d[i] <= 0.0) continue;  // moving away from this face
-    const double t = gap / d[i];
-    const int a1 = i == 0 ? 1 : 0, a2 = i == 2 ? 1 : 2;
-    const double p1 = o[a1] + t * d[a1], p2 = o[a2] + t * d[a2];
-    if (p1 >= -h[a1] && p1 <= h[a1] && p2 >= -h[a2] && p2 <= h[a2]) {
-      face = k;
-      return t;
-    }
-  }
-  return -1.0;
-}
-
 // Along one row of samples the ray direction is affine in the column
 // coordinate u: d(u) = r + u du. The columns whose rays enter the box
 // [-h, h] through its face (axis, value) form one interval, found from five
