@@ -157,7 +157,9 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
 }
 
 std::string resolve_scenario(const std::string& name, const std::string& fixtures) {
-  if (fs::exists(name)) return name;
+  // A file by that path wins; a bare name is a shipped scenario (a folder of
+  // that name, such as an earlier --out, is not a scenario).
+  if (fs::is_regular_file(name)) return name;
   const fs::path named = fs::path(fixtures) / "scenarios" / (name + ".yaml");
   if (name.find('/') == std::string::npos && fs::exists(named)) return named.string();
   return name;  // the loader reports it as missing, with the path the user gave

@@ -1,6 +1,7 @@
 #include "scenario/yaml_fields.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -277,6 +278,11 @@ void Fields::finish() {
 }
 
 std::optional<YAML::Node> load_yaml_file(const std::string& path, Diagnostics& diag) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    diag.errors.push_back(path + ": is a folder, not a YAML file");
+    return std::nullopt;
+  }
   std::ifstream in(path);
   if (!in) {
     diag.errors.push_back(path + ": cannot open");
@@ -292,6 +298,9 @@ std::optional<YAML::Node> load_yaml_file(const std::string& path, Diagnostics& d
   } catch (const YAML::Exception& e) {
     diag.errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " +
                           e.msg);
+    return std::nullopt;
+  } catch (const std::exception& e) {  // a read error under the parser (I/O, not syntax)
+    diag.errors.push_back(path + ": cannot read: " + e.what());
     return std::nullopt;
   }
 }

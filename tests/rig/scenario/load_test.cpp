@@ -142,6 +142,13 @@ TEST_F(ScenarioLoad, MissingFileAndMissingVehicleAreErrors) {
       << diag2.joined();
 }
 
+TEST_F(ScenarioLoad, AFolderIsNotAScenario) {
+  Diagnostics diag;
+  EXPECT_FALSE(load_scenario(dir_.string(), dir_.string(), diag).has_value());
+  EXPECT_NE(diag.joined().find("is a folder, not a YAML file"), std::string::npos)
+      << diag.joined();
+}
+
 TEST_F(ScenarioLoad, CrossFieldChecks) {
   Diagnostics diag;
   auto s = load(
