@@ -10,7 +10,7 @@ add_executable(rig_process_guard_helper guard_helper.cpp)
 target_link_libraries(rig_process_guard_helper PRIVATE rig_process)
 rig_warnings(rig_process_guard_helper)
 
-add_executable(rig_process_test firmware_process_test.cpp free_running_test.cpp)
+add_executable(rig_process_test firmware_process_test.cpp free_running_test.cpp port_fault_test.cpp)
 target_link_libraries(rig_process_test PRIVATE rig_process hal emulators_bus protocols GTest::gtest_main)
 target_compile_definitions(rig_process_test PRIVATE
   ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>"
