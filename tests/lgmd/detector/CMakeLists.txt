@@ -1,5 +1,5 @@
-# Tests of lgmd/detector (the detector firmware) on an in-process board, and
-# through the real firmware process (label trial, tests/detector/trial_*).
+# Tests of lgmd/detector (the detector firmware) on an in-process board; the
+# trials through the real firmware process are in tests/rig/openloop.
 add_library(detector_bench STATIC detector_bench.cpp)
 target_include_directories(detector_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(detector_bench PUBLIC hal protocols emulators_camera)
