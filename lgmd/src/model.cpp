@@ -187,79 +187,72 @@ LGMD_ROW_KERNEL void Core::run_pass(const uint8_t* in, uint32_t stride, uint32_t
   double sub[4] = {0.0, 0.0, 0.0, 0.0};
   const int h = h_;
   const bool keep = st_.s_frame != nullptr;
-  if (keep && second) {
-    // S was kept by pass 1: only the input copy is left of steps 1 and 2.
-    for (int r = 0; r < h; ++r)
-      copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
-  }
-  for (int r = 0; r <= h + 2; ++r) {
-    const int s = r - 2;
-    if (!(keep && second)) {
-      // 1. P_{f-1} row r into its ring slot.
-      float* prow = st_.p_prev_rows + pad_p * ring_slot(r, kPRing);
-      compute_p_prev_row(r, prow);
-      if (r < h) {
-        if (!second) {
-          // Exact: |P| <= 255 per cell, so a row of up to 4096 sums below 2^24.
-          float row_sum = 0.0f;
-          for (uint32_t x = 0; x < w_; ++x) row_sum += std::fabs(prow[x + 2]);
-          sum_abs_p += static_cast<uint64_t>(row_sum);
-        } else {
-          // L_{f-2} row r is dead from here on: it becomes L_f (the next L_{f-1}).
-          copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
-        }
-      }
-      // 2. S row r - 2 (needs P rows r-4 .. r).
-      if (s < 0 || s > h) continue;
-      float* srow = st_.s_rows + pad_s * ring_slot(s, kSRing);
-      compute_s_row(s, in, stride, step, srow);
-      if (keep && s < h) {
-        float* kept = st_.s_frame + pad_s * static_cast<size_t>(s);
-        for (size_t i = 0; i < static_cast<size_t>(w_) + 2; ++i) kept[i] = srow[i];
-      }
-    } else if (s < 0 || s > h) {
-      continue;
+  // Sums G~ of row g into the subfield totals; gv = (S*Ce) * (1/omega) on
+  // both storage paths, so they agree bit for bit.
+  const auto sum_row = [&](int g, const float* s_times_ce) {
+    float* grow = st_.g_row;
+    for (uint32_t x = 0; x < w_; ++x) {
+      const float gv = s_times_ce[x] * inv_omega;
+      grow[x] = (gv * c_de >= t_de) ? std::fabs(gv) : 0.0f;
     }
+    const uint32_t le = st_.row_left_end[g], rb = st_.row_right_begin[g];
+    float left = 0.0f, middle = 0.0f, right = 0.0f;
+    for (uint32_t x = 0; x < le; ++x) left += grow[x];
+    for (uint32_t x = le; x < rb; ++x) middle += grow[x];
+    for (uint32_t x = rb; x < w_; ++x) right += grow[x];
+    sub[static_cast<int>(Subfield::left)] += static_cast<double>(left);
+    sub[static_cast<int>(Subfield::right)] += static_cast<double>(right);
+    sub[static_cast<int>(2 * g + 1 < h ? Subfield::up : Subfield::down)] +=
+        static_cast<double>(middle);
+  };
+  if (keep && second) {
+    // Pass 1 kept S*Ce: what is left is the input copy and the G sums.
+    for (int r = 0; r < h; ++r) {
+      copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
+      sum_row(r, st_.s_frame + pad_s * static_cast<size_t>(r));
+    }
+  }
+  for (int r = 0; r <= h + 2 && !(keep && second); ++r) {
+    // 1. P_{f-1} row r into its ring slot.
+    float* prow = st_.p_prev_rows + pad_p * ring_slot(r, kPRing);
+    compute_p_prev_row(r, prow);
+    if (r < h) {
+      if (!second) {
+        // Exact: |P| <= 255 per cell, so a row of up to 4096 sums below 2^24.
+        float row_sum = 0.0f;
+        for (uint32_t x = 0; x < w_; ++x) row_sum += std::fabs(prow[x + 2]);
+        sum_abs_p += static_cast<uint64_t>(row_sum);
+      } else {
+        // L_{f-2} row r is dead from here on: it becomes L_f (the next L_{f-1}).
+        copy_input_row(r, in, stride, step, st_.lum[newest_ ^ 1] + static_cast<size_t>(r) * w_);
+      }
+    }
+    // 2. S row r - 2 (needs P rows r-4 .. r).
+    const int s = r - 2;
+    if (s < 0 || s > h) continue;
+    compute_s_row(s, in, stride, step, st_.s_rows + pad_s * ring_slot(s, kSRing));
     // 3. Ce (and G) of row s - 1 (needs S rows s-2 .. s).
     const int g = s - 1;
     if (g < 0) continue;
     const float* sm = st_.s_rows + pad_s * ring_slot(g - 1, kSRing);
     const float* s0 = st_.s_rows + pad_s * ring_slot(g, kSRing);
     const float* sp = st_.s_rows + pad_s * ring_slot(g + 1, kSRing);
-    if (keep && second) {
-      // Rows outside the image: the ring's slots are all zero in this pass.
-      const float* zero = st_.s_rows;
-      sm = g - 1 >= 0 ? st_.s_frame + pad_s * static_cast<size_t>(g - 1) : zero;
-      s0 = st_.s_frame + pad_s * static_cast<size_t>(g);
-      sp = g + 1 < h ? st_.s_frame + pad_s * static_cast<size_t>(g + 1) : zero;
-    }
     float* col = st_.ce_col;
     const uint32_t n = static_cast<uint32_t>(w_) + 2;
     for (uint32_t i = 0; i < n; ++i) col[i] = sm[i] + s0[i] + sp[i];
+    // S*Ce of the row: into the kept frame (keep_s) or a scratch row.
+    float* prod = keep ? st_.s_frame + pad_s * static_cast<size_t>(g) : st_.g_row;
+    float row_max = 0.0f;
+    for (uint32_t x = 0; x < w_; ++x) {
+      const float ce = (col[x] + col[x + 1] + col[x + 2]) * ninth;
+      const float mag = std::fabs(ce);
+      row_max = mag > row_max ? mag : row_max;
+      prod[x] = s0[x + 1] * ce;
+    }
     if (!second) {
-      float row_max = 0.0f;
-      for (uint32_t x = 0; x < w_; ++x) {
-        const float ce = (col[x] + col[x + 1] + col[x + 2]) * ninth;
-        const float mag = std::fabs(ce);
-        row_max = mag > row_max ? mag : row_max;
-      }
       max_abs_ce = row_max > max_abs_ce ? row_max : max_abs_ce;
     } else {
-      float* grow = st_.g_row;
-      for (uint32_t x = 0; x < w_; ++x) {
-        const float ce = (col[x] + col[x + 1] + col[x + 2]) * ninth;
-        const float gv = s0[x + 1] * ce * inv_omega;
-        grow[x] = (gv * c_de >= t_de) ? std::fabs(gv) : 0.0f;
-      }
-      const uint32_t le = st_.row_left_end[g], rb = st_.row_right_begin[g];
-      float left = 0.0f, middle = 0.0f, right = 0.0f;
-      for (uint32_t x = 0; x < le; ++x) left += grow[x];
-      for (uint32_t x = le; x < rb; ++x) middle += grow[x];
-      for (uint32_t x = rb; x < w_; ++x) right += grow[x];
-      sub[static_cast<int>(Subfield::left)] += static_cast<double>(left);
-      sub[static_cast<int>(Subfield::right)] += static_cast<double>(right);
-      sub[static_cast<int>(2 * g + 1 < h ? Subfield::up : Subfield::down)] +=
-          static_cast<double>(middle);
+      sum_row(g, prod);  // reads g_row and overwrites it in place: same index x
     }
   }
   out.max_abs_ce = max_abs_ce;

@@ -97,7 +97,7 @@ struct Storage {
   float* g_row;             // max_w: G~ of the row being summed
   uint16_t* row_left_end;   // max_h: [0, left_end) is Left
   uint16_t* row_right_begin;  // max_h: [right_begin, w) is Right; between: Up or Down
-  float* s_frame;           // nullptr, or max_h rows of S, each max_w + 2 (FrameStorage::keep_s)
+  float* s_frame;           // nullptr, or max_h rows of S*Ce, each max_w + 2 (FrameStorage::keep_s)
   uint16_t max_w;
   uint16_t max_h;
 };
@@ -152,8 +152,9 @@ class Core {
 enum class FrameStorage : uint8_t {
   // Pass 2 recomputes S from the P rows: 2 bytes per pixel in all. The board.
   recompute_s = 0,
-  // Pass 1 keeps S (4 more bytes per pixel, padded rows) and pass 2 only reads
-  // it: about 1.6x faster, for hosts with memory to spare. Same results.
+  // Pass 1 keeps S*Ce (4 more bytes per pixel) and pass 2 only scales,
+  // thresholds and sums it: about 2x faster, for hosts with memory to spare.
+  // The same results, bit for bit.
   keep_s = 1,
 };
 
@@ -224,7 +225,7 @@ class BasicModel {
 
 // The board's model: 99x72 at run time by default, up to 160x120.
 using Model = BasicModel<160, 120>;
-// The same, keeping S between the passes (host tools: faster, +77 KB).
+// The same, keeping S*Ce between the passes (host tools: faster, +77 KB).
 using HostModel = BasicModel<160, 120, FrameStorage::keep_s>;
 
 inline constexpr uint16_t kDefaultWidth = 99;
