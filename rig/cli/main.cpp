@@ -43,7 +43,8 @@ constexpr const char* kUsage =
     "  --out DIR                run: output folder (default: out/SCENARIO)\n"
     "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
     "                           (default: beside lgmd-rig)\n"
-    "  --quantum-us N           run: lockstep quantum and physics step (default 1000)\n"
+    "  --quantum-us N           run: lockstep quantum, a multiple of the 1 ms physics step\n"
+    "                           (default 2000: one FC control cycle)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
     "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
@@ -60,7 +61,7 @@ struct Options {
   std::optional<uint64_t> seed;
   std::string out_dir;
   std::string firmware_dir;
-  uint32_t quantum_us = 1000;
+  uint32_t quantum_us = 2000;
   std::optional<double> duration_s;
   uint32_t save_camera_every = 30;
   uint64_t seeds = 10;
@@ -135,8 +136,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         o.min_pass = v;
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
-      if (!parse_u64(argv[++i], 100000, v) || v < 100) {
-        error = std::string("--quantum-us '") + argv[i] + "': expected 100..100000";
+      if (!parse_u64(argv[++i], 100000, v) || v < 1000 || v % 1000 != 0) {
+        error = std::string("--quantum-us '") + argv[i] + "': expected a multiple of 1000 up to 100000";
         return false;
       }
       o.quantum_us = static_cast<uint32_t>(v);

@@ -40,6 +40,10 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
   due_us = 0;
   if (n_tx > protocols::kSensorMaxDataBytes || n_rx > protocols::kSensorMaxDataBytes)
     return BusReply::bad_request;
+  // After Shutdown (or with the rig gone) nobody serves the bus: a request
+  // now would wait out the whole wall bound before the firmware could see
+  // running() and return.
+  if (clock_.lockstep() && !clock_.running()) return BusReply::timeout;
   protocols::SensorRequest req;
   req.node = node_;
   req.txn = next_txn_++;

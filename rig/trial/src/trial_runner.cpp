@@ -200,7 +200,13 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
     error = e.what();
     return std::nullopt;
   }
-  wspec.step_s = options.quantum_us * 1e-6;
+  if (options.physics_step_us == 0 || options.quantum_us % options.physics_step_us != 0) {
+    error = "the quantum (" + std::to_string(options.quantum_us) +
+            " us) must be a multiple of the physics step (" +
+            std::to_string(options.physics_step_us) + " us)";
+    return std::nullopt;
+  }
+  wspec.step_s = options.physics_step_us * 1e-6;
   std::unique_ptr<world::World> world;
   std::unique_ptr<MotorHarness> harness;
   try {
@@ -381,11 +387,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
         at += run.count;
       }
     }
-    // The FC's outputs: ESC pulses and its console.
+    // The FC's console.
     {
-      const auto& d = results[0].done;
-      for (uint16_t k = 0; k < d.n_pwm_events; ++k)
-        harness->set_pulse_us(d.pwm_events[k].channel, d.pwm_events[k].pulse_us);
       for (const uint8_t c : results[0].tx[kFcConsoleUsart - 1]) {
         if (c == '\n') {
           char stamp[32];
@@ -400,10 +403,21 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
     fc_io.collect_telemetry(t_next);
     report.other_s += seconds_since(io0);
 
-    // Physics to t_next.
+    // Physics to t_next in steps; each ESC pulse change takes effect at the
+    // first step that starts at or after its time.
     const auto ph0 = Clock::now();
-    world->set_rotor_loads(harness->step(wspec.step_s));
-    world->step();
+    {
+      const auto& d = results[0].done;
+      uint16_t next_pwm = 0;
+      for (TimeUs ts = t; ts < t_next; ts += options.physics_step_us) {
+        for (; next_pwm < d.n_pwm_events && d.pwm_events[next_pwm].time_us <= ts; ++next_pwm)
+          harness->set_pulse_us(d.pwm_events[next_pwm].channel, d.pwm_events[next_pwm].pulse_us);
+        world->set_rotor_loads(harness->step(wspec.step_s));
+        world->step();
+      }
+      for (; next_pwm < d.n_pwm_events; ++next_pwm)  // changes in the last step's span
+        harness->set_pulse_us(d.pwm_events[next_pwm].channel, d.pwm_events[next_pwm].pulse_us);
+    }
     report.physics_s += seconds_since(ph0);
     t = t_next;
 

@@ -20,3 +20,13 @@ if(TARGET fc-firmware AND TARGET lgmd-detector)
                    ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
   set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
 endif()
+
+# The control run: the arena flight with the FC ignoring escapes must collide
+# (lgmd-rig exits 0 only when the required collision happened), so the arena
+# trials are able to fail.
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  add_test(NAME trial.control_collides
+           COMMAND lgmd-rig run control-no-avoidance --out ${CMAKE_CURRENT_BINARY_DIR}/control
+                   --save-camera-every 0)
+  set_tests_properties(trial.control_collides PROPERTIES LABELS trial TIMEOUT 600)
+endif()

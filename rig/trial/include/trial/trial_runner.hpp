@@ -30,7 +30,12 @@ struct TrialOptions {
   std::optional<uint64_t> seed;        // overrides the scenario's
   std::string fc_executable;           // fc-firmware host build
   std::string detector_executable;     // lgmd-detector host build
-  uint32_t quantum_us = 1000;          // lockstep quantum = physics step
+  // Lockstep quantum: both firmwares run this much simulated time between
+  // two synchronisations. 2 ms is one FC control cycle (500 Hz); the cost of
+  // a trial is mostly the per-quantum round trip, so longer quanta run
+  // faster, at the price of sensor samples up to one quantum old.
+  uint32_t quantum_us = 2000;
+  uint32_t physics_step_us = 1000;     // Bullet step; the quantum must be a multiple
   uint32_t timeline_period_us = 10000; // one timeline row per period
   uint32_t reply_timeout_ms = 5000;    // wall bound on a firmware's answer
   double stop_after_collision_s = 0.5;
