@@ -18,8 +18,20 @@ tests/board/run-qemu-smoke.sh "$build/bin/board-smoke.elf"
 
 echo "-- firmware images boot under QEMU (tests/board/run-qemu-boot.sh)"
 firmware=()
+# QEMU's netduinoplus2 (an STM32F405) maps no CCM RAM at 0x10000000 ("info
+# mtree" lists flash and 192 KiB SRAM only), so an image that puts data in
+# CCM faults while its start-up code zeroes it, before it can write a byte.
+# Such images are linked and sized above but cannot boot here.
+uses_ccm() {
+  arm-none-eabi-size -A "$1" | awk '$1 ~ /^\.ccm/ && $2 > 0 { found = 1 } END { exit !found }'
+}
 for image in "$build"/bin/fc-firmware.elf "$build"/bin/lgmd-detector.elf; do
-  [ -f "$image" ] && firmware+=("$image")
+  [ -f "$image" ] || continue
+  if uses_ccm "$image"; then
+    echo "not booted under QEMU: $(basename "$image") keeps data in CCM, which QEMU's netduinoplus2 does not model"
+    continue
+  fi
+  firmware+=("$image")
 done
 if [ ${#firmware[@]} -gt 0 ]; then
   tests/board/run-qemu-boot.sh "${firmware[@]}"
