@@ -223,6 +223,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   std::ofstream det_candump(out / "sensor_bus_detector.candump", std::ios::binary);
   std::ofstream ground_station(out / "ground_station.csv", std::ios::binary);
   std::ofstream console(out / "console_fc.log", std::ios::binary);
+  std::ofstream camera_index;  // camera/frames.csv: which saved frame is which VSYNC
   if (!timeline_file || !link_log || !fc_candump || !det_candump || !ground_station || !console) {
     error = "cannot write into " + options.out_dir;
     return std::nullopt;
@@ -339,8 +340,15 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       if (options.save_camera_every > 0 && n > 0 && (n - 1) % options.save_camera_every == 0) {
         char name[48];
         std::snprintf(name, sizeof name, "frame_%05u.png", n - 1);
-        fs::create_directories(out / "camera", ec);
+        if (!camera_index.is_open()) {
+          fs::create_directories(out / "camera", ec);
+          camera_index.open(out / "camera" / "frames.csv", std::ios::binary);
+          camera_index << "frame,vsync_s,file\n";
+        }
         cv::imwrite((out / "camera" / name).string(), det_io->last_image());
+        char row[96];
+        std::snprintf(row, sizeof row, "%u,%.6f,%s\n", n - 1, static_cast<double>(before) * 1e-6, name);
+        camera_index << row;
       }
       if (det_io->next_frame_us() <= before) {  // the injector must move on
         o.firmware_failure = "camera: the frame schedule did not advance";
