@@ -13,7 +13,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/rig/process/CMakeLists.txt AND
   target_include_directories(openloop_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(openloop_app PUBLIC openloop_stimulus rig_process rig_sensor_bus
-                                            lgmd_params_yaml rig_plot replay_app)
+                                            lgmd_params_yaml rig_plot replay_app detector_core)
   rig_warnings(openloop_app)
 
   add_executable(lgmd-openloop src/openloop_main.cpp)

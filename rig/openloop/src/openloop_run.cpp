@@ -7,6 +7,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "detector/ov7670_setup.hpp"
 #include "emulators/camera/ov7670.hpp"
 #include "emulators/camera/stimulus_injector.hpp"
 #include "lgmd/params.hpp"
@@ -32,8 +33,10 @@ using rig::process::TimeUs;
 
 // What the detector firmware configures (lgmd/detector: QQVGA YUV422); the
 // shm is sized for it before the process starts.
-constexpr uint16_t kCameraWidth = 160;
-constexpr uint16_t kCameraHeight = 120;
+// The mode lgmd-detector configures (its OV7670 set-up) is the mode the
+// camera port carries.
+constexpr uint16_t kCameraWidth = detector::kCameraWidth;
+constexpr uint16_t kCameraHeight = detector::kCameraHeight;
 constexpr uint16_t kShmSlots = 4;
 constexpr TimeUs kQuantumUs = 10'000;          // longest quantum between events
 constexpr TimeUs kConfigQuietUs = 1'000;       // SCCB silent this long: configured

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "detector/ov7670_setup.hpp"
 #include "emulators/camera/frame_source.hpp"
 #include "emulators/camera/ov7670.hpp"
 #include "emulators/camera/stimulus_injector.hpp"
@@ -29,8 +30,10 @@ namespace rig::trial {
 
 class DetectorPeripherals {
  public:
-  // The camera mode the detector firmware configures and the shm carries.
-  static constexpr uint16_t kSensorWidth = 160, kSensorHeight = 120;
+  // The camera mode the detector firmware configures (its OV7670 set-up)
+  // and the shm carries.
+  static constexpr uint16_t kSensorWidth = detector::kCameraWidth;
+  static constexpr uint16_t kSensorHeight = detector::kCameraHeight;
 
   // Throws std::runtime_error when the camera shared memory cannot be made.
   DetectorPeripherals(const scenario::CameraSpec& camera, const world::World& world,
