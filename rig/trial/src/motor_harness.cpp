@@ -65,12 +65,19 @@ void MotorHarness::set_pulse_us(int channel, double pulse_us) {
   if (channel < 0 || channel >= kChannels) return;  // an output no ESC is wired to
   motors_[static_cast<size_t>(channel)].set_pulse_us(pulse_us);
   pulse_us_[static_cast<size_t>(channel)] = static_cast<uint16_t>(pulse_us);
+  driven_[static_cast<size_t>(channel)] = true;
 }
 
 std::array<world::RotorLoad, MotorHarness::kChannels> MotorHarness::step(double dt_s) {
   std::array<world::RotorLoad, kChannels> loads{};
   for (int ch = 0; ch < kChannels; ++ch) {
     auto& m = motors_[static_cast<size_t>(ch)];
+    // The FC's timer latches a pulse width and repeats it every PWM frame
+    // until the firmware writes another; the host port reports only the
+    // changes. Re-presenting the latched width each step is that repetition
+    // (400 Hz frames, 1 kHz steps). Without it the ESC's signal timeout
+    // stopped any motor whose command stayed put for 0.1 s in a steady hover.
+    if (driven_[static_cast<size_t>(ch)]) m.set_pulse_us(pulse_us_[static_cast<size_t>(ch)]);
     m.step(dt_s);
     loads[static_cast<size_t>(rotor_of_channel_[static_cast<size_t>(ch)])] = {m.thrust_n(),
                                                                                m.reaction_torque_nm()};

@@ -3,6 +3,13 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
+add_executable(rig_motor_harness_test motor_harness_test.cpp)
+target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
+target_compile_definitions(rig_motor_harness_test PRIVATE
+  RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
+rig_warnings(rig_motor_harness_test)
+gtest_discover_tests(rig_motor_harness_test PROPERTIES LABELS unit)
+
 # Whole-system trials (label "trial"): both firmware processes, the Bullet
 # world and every emulator, through lgmd-rig.
 if(TARGET fc-firmware AND TARGET lgmd-detector)

@@ -23,6 +23,8 @@ class MotorHarness {
   // quadrant (front-left, front-right, rear-right, rear-left).
   explicit MotorHarness(const world::VehicleParams& vehicle);
 
+  // The pulse width the FC's timer now outputs on `channel`; it repeats every
+  // PWM frame until the next call (as TIM1's CCR does), so call on changes.
   void set_pulse_us(int channel, double pulse_us);
   // Advances every motor by dt and returns the loads in the world's rotor order.
   std::array<world::RotorLoad, kChannels> step(double dt_s);
@@ -33,6 +35,7 @@ class MotorHarness {
   std::array<int, kChannels> rotor_of_channel_{};
   std::array<emulators::esc_motor::EscMotor, kChannels> motors_;  // by channel
   std::array<uint16_t, kChannels> pulse_us_{};
+  std::array<bool, kChannels> driven_{};  // the firmware has written this channel's timer
 };
 
 }  // namespace rig::trial
