@@ -91,7 +91,8 @@ void Core::reset() {
   have_frame_ = false;
   newest_ = 0;
   kbar_prev_ = 0.0f;
-  kbar_prev2_ = 0.0f;
+  for (float& k : kbar_hist_) k = 0.0f;
+  kbar_head_ = 0;
   frame_count_ = 0;
   result_ = FrameResult{};
 }
@@ -320,15 +321,23 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
   // Selectivity (params.hpp): on the smoothed potential Kbar.
   const float kbar = kbar_prev_ + params_.rise_smoothing * (res.k0 - kbar_prev_);
   res.kbar = kbar;
-  const bool rises = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_prev_;
-  const bool accelerates = (kbar - kbar_prev_) >= params_.accel_ratio * (kbar_prev_ - kbar_prev2_);
+  // Kbar_{f-w}: w-1 slots back from Kbar_{f-1} in the ring.
+  const uint8_t w = params_.rise_window;
+  const float kbar_then =
+      kbar_hist_[(kbar_head_ + kMaxSpikeHistory - (w - 1u)) % kMaxSpikeHistory];
+  const bool rises = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_then &&
+                     kbar_then >= params_.rise_floor * n_cell;
+  const float kbar_before =
+      kbar_hist_[(kbar_head_ + kMaxSpikeHistory - (2u * w - 1u)) % kMaxSpikeHistory];
+  const bool accelerates = (kbar - kbar_then) >= params_.accel_ratio * (kbar_then - kbar_before);
   switch (params_.selectivity) {
     case Selectivity::off: res.rising = true; break;
     case Selectivity::rising_potential: res.rising = rises; break;
     case Selectivity::rising_accelerating: res.rising = rises && accelerates; break;
   }
-  kbar_prev2_ = kbar_prev_;
   kbar_prev_ = kbar;
+  kbar_head_ = static_cast<uint8_t>((kbar_head_ + 1u) % kMaxSpikeHistory);
+  kbar_hist_[kbar_head_] = kbar;
   res.spike = kappa >= params_.t_s && !res.ffi_active && res.rising;
   if (res.spike) {
     if (res.consecutive_spikes < UINT16_MAX) ++res.consecutive_spikes;

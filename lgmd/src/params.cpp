@@ -18,6 +18,7 @@ const char* check_params(const Params& p) {
       "t_s out of range [0, 255]",
       "rise_ratio out of range [1, 10]",
       "rise_smoothing out of range [0.05, 1]",
+      "rise_floor out of range [0, 1000]",
       "accel_ratio out of range [0, 10]",
       "speed0_m_s out of range [0, 5]",
       "frame_rate_hz out of range [1, 1000]",
@@ -31,9 +32,18 @@ const char* check_params(const Params& p) {
     if (!std::isfinite(v) || v < spec.min || v > spec.max) return kFloatMessages[i];
     ++i;
   }
+  static constexpr const char* kIntMessages[] = {
+      "n_sp out of range [1, 32]",
+      "rise_window out of range [1, 16]",
+  };
+  static_assert(sizeof(kIntMessages) / sizeof(kIntMessages[0]) ==
+                    sizeof(kIntParams) / sizeof(kIntParams[0]),
+                "one message per integer parameter");
+  i = 0;
   for (const IntParamSpec& spec : kIntParams) {
     const uint8_t v = p.*spec.member;
-    if (v < spec.min || v > spec.max) return "n_sp out of range [1, 32]";
+    if (v < spec.min || v > spec.max) return kIntMessages[i];
+    ++i;
   }
   if (static_cast<uint8_t>(p.normalisation) > 1) return "normalisation: unknown value";
   if (static_cast<uint8_t>(p.selectivity) > 2) return "selectivity: unknown value";

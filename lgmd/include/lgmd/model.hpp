@@ -141,7 +141,11 @@ class Core {
   const char* error_ = "not configured";
   FrameResult result_{};
   float kbar_prev_ = 0.0f;   // Kbar_{f-1} of the selectivity rule
-  float kbar_prev2_ = 0.0f;  // Kbar_{f-2}
+  // Kbar of the last kMaxSpikeHistory frames (ring; kbar_hist_[kbar_head_] is
+  // Kbar_{f-1}); frames before the first count as 0. Holds Kbar_{f-2w} for
+  // rise_window w <= kMaxRiseWindow.
+  float kbar_hist_[kMaxSpikeHistory] = {};
+  uint8_t kbar_head_ = 0;
   uint32_t frame_count_ = 0;
   uint32_t faults_ = 0;  // process() calls refused (not configured, null input)
 };

@@ -39,11 +39,12 @@ enum class EscapePolicy : uint8_t {
 enum class Selectivity : uint8_t {
   off = 0,  // the plain model: a spike is kappa >= T_s (and FFI quiet)
   // A spike counts only while the potential keeps rising:
-  // Kbar_f >= rise_ratio * Kbar_{f-1}. Source: the "potential keeps rising
+  // Kbar_f >= rise_ratio * Kbar_{f-w} (w = rise_window) and
+  // Kbar_{f-w} >= rise_floor * n_cell. Source: the "potential keeps rising
   // across the n_sp frames" rule named in docs/LGMD_MODEL.md.
   rising_potential = 1,
-  // Rising as above, and not decelerating:
-  // Kbar_f - Kbar_{f-1} >= accel_ratio * (Kbar_{f-1} - Kbar_{f-2}).
+  // Rising as above, and not decelerating over two windows:
+  // Kbar_f - Kbar_{f-w} >= accel_ratio * (Kbar_{f-w} - Kbar_{f-2w}).
   // An approaching object's edges accelerate (image size ~ 1/distance, so the
   // excitation ~ size * edge speed grows like 1/(t_c - t)^3: Gabbiani et al.
   // 2002, the LGMD tracks the accelerating angular expansion), while an
@@ -109,6 +110,13 @@ struct Params {
   float rise_ratio = 1.2f;
   // rise_smoothing: weight of the newest K_f0 in Kbar (1: no smoothing).  [-], 0.05..1.
   float rise_smoothing = 0.5f;
+  // rise_window: the rise is measured over this many frames,
+  // Kbar_f >= rise_ratio * Kbar_{f-rise_window} (1: frame to frame).  [frames], 1..16.
+  uint8_t rise_window = 1;
+  // rise_floor: Kbar_{f-rise_window} must be at least rise_floor * n_cell, so
+  // that a rise out of nothing (an onset: a bar entering the view) does not
+  // count as looming; 0 accepts onsets.  [luminance units per cell], 0..1000.
+  float rise_floor = 0.0f;
   // accel_ratio: rising_accelerating needs the rise of Kbar to be at least this
   // share of the previous rise (0 turns the acceleration test off).  [-], 0..10.
   float accel_ratio = 1.0f;
@@ -146,6 +154,7 @@ inline constexpr FloatParamSpec kFloatParams[] = {
     {"t_s", &Params::t_s, 0.0f, 255.0f, "kappa units"},
     {"rise_ratio", &Params::rise_ratio, 1.0f, 10.0f, "-"},
     {"rise_smoothing", &Params::rise_smoothing, 0.05f, 1.0f, "-"},
+    {"rise_floor", &Params::rise_floor, 0.0f, 1000.0f, "luminance units per cell"},
     {"accel_ratio", &Params::accel_ratio, 0.0f, 10.0f, "-"},
     {"speed0_m_s", &Params::speed0_m_s, 0.0f, 5.0f, "m/s"},
     {"frame_rate_hz", &Params::frame_rate_hz, 1.0f, 1000.0f, "Hz"},
@@ -160,9 +169,12 @@ struct IntParamSpec {
 };
 
 inline constexpr uint8_t kMaxSpikeHistory = 32;
+// rising_accelerating looks 2 windows back into a kMaxSpikeHistory-frame history.
+inline constexpr uint8_t kMaxRiseWindow = kMaxSpikeHistory / 2;
 
 inline constexpr IntParamSpec kIntParams[] = {
     {"n_sp", &Params::n_sp, 1, kMaxSpikeHistory, "frames"},
+    {"rise_window", &Params::rise_window, 1, kMaxRiseWindow, "frames"},
 };
 
 // nullptr when every field is in range (and finite); otherwise a static
