@@ -69,6 +69,13 @@ struct Params {
   float speed0_mps = 0.5f;                // [0.1, 2]  LGMD_MODEL.md default
   float escape_min_height_m = 0.4f;       // [0.2, 2]  an escape down stops here (the floor is an obstacle too)
   float escape_min_hold_ms = 1000.0f;     // [0, 10000] keep escaping this long after the last confirm
+  float escape_max_height_m = 2.0f;       // [0.5, 10] an escape up stops here (indoors the ceiling is an obstacle too)
+  float escape_refractory_ms = 1000.0f;   // [0, 10000] escapes are ignored this long after the flight phase starts
+                                          //           and after an escape ends: the vehicle's own climb-out and
+                                          //           escape manoeuvre loom in the camera (a self-induced escape)
+  float escape_vel_kp = 4.0f;             // [0, 10]   1/s, velocity loop gain while escaping: the object
+                                          //           is confirmed ~0.8 s before contact (docs/fc_firmware.md),
+                                          //           vel_kp's 0.67 s time constant would use it all up
   float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
   float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale
   // --- failsafe ------------------------------------------------------------

@@ -36,7 +36,7 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
     const Vec3 err{v_sp.x - est.velocity_mps.x, v_sp.y - est.velocity_mps.y, 0.0f};
     vel_integral_.x = clamp(vel_integral_.x + p_.vel_ki * err.x * dt, -lim, lim);
     vel_integral_.y = clamp(vel_integral_.y + p_.vel_ki * err.y * dt, -lim, lim);
-    a = p_.vel_kp * err + vel_integral_;
+    a = (sp.vel_kp_per_s > 0.0f ? sp.vel_kp_per_s : p_.vel_kp) * err + vel_integral_;
     const float a_h = std::sqrt(a.x * a.x + a.y * a.y);
     if (a_h > p_.accel_max_mps2) a *= p_.accel_max_mps2 / a_h;
   }

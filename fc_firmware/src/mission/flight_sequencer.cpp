@@ -33,6 +33,7 @@ bool FlightSequencer::request_arm() {
 
 void FlightSequencer::begin_leg(const estimation::StateEstimate& est) {
   leg_elapsed_s_ = 0.0f;
+  escaped_height_m_ = 0.0f;
   hold_point_ = {est.position_m.x, est.position_m.y, altitude_m()};
 }
 
@@ -66,7 +67,7 @@ Setpoint FlightSequencer::leg_setpoint() const {
       break;
   }
   sp.vertical = VerticalMode::height;
-  sp.position_m.z = (leg.kind == LegKind::waypoint && leg.z > 0.0f) ? leg.z : altitude_m();
+  sp.position_m.z = (leg.kind == LegKind::waypoint && leg.z > 0.0f) ? leg.z : leg_height_m();
   return sp;
 }
 
@@ -75,7 +76,11 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
                                       float last_thrust_n) {
   SequencerOutput out;
   const float in_phase_s = static_cast<float>(now_us - phase_start_us_) * 1e-6f;
-  auto enter = [&](Phase ph) { phase_ = ph; phase_start_us_ = now_us; };
+  auto enter = [&](Phase ph) {
+    phase_ = ph;
+    phase_start_us_ = now_us;
+    if (ph == Phase::legs) escapes_from_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_refractory_ms * 1000.0f);
+  };
 
   if (fs.disarm && phase_ != Phase::idle && phase_ != Phase::landed) enter(Phase::failsafe_disarmed);
 
@@ -151,16 +156,39 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   // --- overrides: escape, then failsafe holds ---
   const bool flying = phase_ == Phase::legs;
   bool paused = false;
-  const bool escaping = flying && escape.active && avoidance_;
+  const bool refractory = now_us < escapes_from_us_;
+  const bool wanted = flying && escape.active && avoidance_;
+  if (wanted && refractory && !ignoring_) ++escapes_ignored_;
+  ignoring_ = wanted && refractory;
+  const bool escaping = wanted && !refractory;
+  if (was_escaping_ && !escaping && flying) {
+    escapes_from_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_refractory_ms * 1000.0f);
+    // The escape is over: the leg goes on from here (see the header).
+    hold_point_.x = est.position_m.x;
+    hold_point_.y = est.position_m.y;
+    escaped_height_m_ = est.height_m > p_.escape_min_height_m ? est.height_m : p_.escape_min_height_m;
+    if (!mission_done_ && mission_.legs[leg_].kind == LegKind::waypoint && mission_.legs[leg_].z > 0.0f)
+      escaped_height_m_ = 0.0f;  // a waypoint's own height wins
+    if (mission_done_) {
+      hold_point_.z = escaped_height_m_;
+      sp.position_m = hold_point_;
+    } else {
+      sp = leg_setpoint();
+    }
+  }
+  was_escaping_ = escaping;
   if (escaping) {
     out.mode = FlightMode::escape;
     paused = true;
     const float yaw = est.attitude.yaw();
+    sp.vel_kp_per_s = p_.escape_vel_kp;
     sp.horizontal = HorizontalMode::velocity;
     sp.velocity_mps = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
     if (escape.body_velocity_mps.z > 0.0f) {
-      sp.vertical = VerticalMode::climb_rate;
-      sp.velocity_mps.z = escape.body_velocity_mps.z;
+      // Up at speed0 toward escape_max_height_m, as "down" stops above the floor.
+      sp.vertical = VerticalMode::height;
+      sp.position_m.z = p_.escape_max_height_m;
+      sp.max_climb_mps = escape.body_velocity_mps.z;
     } else if (escape.body_velocity_mps.z < 0.0f) {
       // Down at speed0, but toward escape_min_height_m rather than the floor:
       // height mode with the descent capped at speed0 slows down before it.
@@ -173,7 +201,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   // still wins while the detector link is alive (it cannot be otherwise).
   const bool hold = fs.hover || fs.hold_climb_rate || fs.hold_level;
   if (flying && hold && !escaping) {
-    if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, altitude_m()};
+    if (!failsafe_hold_) failsafe_point_ = {est.position_m.x, est.position_m.y, leg_height_m()};
     failsafe_hold_ = true;
     paused = true;
     out.mode = FlightMode::failsafe;
@@ -197,7 +225,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
       if (++leg_ >= mission_.count) {
         const Leg& last = mission_.legs[mission_.count - 1];
         hold_point_ = {est.position_m.x, est.position_m.y,
-                       (last.kind == LegKind::waypoint && last.z > 0.0f) ? last.z : altitude_m()};
+                       (last.kind == LegKind::waypoint && last.z > 0.0f) ? last.z : leg_height_m()};
         if (mission_.land_at_end) {
           hold_point_.z = 0.0f;
           landed_for_s_ = 0.0f;

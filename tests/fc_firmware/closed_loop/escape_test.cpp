@@ -1,6 +1,7 @@
 // Closed loop: the detector confirms a collision; the FC escapes along the
 // axis and sign of seed Algorithm 1, holds it for the minimum time, and
-// goes back to its mission (a hover leg: back to the spot it held).
+// goes on with its mission from where the escape left it (a hover leg holds
+// the new spot; Algorithm 1's expected speed is 0 once the scene is clear).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +31,7 @@ double coord(const SimVehicle& v, int axis) {
   return axis == 0 ? v.quad.position.x : (axis == 1 ? v.quad.position.y : v.quad.position.z);
 }
 
-TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenReturnsToTheMission) {
+TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenHoldsWhereItEscapedTo) {
   const Case c = GetParam();
   fc::Params p;
   fc::mission::Mission m;
@@ -66,10 +67,18 @@ TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenReturnsToTheMission) {
   EXPECT_LT(worst_other, 0.12) << "moved along another axis";
   EXPECT_EQ(v.fc->commands().stats().escapes_started, 1u);
 
-  // Back to the mission: the hover leg's spot and height.
-  v.run_for_s(8.0);
+  // The hover leg goes on where the escape ended: the vehicle stays on the
+  // escaped side, settles there, and keeps the other two coordinates.
+  v.run_for_s(3.0);
   EXPECT_EQ(v.fc->mode(), FlightMode::hover);
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(coord(v, a), start[a], 0.10) << "axis " << a;
+  const double settled = coord(v, c.axis);
+  EXPECT_GT(c.sign * (settled - start[c.axis]), 0.30) << "went back toward the old spot";
+  v.run_for_s(5.0);
+  EXPECT_NEAR(coord(v, c.axis), settled, 0.05) << "did not hold the spot the escape ended at";
+  for (int a = 0; a < 3; ++a) {
+    if (a == c.axis) continue;
+    EXPECT_NEAR(coord(v, a), start[a], 0.12) << "axis " << a;
+  }
   std::printf("escape %d: moved %.2f m, released after %.2f s, others within %.2f m\n",
               static_cast<int>(c.command), moved, t_release, worst_other);
 }
@@ -141,6 +150,53 @@ TEST(ClosedLoopEscapeFloor, EscapingDownStopsAboveTheFloor) {
   EXPECT_EQ(v.fc->mode(), FlightMode::escape);
   EXPECT_GT(lowest, p.escape_min_height_m - 0.03);
   EXPECT_NEAR(v.quad.position.z, p.escape_min_height_m, 0.05);
+}
+
+// The vehicle's own climb-out looms in the camera: escapes confirmed in the
+// first escape_refractory_ms of the flight phase, and as long after an escape,
+// are ignored (and counted).
+TEST(ClosedLoopEscapeRefractory, EscapesAreIgnoredRightAfterTakeOffAndAfterAnEscape) {
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::right;
+  const double t0 = v.t_s();
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, 2.0));
+  EXPECT_NEAR(v.t_s() - t0, p.escape_refractory_ms * 1e-3, 0.05);
+  v.run_for_s(0.3);
+  v.detector.collision = false;
+  v.detector.escape = EscapeCommand::none;
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() != FlightMode::escape; }, 2.0));
+  // A new confirmation within the refractory time is not acted on ...
+  v.run_for_s(0.2);
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::left;
+  v.run_for_s(0.3);
+  EXPECT_EQ(v.fc->mode(), FlightMode::hover);
+  // ... one that lasts beyond it is.
+  EXPECT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, 1.0));
+}
+
+// An escape up stops at escape_max_height_m (indoors the ceiling is an obstacle too).
+TEST(ClosedLoopEscapeCeiling, EscapingUpStopsBelowTheMaxHeight) {
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::up;
+  double highest = 0.0;
+  for (int i = 0; i < 600; ++i) {  // 6 s of "go up"
+    v.run_for_s(0.01);
+    highest = std::fmax(highest, v.quad.position.z);
+  }
+  EXPECT_EQ(v.fc->mode(), FlightMode::escape);
+  EXPECT_LT(highest, p.escape_max_height_m + 0.05);
+  EXPECT_NEAR(v.quad.position.z, p.escape_max_height_m, 0.05);
 }
 
 }  // namespace

@@ -8,8 +8,12 @@
 // Overrides, in order: failsafe disarm; an active escape demand (seed
 // Algorithm 1's expected velocity, body frame, turned into the world frame
 // with the current heading; a leg's clock stops meanwhile); failsafe hover /
-// climb-rate hold / level hold. When an escape ends the leg resumes: a hover
-// leg flies back to its spot, a waypoint leg on to its waypoint.
+// climb-rate hold / level hold. When an escape ends the leg resumes from
+// where the escape left the vehicle: a hover leg holds that spot, every leg
+// keeps that height (until the next leg or landing), a waypoint leg flies on
+// to its waypoint. Seed Algorithm 1 sets the expected speed back to 0 once
+// no collision is confirmed, i.e. the vehicle stays where it escaped to;
+// flying back to the old spot would put it back in the object's path.
 #include <cstdint>
 
 #include "fc/command/detector_commands.hpp"
@@ -46,8 +50,12 @@ class FlightSequencer {
   bool avoidance() const { return avoidance_; }
   bool arm_requested() const { return arm_requested_; }
   float altitude_m() const { return mission_.altitude_m > 0.0f ? mission_.altitude_m : p_.takeoff_height_m; }
+  // The height the legs hold: the mission's altitude, or where the last escape ended.
+  float leg_height_m() const { return escaped_height_m_ > 0.0f ? escaped_height_m_ : altitude_m(); }
 
   Phase phase() const { return phase_; }
+  // Escape demands that came while the sequencer ignored them (refractory time).
+  uint32_t escapes_ignored() const { return escapes_ignored_; }
   uint8_t leg_index() const { return leg_; }
   float leg_elapsed_s() const { return leg_elapsed_s_; }
 
@@ -67,6 +75,11 @@ class FlightSequencer {
   math::Vec3 failsafe_point_{};
   float yaw0_ = 0.0f;            // heading at arming: the odometry frame's x axis
   float height_sp_ = 0.0f;
+  float escaped_height_m_ = 0.0f;  // > 0: the height an escape ended at, held by the legs
+  bool was_escaping_ = false;
+  hal::TimeUs escapes_from_us_ = 0;  // refractory: escape demands before this are ignored
+  bool ignoring_ = false;            // an escape demand is being ignored (refractory)
+  uint32_t escapes_ignored_ = 0;
   float landed_for_s_ = 0.0f;
   bool arm_requested_ = false;
   bool avoidance_ = true;
