@@ -1,5 +1,5 @@
 // The detector board's entry point (the port's main() calls it), with the
-// compiled-in parameters (DetectorParams defaults: 99x72, lgmd::Params{}).
+// compiled-in parameters (DetectorParams defaults: 99x72, flight_model_params()).
 #include "detector/detector.hpp"
 #include "hal/board.hpp"
 

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "detector/flight_params.hpp"
 #include "detector/ov7670_setup.hpp"
 #include "emulators/camera/ov7670.hpp"
 #include "emulators/camera/stimulus_injector.hpp"
@@ -89,14 +90,14 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   };
 
   // The firmware runs its compiled-in parameters (lgmd/detector
-  // DetectorParams): the detector link has no configuration message, so a
+  // flight_params.hpp): the detector link has no configuration message, so a
   // run that asks for anything else is refused rather than mislabelled.
-  lgmd::Params params{};
+  lgmd::Params params = detector::flight_model_params();
   if (!o.params_path.empty()) {
     if (!lgmd::load_params_yaml(o.params_path, params, error)) return fail(error);
-    if (!same_params(params, lgmd::Params{}))
+    if (!same_params(params, detector::flight_model_params()))
       return fail(o.params_path +
-                  ": lgmd-detector runs the compiled-in lgmd::Params defaults and cannot be "
+                  ": lgmd-detector runs its compiled-in flight parameters and cannot be "
                   "sent others (no configuration message on the detector link); these differ:\n" +
                   lgmd::params_to_yaml(params));
   }

@@ -105,6 +105,7 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
         const auto& st = m.status;
         estimate_.status = st;
         estimate_.have_status = true;
+        ++estimate_.status_reports;
         std::snprintf(line, sizeof line,
                       "%.6f,status,mode=%u armed=%d failsafe_flags=0x%04x loop_time_us=%u\n", t,
                       static_cast<unsigned>(st.mode), st.armed ? 1 : 0, st.failsafe_flags,

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "detector/flight_params.hpp"
 #include "lgmd/params.hpp"
 #include "protocols/detector_link.hpp"
 #include "rig/links/byte_runs.hpp"
@@ -318,6 +319,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   TimeUs next_row_us = 0;
   TimeUs stop_us = end_us;
   size_t collisions_seen = 0;
+  uint64_t status_reports_seen = 0;  // FC status telemetry frames already looked at
   bool failed = false;
 
   while (t < stop_us) {
@@ -409,6 +411,14 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       }
     }
     fc_io.collect_telemetry(t_next);
+    if (fc_io.estimate().status_reports != status_reports_seen) {
+      status_reports_seen = fc_io.estimate().status_reports;
+      if (fc_io.estimate().status.mode == protocols::FlightMode::escape) {
+        const double now_s = static_cast<double>(t_next) * 1e-6;
+        for (auto& e : o.escapes)
+          if (e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
+      }
+    }
     report.other_s += seconds_since(io0);
 
     // Physics to t_next in steps; each ESC pulse change takes effect at the
@@ -517,7 +527,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   if (options.write_plots) {
     std::string plot_error;
     if (!write_trajectory_png(sc, rows, o, (out / "trajectory.png").string(), plot_error) ||
-        !write_potentials_png(sc, rows, o, lgmd::Params{}.t_s, (out / "potentials.png").string(),
+        !write_potentials_png(sc, rows, o, detector::flight_model_params().t_s, (out / "potentials.png").string(),
                               plot_error)) {
       report.verdict.passed = false;
       report.verdict.reasons.push_back("plot: " + plot_error);

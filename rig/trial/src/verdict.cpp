@@ -58,9 +58,14 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   if (pass.min_clearance_m > 0 && o.min_clearance_m < pass.min_clearance_m)
     fail("clearance " + fixed(o.min_clearance_m, 3) + " m to " + o.min_clearance_to +
          " is below " + fixed(pass.min_clearance_m, 3) + " m");
-  if (pass.escape_required && o.escapes.empty()) fail("no escape command was issued");
+  const bool any_acted =
+      std::any_of(o.escapes.begin(), o.escapes.end(), [](const EscapeEvent& e) { return e.acted; });
+  if (pass.escape_required && !any_acted)
+    fail(o.escapes.empty() ? "no escape command was issued"
+                           : "the FC acted on none of the detector's escape commands");
   if (!pass.escape_allowed.empty()) {
     for (const auto& e : o.escapes) {
+      if (!e.acted) continue;  // sent while the FC was not flying or in its refractory time
       if (std::find(pass.escape_allowed.begin(), pass.escape_allowed.end(), e.command) ==
           pass.escape_allowed.end()) {
         fail("escape '" + e.command + "' at t=" + fixed(e.t_s, 3) +
@@ -91,7 +96,8 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
   for (size_t i = 0; i < o.escapes.size(); ++i) {
     j += std::string(i ? ", " : "") + "{\"t_s\": " + fixed(o.escapes[i].t_s, 4) +
          ", \"command\": " + json_string(o.escapes[i].command) +
-         ", \"detector_seq\": " + std::to_string(o.escapes[i].detector_seq) + "}";
+         ", \"detector_seq\": " + std::to_string(o.escapes[i].detector_seq) +
+         ", \"acted\": " + (o.escapes[i].acted ? "true" : "false") + "}";
   }
   j += "],\n";
   j += "  \"firmware_failure\": " + json_string(o.firmware_failure) + ",\n";

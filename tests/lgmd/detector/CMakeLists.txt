@@ -18,3 +18,13 @@ add_executable(detector_firmware_main_test firmware_main_test.cpp
 target_link_libraries(detector_firmware_main_test PRIVATE detector_core detector_bench GTest::gtest_main)
 rig_warnings(detector_firmware_main_test)
 gtest_discover_tests(detector_firmware_main_test PROPERTIES LABELS unit)
+
+# The flight parameters: compiled-in table == fixtures/lgmd/detector-flight.yaml.
+if(TARGET lgmd_params_yaml)
+  add_executable(detector_flight_params_test flight_params_test.cpp)
+  target_link_libraries(detector_flight_params_test PRIVATE detector_core lgmd_params_yaml GTest::gtest_main)
+  target_compile_definitions(detector_flight_params_test PRIVATE
+    RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
+  rig_warnings(detector_flight_params_test)
+  gtest_discover_tests(detector_flight_params_test PROPERTIES LABELS unit)
+endif()

@@ -49,7 +49,7 @@ TEST(Detector, ResultsEqualTheModelFrameByFrame) {
   EXPECT_EQ(out.stats.framing.frames_ok, out.results.size() + out.heartbeats.size());
 
   lgmd::Model reference;
-  ASSERT_TRUE(reference.configure(lgmd::Params{}, 99, 72));
+  ASSERT_TRUE(reference.configure(detector::DetectorParams{}.model, 99, 72));
   bool any_spike = false;
   for (size_t k = 0; k < frames.size(); ++k) {
     const lgmd::FrameResult& r = reference.process(frames[k].ptr<uint8_t>(0), 99);

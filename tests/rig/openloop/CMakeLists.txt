@@ -13,9 +13,10 @@ gtest_discover_tests(openloop_options_test PROPERTIES LABELS unit)
 
 add_library(openloop_trial_support STATIC trial_support.cpp)
 target_include_directories(openloop_trial_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openloop_trial_support PUBLIC openloop_app replay_app lgmd GTest::gtest)
+target_link_libraries(openloop_trial_support PUBLIC openloop_app replay_app lgmd detector_core GTest::gtest)
 target_compile_definitions(openloop_trial_support PUBLIC
-  LGMD_DETECTOR_EXE="$<TARGET_FILE:lgmd-detector>")
+  LGMD_DETECTOR_EXE="$<TARGET_FILE:lgmd-detector>"
+  RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
 rig_warnings(openloop_trial_support)
 
 add_executable(openloop_trial_test openloop_trial_test.cpp)

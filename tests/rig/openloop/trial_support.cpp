@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "detector/flight_params.hpp"
 #include "lgmd/model.hpp"
 #include "replay/replay_run.hpp"
 #include "replay/video_source.hpp"
@@ -43,6 +44,7 @@ openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const
   replay::ReplayOptions ro;
   ro.video = video;
   ro.csv_path = rp_csv;
+  ro.params_path = std::string(RIG_FIXTURES_DIR) + "/lgmd/detector-flight.yaml";  // what the firmware runs
   std::ostringstream rout, rerr;
   EXPECT_EQ(replay::run_replay(ro, rout, rerr), 0) << rerr.str();
   if (rc != 0) return s;
@@ -60,7 +62,7 @@ openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const
 
   // 2. Bit-equal floats against the model on lgmd-replay's own frames.
   auto model = std::make_unique<lgmd::Model>();
-  EXPECT_TRUE(model->configure(lgmd::Params{}, 99, 72));
+  EXPECT_TRUE(model->configure(detector::flight_model_params(), 99, 72));
   replay::VideoSource src;
   std::string error;
   EXPECT_TRUE(src.open(video, 99, 72, error)) << error;

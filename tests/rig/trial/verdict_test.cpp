@@ -48,14 +48,32 @@ TEST(Verdict, CollisionFailsUnlessRequiredOrIgnored) {
 
 TEST(Verdict, EscapeTowardTheThreatFails) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, "right", 120});
-  o.escapes.push_back({5.0, "left", 150});
+  o.escapes.push_back({4.0, "right", 120, true});
+  o.escapes.push_back({5.0, "left", 150, true});
   PassCriteria p;
   p.escape_allowed = {"right"};
   const auto v = judge(p, o);
   EXPECT_FALSE(v.passed);
   ASSERT_EQ(v.reasons.size(), 1u);
   EXPECT_NE(v.reasons[0].find("'left' at t=5.000 s"), std::string::npos);
+}
+
+// The FC ignores escapes while taking off or in its refractory time: only
+// the commands it acted on are judged, and one of them must exist.
+TEST(Verdict, OnlyEscapesTheFcActedOnAreJudged) {
+  TrialOutcome o = clean_run();
+  o.escapes.push_back({3.2, "up", 90, false});  // during take-off
+  o.escapes.push_back({9.0, "right", 270, true});
+  PassCriteria p;
+  p.escape_required = true;
+  p.escape_allowed = {"right"};
+  EXPECT_TRUE(judge(p, o).passed);
+
+  o.escapes[1].acted = false;
+  const auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_NE(v.reasons[0].find("acted on none"), std::string::npos) << v.reasons[0];
 }
 
 TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
@@ -74,13 +92,13 @@ TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
 
 TEST(Verdict, JsonCarriesTheRequiredFields) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, "right", 120});
+  o.escapes.push_back({4.0, "right", 120, true});
   o.firmware_failure = "say \"hi\"";
   const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
   for (const char* key : {"\"result\": \"fail\"", "\"collided\": false",
                           "\"min_clearance_m\": 0.4000", "\"sim_time_s\": 10.0000",
                           "\"wall_time_s\": 0.500", "\"real_time_factor\": 20.00",
-                          "{\"t_s\": 4.0000, \"command\": \"right\", \"detector_seq\": 120}",
+                          "{\"t_s\": 4.0000, \"command\": \"right\", \"detector_seq\": 120, \"acted\": true}",
                           "say \\\"hi\\\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
   }

@@ -3,6 +3,7 @@
 // unit, range and source. The model's own parameters are lgmd::Params.
 #include <cstdint>
 
+#include "detector/flight_params.hpp"
 #include "detector/ov7670_setup.hpp"
 #include "lgmd/model.hpp"
 #include "lgmd/params.hpp"
@@ -15,7 +16,8 @@ struct DetectorParams {
   // Source: Colias LGMD board code, 99x72 (docs/LGMD_MODEL.md).
   uint16_t model_width = lgmd::kDefaultWidth;
   uint16_t model_height = lgmd::kDefaultHeight;
-  lgmd::Params model{};
+  // The flight-tuned C-LGMD parameters (flight_params.hpp says why they differ).
+  lgmd::Params model = flight_model_params();
 
   // Pin-out (board.hpp naming): result link and SCCB bus.
   uint8_t link_usart = 1;  // USART1, 115200 8N1 (protocols/detector_link.hpp)

@@ -29,6 +29,7 @@ struct FcEstimate {
   protocols::PositionTelemetry position;
   protocols::StatusTelemetry status;
   protocols::FaultTelemetry faults;
+  uint64_t status_reports = 0;  // status frames received so far
 };
 
 class FcPeripherals {

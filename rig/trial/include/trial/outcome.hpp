@@ -10,7 +10,14 @@ struct EscapeEvent {
   double t_s = 0;          // simulated time the rig decoded the command's first frame
   std::string command;     // up, down, left, right
   uint32_t detector_seq = 0;
+  // The FC acted on it: its telemetry reported escape mode within
+  // kEscapeActWindow_s after the command. The FC ignores escapes outside its
+  // flying phases (take-off, landing) and in its refractory time, so only
+  // these are judged against pass.escape_allowed.
+  bool acted = false;
 };
+
+inline constexpr double kEscapeActWindow_s = 0.5;
 
 struct CollisionEvent {
   double t_s = 0;
