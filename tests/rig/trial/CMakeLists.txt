@@ -37,3 +37,16 @@ if(TARGET fc-firmware AND TARGET lgmd-detector)
                    --save-camera-every 0)
   set_tests_properties(trial.control_collides PROPERTIES LABELS trial TIMEOUT 600)
 endif()
+
+# The paper's arena flights (seed 1 of each; `lgmd-rig sweep` runs other
+# seeds): the vehicle must not collide, and every escape the FC acts on must
+# go to the free side (pass.escape_allowed in each scenario).
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  foreach(scenario arena-static-left arena-static-right arena-static-above arena-static-below
+                   arena-intruder-headon arena-intruder-side)
+    add_test(NAME trial.${scenario}
+             COMMAND lgmd-rig run ${scenario} --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/${scenario}
+                     --save-camera-every 0)
+    set_tests_properties(trial.${scenario} PROPERTIES LABELS trial TIMEOUT 600)
+  endforeach()
+endif()
