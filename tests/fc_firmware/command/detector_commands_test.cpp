@@ -37,11 +37,12 @@ struct Link {
 };
 
 TEST(DetectorCommands, ConfirmedCollisionsGiveTheExpectedVelocityOfAlgorithm1) {
-  struct Want { EscapeCommand c; float y, z; };
-  const Want cases[] = {{EscapeCommand::up, 0.0f, 0.5f}, {EscapeCommand::down, 0.0f, -0.5f},
-                        {EscapeCommand::left, 0.5f, 0.0f}, {EscapeCommand::right, -0.5f, 0.0f}};
-  for (const Want& w : cases) {
+  struct Want { EscapeCommand c; float y, z; };  // in units of speed0
+  const Want cases[] = {{EscapeCommand::up, 0.0f, 1.0f}, {EscapeCommand::down, 0.0f, -1.0f},
+                        {EscapeCommand::left, 1.0f, 0.0f}, {EscapeCommand::right, -1.0f, 0.0f}};
+  for (const Want& unit : cases) {
     Link l;
+    const Want w{unit.c, unit.y * l.p.speed0_mps, unit.z * l.p.speed0_mps};
     l.deliver(frame(1, l.now - 5000, true, w.c));
     ASSERT_TRUE(l.cmd.demand().active);
     EXPECT_EQ(l.cmd.demand().command, w.c);
