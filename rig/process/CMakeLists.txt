@@ -8,5 +8,5 @@ add_library(rig_process STATIC
   src/firmware_process.cpp)
 target_include_directories(rig_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rig_process PUBLIC protocols PRIVATE hal_host_port util rt)
+target_link_libraries(rig_process PUBLIC protocols hal_host_port PRIVATE util rt)
 rig_warnings(rig_process)

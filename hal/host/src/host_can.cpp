@@ -18,6 +18,24 @@ Status HostCan::send(const CanFrame& frame) {
   return Status::ok;
 }
 
+Status HostCan::send_packet(const BusPacket& packet) {
+  for (size_t i = 0; i < packet.count; ++i)
+    if (!protocols::is_valid(packet.frames[i])) return Status::bad_arg;
+  if (!link_->send_packet(packet)) {
+    ++stats_.bus_errors;
+    return Status::error;
+  }
+  stats_.tx_frames += packet.count;
+  tx_since_done_ = static_cast<uint16_t>(tx_since_done_ + packet.count);
+  return Status::ok;
+}
+
+LinkRecv HostCan::wait_packet(BusPacket& out, int timeout_ms) {
+  const LinkRecv r = link_->receive_packet(out, timeout_ms);
+  if (r == LinkRecv::rejected) ++stats_.bus_errors;
+  return r;
+}
+
 void HostCan::keep_for_firmware(const CanFrame& f) {
   if (rx_.size() >= kRxFifoFrames) {
     ++stats_.rx_overruns;

@@ -30,6 +30,12 @@ class HostCan final : public hal::CanBus, public QuantumParticipant {
   LinkRecv wait_frame(CanFrame& out, int timeout_ms);
   void keep_for_firmware(const CanFrame& f);
   int poll_fd() const { return link_->poll_fd(); }
+  // The rig-internal bus: a sensor-bus transaction's frames go out as one
+  // packet with its simulated start, and its response comes back as one
+  // (can_link.hpp BusPacket). Sent frames count in Done.can_tx as ever.
+  bool carries_packets() const { return link_->carries_packets(); }
+  Status send_packet(const BusPacket& packet);
+  LinkRecv wait_packet(BusPacket& out, int timeout_ms);
 
  private:
   uint8_t bus_;

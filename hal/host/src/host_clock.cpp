@@ -99,7 +99,7 @@ void HostClock::end_quantum() {
 
 bool HostClock::await_grant() {
   uint8_t* buf = packet_.data();
-  const long n = recv_packet(fd_, buf, packet_.size(), -1);
+  const long n = recv_packet(fd_, buf, packet_.size(), -1, &grant_spin_);
   if (n <= 0) {  // the rig closed the channel (or died): stop
     running_ = false;
     return false;

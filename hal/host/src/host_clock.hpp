@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hal/clock.hpp"
+#include "hal/host/spin_policy.hpp"
 #include "protocols/lockstep.hpp"
 #include "quantum_participant.hpp"
 
@@ -64,6 +65,7 @@ class HostClock final : public hal::Clock {
   protocols::lockstep::Grant grant_{};
   protocols::lockstep::Done done_{};
   std::vector<uint8_t> packet_;  // one receive/send buffer of kMaxPacketBytes
+  SpinPolicy grant_spin_;        // the wait for the next Grant
 };
 
 }  // namespace hal::host

@@ -57,11 +57,15 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
   const size_t n_frames = protocols::encode_sensor_request(req, frames, protocols::kSensorMaxFrames);
   if (n_frames == 0) return BusReply::bad_request;
   ++stats_.transactions;
+  const uint32_t rejected_before = assembler_.stats().bad_header + assembler_.stats().bad_segment;
+  if (can_.carries_packets()) {
+    if (!transact_packet(req, frames, n_frames, due_us)) return BusReply::timeout;
+    return finish(rx, n_rx, rejected_before);
+  }
   clock_.stamp_bus_request();
   for (size_t i = 0; i < n_frames; ++i)
     if (can_.send(frames[i]) != Status::ok) return BusReply::timeout;
   assembler_.expect(req);
-  const uint32_t rejected_before = assembler_.stats().bad_header + assembler_.stats().bad_segment;
   const int lockstep_fd = clock_.lockstep() ? clock_.channel_fd() : -1;
   for (;;) {
     const int ready = wait_readable(can_.poll_fd(), lockstep_fd, static_cast<int>(bus_timeout_ms_));
@@ -112,6 +116,10 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
     due_us = due;
     ++stats_.late_replies;
   }
+  return finish(rx, n_rx, rejected_before);
+}
+
+BusReply SensorBusMaster::finish(uint8_t* rx, size_t n_rx, uint32_t rejected_before) {
   stats_.bad_responses +=
       assembler_.stats().bad_header + assembler_.stats().bad_segment - rejected_before;
   const protocols::SensorResponse& resp = assembler_.response();
@@ -119,6 +127,53 @@ BusReply SensorBusMaster::transact(SensorOp op, protocols::SensorBusId bus, uint
     for (size_t i = 0; i < n_rx && i < resp.rx_len; ++i) rx[i] = resp.rx[i];
   }
   return resp.status;
+}
+
+bool SensorBusMaster::transact_packet(const protocols::SensorRequest& req,
+                                      const protocols::CanFrame* frames, size_t n_frames,
+                                      TimeUs& due_us) {
+  // The request's frames and its simulated start (what BusTime says on the
+  // SocketCAN path) in one packet; the rig answers with one packet holding
+  // the response frames and, for a late or absent reply, when it is due.
+  BusPacket out;
+  out.kind = BusPacket::Kind::request;
+  out.time_us = clock_.lockstep() ? clock_.now_us() : 0;
+  out.count = static_cast<uint8_t>(n_frames);
+  for (size_t i = 0; i < n_frames; ++i) out.frames[i] = frames[i];
+  if (can_.send_packet(out) != Status::ok) return false;
+  assembler_.expect(req);
+  BusPacket in;
+  for (;;) {
+    const LinkRecv r = can_.wait_packet(in, static_cast<int>(bus_timeout_ms_));
+    if (r == LinkRecv::rejected) continue;
+    if (r != LinkRecv::frame) {  // no answer in wall time, or the rig is gone
+      assembler_.cancel();
+      ++stats_.wall_timeouts;
+      return false;
+    }
+    if (in.kind == BusPacket::Kind::response && in.time_us != 0) {
+      due_us = in.time_us;
+      if (in.time_us == protocols::lockstep::kBusReplyNever) {
+        assembler_.cancel();
+        ++stats_.silent;
+        return false;
+      }
+      ++stats_.late_replies;
+    }
+    for (size_t i = 0; i < in.count; ++i) {
+      const protocols::CanFrame& f = in.frames[i];
+      protocols::SensorCanId id;
+      if (!protocols::parse_sensor_can_id(f, id)) {
+        can_.keep_for_firmware(f);  // not sensor-bus traffic: the firmware may read it
+        continue;
+      }
+      if (id.kind != protocols::SensorFrameKind::response || id.node != node_) {
+        ++stats_.other_nodes;
+        continue;
+      }
+      if (assembler_.push(f)) return true;
+    }
+  }
 }
 
 BusTiming bus_timing(TimeUs start_us, uint32_t bus_us, TimeUs due_us, uint32_t timeout_us) {

@@ -40,6 +40,12 @@ class SensorBusMaster {
   HostClock& clock() { return clock_; }
 
  private:
+  // The rig-internal bus: one packet each way. False: no usable response
+  // (wall timeout, rig gone, or a silent device; due_us says which).
+  bool transact_packet(const protocols::SensorRequest& req, const protocols::CanFrame* frames,
+                       size_t n_frames, TimeUs& due_us);
+  protocols::BusReply finish(uint8_t* rx, size_t n_rx, uint32_t rejected_before);
+
   HostCan& can_;
   HostClock& clock_;
   uint8_t node_;

@@ -1,9 +1,12 @@
 #include "seqpacket_io.hpp"
 
 #include <poll.h>
+#include <sched.h>
 #include <sys/socket.h>
 
 #include <cerrno>
+
+#include "wall_clock.hpp"
 
 namespace hal::host {
 
@@ -21,8 +24,29 @@ bool send_packet(int fd, const uint8_t* data, size_t n) {
   }
 }
 
-long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms) {
+long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* spin) {
+  bool try_blocking = timeout_ms < 0;
+  if (spin != nullptr && timeout_ms != 0) {
+    if (const uint64_t budget = spin->budget_ns(); budget > 0) {
+      const long r = spin_recv_packet(fd, out, cap, budget);
+      if (r != -2) {
+        spin->hit();
+        return r;
+      }
+      spin->miss();
+    }
+  }
   for (;;) {
+    if (try_blocking) {
+      // No bound: one blocking recv (a poll first would be a second system
+      // call per lockstep grant). EAGAIN: the descriptor is O_NONBLOCK, so poll.
+      const ssize_t r = recv(fd, out, cap, 0);
+      if (r >= 0) return static_cast<long>(r);
+      if (errno == EINTR) continue;
+      if (errno == ECONNRESET) return 0;
+      if (errno != EAGAIN && errno != EWOULDBLOCK) return -1;
+      try_blocking = false;
+    }
     pollfd p{fd, POLLIN, 0};
     const int pr = poll(&p, 1, timeout_ms);
     if (pr == 0) return -2;
@@ -36,6 +60,20 @@ long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms) {
     if (errno == ECONNRESET) return 0;
     return -1;
   }
+}
+
+long spin_recv_packet(int fd, uint8_t* out, size_t cap, uint64_t spin_ns) {
+  const uint64_t until = wall_now_ns() + spin_ns;
+  do {
+    const ssize_t r = recv(fd, out, cap, MSG_DONTWAIT);
+    if (r >= 0) return static_cast<long>(r);
+    if (errno == ECONNRESET) return 0;
+    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) return -1;
+    // Lets a process that is runnable on this core (the rig, the other
+    // firmware) go first; with nothing else to run it returns at once.
+    sched_yield();
+  } while (wall_now_ns() < until);
+  return -2;
 }
 
 long peek_packet(int fd, uint8_t* out, size_t cap) {

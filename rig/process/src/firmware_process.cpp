@@ -1,6 +1,7 @@
 #include "rig/process/firmware_process.hpp"
 
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
@@ -27,6 +28,12 @@ namespace {
 constexpr int kLockstepChildFd = 10;
 constexpr int kFirstBusChildFd = 11;
 constexpr size_t kStderrKeepBytes = 4096;
+
+uint64_t now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000000000u + static_cast<uint64_t>(ts.tv_nsec);
+}
 
 uint64_t now_ms() {
   timespec ts{};
@@ -357,9 +364,12 @@ void FirmwareProcess::poll_fds(std::vector<pollfd>& out) const {
 bool FirmwareProcess::handle_lockstep_packet() {
   const long n = recv_now(lockstep_fd_, packet_.data(), packet_.size());
   if (n < 0) return false;  // nothing there
-  const std::string during = "grant #" + std::to_string(sequence_) + " (to " + std::to_string(end_us_) + " us)";
+  // Built only for a message about a failure: this runs for every packet.
+  auto during = [this] {
+    return "grant #" + std::to_string(sequence_) + " (to " + std::to_string(end_us_) + " us)";
+  };
   if (n == 0) {
-    ended(during);
+    ended(during());
     return false;
   }
   const auto len = static_cast<size_t>(n);
@@ -383,7 +393,7 @@ bool FirmwareProcess::handle_lockstep_packet() {
         }
         const uint8_t overflow = ls::kDoneTxOverflow | ls::kDonePinOverflow | ls::kDonePwmOverflow;
         if (result_.done.flags & overflow) {
-          fail(Outcome::protocol_error, "put out more in " + during + " than a Done carries (flags 0x" +
+          fail(Outcome::protocol_error, "put out more in " + during() + " than a Done carries (flags 0x" +
                                             std::to_string(result_.done.flags) + ")");
           return false;
         }
@@ -397,7 +407,7 @@ bool FirmwareProcess::handle_lockstep_packet() {
         result_.outcome = Outcome::faulted;
         result_.message = who() + " faulted: " + std::string(f.text, f.text_bytes);
         waiting_ = false;
-        ended(during);
+        ended(during());
         result_.outcome = Outcome::faulted;
         return false;
       }
@@ -405,20 +415,59 @@ bool FirmwareProcess::handle_lockstep_packet() {
     }
     default:
       fail(Outcome::protocol_error, "sent message type " + std::to_string(static_cast<int>(type)) +
-                                        " during " + during);
+                                        " during " + during());
       return false;
   }
   if (!r.ok()) {
-    fail(Outcome::protocol_error, "sent a message that does not decode during " + during + ": " +
+    fail(Outcome::protocol_error, "sent a message that does not decode during " + during() + ": " +
                                       ls::to_string(r.error) + " at byte " + std::to_string(r.offset));
     return false;
   }
   return true;
 }
 
+void FirmwareProcess::serve_packet(Bus& b) {
+  hal::host::BusPacket in;
+  if (b.link->receive_packet(in, 0) != hal::host::LinkRecv::frame) return;
+  if (in.kind == hal::host::BusPacket::Kind::request) bus_now_us_ = in.time_us;
+  b.received = static_cast<uint16_t>(b.received + in.count);
+  // Everything the rig answers to this packet goes back as one packet: the
+  // response frames, and when the reply is due if the handler delays it.
+  hal::host::BusPacket out;
+  out.kind = hal::host::BusPacket::Kind::response;
+  bool answer = false;
+  for (size_t i = 0; i < in.count; ++i) {
+    replies_.frames.clear();
+    replies_.due_us = 0;
+    if (handler_) handler_(b.number, bus_now_us_, in.frames[i], replies_);
+    if (replies_.due_us != 0) {
+      answer = true;
+      if (replies_.due_us > out.time_us) out.time_us = replies_.due_us;
+    }
+    for (const auto& reply : replies_.frames) {
+      if (out.count == hal::host::BusPacket::kMaxFrames) {
+        if (!b.link->send_packet(out)) {
+          fail(Outcome::io_error, "can" + std::to_string(b.number) + ": the rig could not send a reply");
+          return;
+        }
+        out.count = 0;
+        out.time_us = 0;  // the due time went with the first part
+      }
+      out.frames[out.count++] = reply;
+      answer = true;
+    }
+  }
+  if (answer && !b.link->send_packet(out))
+    fail(Outcome::io_error, "can" + std::to_string(b.number) + ": the rig could not send a reply");
+}
+
 void FirmwareProcess::serve_bus(size_t index) {
   Bus& b = buses_[index];
-  // BusTime precedes the request on the other socket: take it first.
+  if (b.link->carries_packets()) {
+    serve_packet(b);
+    return;
+  }
+  // SocketCAN: BusTime precedes the request on the other socket: take it first.
   while (waiting_ && handle_lockstep_packet() && !have_done_) {
   }
   if (!waiting_) return;
@@ -555,8 +604,8 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
     if (processes_[i]->reply_timeout_ms() > timeout_ms) timeout_ms = processes_[i]->reply_timeout_ms();
   }
   const uint64_t deadline = now_ms() + timeout_ms;
-  std::vector<pollfd> fds;
-  std::vector<size_t> first;
+  std::vector<pollfd>& fds = fds_;
+  std::vector<size_t>& first = first_;
   for (;;) {
     fds.clear();
     first.clear();
@@ -570,7 +619,19 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
       for (FirmwareProcess* p : processes_) p->on_deadline();
       break;
     }
-    const int pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
+    // Spin first: the next request or Done is usually microseconds away, and
+    // letting this core go idle costs more than that to wake it again.
+    int pr = 0;
+    if (const uint64_t budget = spin_.budget_ns(); budget > 0) {
+      const uint64_t until = now_ns() + budget;
+      do {
+        pr = poll(fds.data(), fds.size(), 0);
+        if (pr == 0) sched_yield();  // a firmware runnable on this core goes first
+      } while (pr == 0 && now_ns() < until);
+      if (pr == 0) spin_.miss();
+      else spin_.hit();
+    }
+    if (pr == 0) pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
     if (pr < 0 && errno != EINTR) break;
     for (size_t i = 0; i < processes_.size(); ++i)
       if (processes_[i]->waiting()) processes_[i]->service(&fds[first[i]]);

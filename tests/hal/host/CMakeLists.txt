@@ -12,3 +12,8 @@ target_compile_definitions(hal_host_socketcan_test PRIVATE
   CANDUMP_EXECUTABLE="candump" CANSEND_EXECUTABLE="cansend")
 rig_warnings(hal_host_socketcan_test)
 gtest_discover_tests(hal_host_socketcan_test PROPERTIES LABELS socketcan TIMEOUT 120)
+
+add_executable(hal_host_fd_can_link_test fd_can_link_test.cpp)
+target_link_libraries(hal_host_fd_can_link_test PRIVATE hal_host_port protocols GTest::gtest_main)
+rig_warnings(hal_host_fd_can_link_test)
+gtest_discover_tests(hal_host_fd_can_link_test PROPERTIES LABELS unit)

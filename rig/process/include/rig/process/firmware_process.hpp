@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/host/spin_policy.hpp"
 #include "protocols/can_frame.hpp"
 #include "protocols/lockstep.hpp"
 
@@ -148,6 +149,8 @@ class FirmwareProcess {
   bool start(std::string& error);
   bool handle_lockstep_packet();
   void serve_bus(size_t index);
+  struct Bus;
+  void serve_packet(Bus& b);
   void finish_done();
   void ended(const std::string& during);
   void fail(Outcome o, const std::string& what);
@@ -168,6 +171,7 @@ class FirmwareProcess {
   };
   std::vector<Bus> buses_;
   BusHandler handler_;
+  BusReplies replies_;  // reused for every frame served (no allocation per request)
   std::vector<protocols::lockstep::ByteRun> runs_;
   std::vector<protocols::lockstep::FrameEvent> frames_;
   std::vector<protocols::lockstep::PinEvent> pins_;
@@ -190,6 +194,9 @@ class Lockstep {
 
  private:
   std::vector<FirmwareProcess*> processes_;
+  hal::host::SpinPolicy spin_;  // the waits for the firmwares' next message
+  std::vector<pollfd> fds_;     // kept between quanta: no allocation per wait
+  std::vector<size_t> first_;
 };
 
 }  // namespace rig::process
