@@ -1,10 +1,14 @@
 #include "rig/render/renderer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "ray_shapes.hpp"
 #include "rig/render/texture.hpp"
@@ -29,7 +33,6 @@ struct Prepared {
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;  // image rectangle the object can cover
   double shade_by_face[6] = {};  // box: light factor of faces -x, +x, -y, +y, -z, +z
   detail::BoxFaces faces;        // box: the faces turned towards the camera
-  Eigen::Vector3d row_d{0, 0, 0};  // d0 + v dv for the sample row being drawn
 };
 
 // What a sample's ray hit first.
@@ -158,11 +161,14 @@ void validate(const CameraParams& c) {
   check(std::abs(c.mount_pitch_rad) <= 1.5, "mount_pitch_rad: must be in [-1.5, 1.5]");
 }
 
-void render_scene(const world::Scene& scene, const Pose& camera_pose_world, const CameraParams& cam,
-                  cv::Mat& gray_out) {
-  gray_out.create(cam.height_px, cam.width_px, CV_8UC1);
-  std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
-  const Eigen::Vector3d light = cam.light_towards.normalized();
+namespace {
+
+// Renders rows [row_begin, row_end) taken one at a time from `next_row`, so
+// several threads can share one image: every row is computed from the
+// prepared objects alone, the same way on any thread, so the bytes do not
+// depend on how the rows were split.
+void render_rows(const std::vector<Prepared>& objects, const CameraParams& cam, const Eigen::Vector3d& light,
+                 std::atomic<int>& next_row, cv::Mat& gray_out) {
   // s^2 samples per pixel in an N-rooks pattern: sample (i, j) of the s x s
   // grid sits in that grid cell but on its own column and its own row of the
   // s^2 x s^2 sub-grid, so a horizontal or vertical edge crosses one sample
@@ -171,18 +177,25 @@ void render_scene(const world::Scene& scene, const Pose& camera_pose_world, cons
   const int n = s * s;
   const double scale = 255.0 / n;
   std::vector<double> row_sum(cam.width_px);
-  // Per row of samples: the column spans of every box face in view, and the
-  // cylinders (tested per sample).
+  // Per row of samples: the ray direction d0 + v dv of every object, the
+  // column spans of every box face in view, and the cylinders (tested per
+  // sample).
   struct Span {
     detail::FaceSpan span;
     const Prepared* object;
+    const Eigen::Vector3d* row_d;
     int face;
   };
+  struct Cylinder {
+    const Prepared* object;
+    const Eigen::Vector3d* row_d;
+  };
+  std::vector<Eigen::Vector3d> row_d(objects.size());
   std::vector<Span> spans;
-  std::vector<const Prepared*> cylinders;
+  std::vector<Cylinder> cylinders;
   spans.reserve(3 * objects.size());
   cylinders.reserve(objects.size());
-  for (int row = 0; row < cam.height_px; ++row) {
+  for (int row = next_row.fetch_add(1); row < cam.height_px; row = next_row.fetch_add(1)) {
     std::fill(row_sum.begin(), row_sum.end(), 0.0);
     for (int sample = 0; sample < n; ++sample) {
       const int gi = sample / s, gj = sample % s;
@@ -190,41 +203,43 @@ void render_scene(const world::Scene& scene, const Pose& camera_pose_world, cons
       const double v = row + (gj * s + gi + 0.5) / n;
       spans.clear();
       cylinders.clear();
-      for (auto& p : objects) {
+      for (size_t k_obj = 0; k_obj < objects.size(); ++k_obj) {
+        const Prepared& p = objects[k_obj];
         if (v < p.v_lo || v > p.v_hi) continue;
-        p.row_d = p.d0 + v * p.dv;
+        Eigen::Vector3d& d = row_d[k_obj];
+        d = p.d0 + v * p.dv;
         if (p.object->shape != ShapeKind::box) {
-          cylinders.push_back(&p);
+          cylinders.push_back({&p, &d});
           continue;
         }
         for (int k = 0; k < p.faces.count; ++k) {
-          Span sp{{}, &p, k};
-          if (detail::face_span(p.origin, p.row_d, p.du, p.half, p.faces.axis[k], p.faces.value[k],
+          Span sp{{}, &p, &d, k};
+          if (detail::face_span(p.origin, d, p.du, p.half, p.faces.axis[k], p.faces.value[k],
                                 std::max(0.0, p.u_lo), std::min<double>(cam.width_px, p.u_hi), sp.span)) {
             spans.push_back(sp);
           }
         }
       }
       for (int col = 0; col < cam.width_px; ++col) {
-        {
-          const double u = col + u_offset;
-          // Nearest = largest 1/t. t is comparable across objects: every
-          // frame maps the same camera ray with the same length.
-          double best_inv_t = 0.0;
-          const Prepared* best = nullptr;
-          int best_face = -1;
-          for (const Span& sp : spans) {
-            if (u < sp.span.u_lo || u > sp.span.u_hi) continue;
-            const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
-            if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_face = sp.face;
-          }
-          for (const Prepared* p : cylinders) {
-            if (u < p->u_lo || u > p->u_hi) continue;
-            const double t = detail::ray_cylinder(p->origin, p->row_d + u * p->du, p->half.x(), p->half.z());
-            if (t > 0.0 && t * best_inv_t < 1.0) best_inv_t = 1.0 / t, best = p, best_face = -1;
-          }
-          if (best) row_sum[col] += shade({best, 1.0 / best_inv_t, best->row_d + u * best->du, best_face}, cam, light);
+        const double u = col + u_offset;
+        // Nearest = largest 1/t. t is comparable across objects: every
+        // frame maps the same camera ray with the same length.
+        double best_inv_t = 0.0;
+        const Prepared* best = nullptr;
+        const Eigen::Vector3d* best_row_d = nullptr;
+        int best_face = -1;
+        for (const Span& sp : spans) {
+          if (u < sp.span.u_lo || u > sp.span.u_hi) continue;
+          const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
+          if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_row_d = sp.row_d, best_face = sp.face;
         }
+        for (const Cylinder& c : cylinders) {
+          const Prepared* p = c.object;
+          if (u < p->u_lo || u > p->u_hi) continue;
+          const double t = detail::ray_cylinder(p->origin, *c.row_d + u * p->du, p->half.x(), p->half.z());
+          if (t > 0.0 && t * best_inv_t < 1.0) best_inv_t = 1.0 / t, best = p, best_row_d = c.row_d, best_face = -1;
+        }
+        if (best) row_sum[col] += shade({best, 1.0 / best_inv_t, *best_row_d + u * best->du, best_face}, cam, light);
       }
     }
     auto* out = gray_out.ptr<uint8_t>(row);
@@ -233,6 +248,102 @@ void render_scene(const world::Scene& scene, const Pose& camera_pose_world, cons
       out[col] = static_cast<uint8_t>(g < 0.0 ? 0.0 : (g > 255.0 ? 255.0 : g));
     }
   }
+}
+
+// Helper threads that render rows alongside the caller. In a trial both
+// firmware processes wait while the rig renders, so the machine's other
+// core is free. Started on the first frame (not at static initialisation:
+// the rig forks its firmware processes first), and at most one frame at a
+// time: render_scene() calls are serialised.
+class RowWorkers {
+ public:
+  static RowWorkers& instance() {
+    static RowWorkers workers;
+    return workers;
+  }
+
+  void render(const std::vector<Prepared>& objects, const CameraParams& cam, const Eigen::Vector3d& light,
+              cv::Mat& gray_out) {
+    std::lock_guard<std::mutex> one_frame(frame_mutex_);
+    std::atomic<int> next_row{0};
+    if (threads_.empty()) {
+      render_rows(objects, cam, light, next_row, gray_out);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = Job{&objects, &cam, &light, &next_row, &gray_out};
+      ++generation_;
+      busy_ = threads_.size();
+    }
+    wake_.notify_all();
+    render_rows(objects, cam, light, next_row, gray_out);
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return busy_ == 0; });
+  }
+
+  ~RowWorkers() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  struct Job {
+    const std::vector<Prepared>* objects;
+    const CameraParams* cam;
+    const Eigen::Vector3d* light;
+    std::atomic<int>* next_row;
+    cv::Mat* out;
+  };
+
+  RowWorkers() {
+    const unsigned cores = std::thread::hardware_concurrency();
+    const unsigned helpers = cores > 1 ? std::min(cores, 4u) - 1 : 0;
+    for (unsigned i = 0; i < helpers; ++i) threads_.emplace_back([this] { run(); });
+  }
+
+  void run() {
+    uint64_t seen = 0;
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        job = job_;
+      }
+      render_rows(*job.objects, *job.cam, *job.light, *job.next_row, *job.out);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        --busy_;
+      }
+      done_.notify_one();
+    }
+  }
+
+  std::mutex frame_mutex_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::vector<std::thread> threads_;
+  Job job_{};
+  uint64_t generation_ = 0;
+  size_t busy_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace
+
+void render_scene(const world::Scene& scene, const Pose& camera_pose_world, const CameraParams& cam,
+                  cv::Mat& gray_out) {
+  gray_out.create(cam.height_px, cam.width_px, CV_8UC1);
+  const std::vector<Prepared> objects = prepare(scene, camera_pose_world, cam);
+  const Eigen::Vector3d light = cam.light_towards.normalized();
+  RowWorkers::instance().render(objects, cam, light, gray_out);
 }
 
 Renderer::Renderer(const world::World& world, CameraParams camera) : world_(&world), camera_(std::move(camera)) {
