@@ -8,6 +8,7 @@ add_library(hal_host_port STATIC
   src/tty_io.cpp
   src/seqpacket_io.cpp
   src/socketcan_link.cpp
+  src/channel.cpp
   src/fd_can_link.cpp
   src/host_clock.cpp
   src/pty_uart.cpp

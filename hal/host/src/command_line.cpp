@@ -105,6 +105,9 @@ ParseResult parse_command_line(const std::vector<std::string_view>& args) {
     } else if (arg.substr(0, 14) == "--lockstep-fd=") {
       if (!parse_uint<int>(value, c.lockstep_fd, 1 << 20))
         return fail(arg, "needs a file descriptor number");
+    } else if (arg.substr(0, 11) == "--rings-fd=") {
+      if (!parse_uint<int>(value, c.rings_fd, 1 << 20))
+        return fail(arg, "needs a file descriptor number");
     } else if (arg.substr(0, 8) == "--speed=") {
       if (!parse_double(value, c.speed) || !(c.speed > 0.0) || c.speed > 1e6)
         return fail(arg, "speed factor must be a number > 0");

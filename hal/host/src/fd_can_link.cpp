@@ -1,10 +1,6 @@
 // The rig-internal CAN bus: BusPacket messages (a 16-byte header and up to
-// 16 protocols/can_record.hpp records) on an inherited SOCK_SEQPACKET socket.
-#include <fcntl.h>
-#include <sys/socket.h>
-#include <sys/time.h>
-
-#include <cerrno>
+// 16 protocols/can_record.hpp records) on a Channel (an inherited
+// SOCK_SEQPACKET socket, with rings when the rig gives them).
 #include <cstring>
 
 #include "hal/host/can_link.hpp"
@@ -58,8 +54,8 @@ bool decode_packet(const uint8_t* in, size_t n, BusPacket& out) {
 
 class FdCanLink final : public CanLink {
  public:
-  FdCanLink(int fd, bool owns)
-      : fd_(fd), owns_(owns), nonblocking_((fcntl(fd, F_GETFL) & O_NONBLOCK) != 0) {}
+  FdCanLink(int fd, bool owns, ChannelRings* rings, bool rig_side)
+      : fd_(fd), owns_(owns), channel_(fd, rings, rig_side) {}
   ~FdCanLink() override {
     if (owns_) close_fd(fd_);
   }
@@ -87,13 +83,14 @@ class FdCanLink final : public CanLink {
   }
 
   int poll_fd() const override { return fd_; }
+  Channel* channel() override { return &channel_; }
 
   bool carries_packets() const override { return true; }
 
   bool send_packet(const BusPacket& p) override {
     uint8_t buf[kBusPacketMaxBytes];
     const size_t n = encode_packet(p, buf);
-    return n > 0 && hal::host::send_packet(fd_, buf, n);
+    return n > 0 && channel_.send(buf, n);
   }
 
   LinkRecv receive_packet(BusPacket& out, int timeout_ms) override {
@@ -108,72 +105,33 @@ class FdCanLink final : public CanLink {
   }
 
  private:
-  // One recv() per packet: MSG_DONTWAIT to poll, else a blocking recv bounded
-  // by SO_RCVTIMEO (set only when the bound changes), so waiting for a
-  // response costs one system call rather than poll() + recv().
+  // A response is usually due within microseconds: the channel spins first
+  // (spin_ learns whether that pays here).
   LinkRecv receive_whole(BusPacket& out, int timeout_ms) {
     uint8_t buf[kBusPacketMaxBytes + 1];
-    if (nonblocking_) {  // a descriptor set O_NONBLOCK by whoever made it: poll, then recv
-      const long n = recv_packet(fd_, buf, sizeof buf, timeout_ms, &spin_);
-      if (n == -2) return LinkRecv::timeout;
-      if (n <= 0) return LinkRecv::closed;
-      return decode_packet(buf, static_cast<size_t>(n), out) ? LinkRecv::frame : LinkRecv::rejected;
-    }
-    ssize_t r;
-    if (timeout_ms != 0) {  // a response is usually due within microseconds: spin first
-      if (const uint64_t budget = spin_.budget_ns(); budget > 0) {
-        const long n = spin_recv_packet(fd_, buf, sizeof buf, budget);
-        if (n == -2) {
-          spin_.miss();
-        } else {
-          spin_.hit();
-          if (n <= 0) return LinkRecv::closed;
-          return decode_packet(buf, static_cast<size_t>(n), out) ? LinkRecv::frame : LinkRecv::rejected;
-        }
-      }
-    }
-    for (;;) {
-      if (timeout_ms == 0) {
-        r = recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
-      } else {
-        if (timeout_ms != rcvtimeo_ms_ && !set_rcvtimeo(timeout_ms)) return LinkRecv::closed;
-        r = recv(fd_, buf, sizeof buf, 0);
-      }
-      if (r >= 0 || errno != EINTR) break;
-    }
-    if (r == 0) return LinkRecv::closed;
-    if (r < 0) return errno == EAGAIN || errno == EWOULDBLOCK ? LinkRecv::timeout : LinkRecv::closed;
-    return decode_packet(buf, static_cast<size_t>(r), out) ? LinkRecv::frame : LinkRecv::rejected;
-  }
-
-  bool set_rcvtimeo(int timeout_ms) {
-    timeval tv{};
-    if (timeout_ms > 0) {
-      tv.tv_sec = timeout_ms / 1000;
-      tv.tv_usec = (timeout_ms % 1000) * 1000;
-    }  // < 0: {0, 0}, no bound
-    if (setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) return false;
-    rcvtimeo_ms_ = timeout_ms;
-    return true;
+    const long n = channel_.recv(buf, sizeof buf, timeout_ms, timeout_ms != 0 ? &spin_ : nullptr);
+    if (n == -2 || (n == -1 && timeout_ms == 0)) return LinkRecv::timeout;
+    if (n <= 0) return LinkRecv::closed;
+    return decode_packet(buf, static_cast<size_t>(n), out) ? LinkRecv::frame : LinkRecv::rejected;
   }
 
   int fd_;
   bool owns_;
-  bool nonblocking_;
-  int rcvtimeo_ms_ = -1;  // a fresh socket has no bound
+  Channel channel_;
   SpinPolicy spin_;
-  BusPacket held_;        // the packet receive() hands out frame by frame
+  BusPacket held_;  // the packet receive() hands out frame by frame
   size_t next_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error, bool owns_fd) {
+std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error, bool owns_fd, ChannelRings* rings,
+                                     bool rig_side) {
   if (!is_seqpacket_socket(fd)) {
     error = "fd:" + std::to_string(fd) + " is not an open SOCK_SEQPACKET socket";
     return nullptr;
   }
-  return std::make_unique<FdCanLink>(fd, owns_fd);
+  return std::make_unique<FdCanLink>(fd, owns_fd, rings, rig_side);
 }
 
 }  // namespace hal::host

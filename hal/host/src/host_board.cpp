@@ -1,5 +1,9 @@
 #include "hal/host/host_board.hpp"
 
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "camera_shm_port.hpp"
 #include "host_can.hpp"
 #include "host_clock.hpp"
@@ -13,11 +17,31 @@ namespace hal::host {
 
 HostBoard::HostBoard(const HostConfig& config) : config_(config) {}
 HostBoard::~HostBoard() = default;
+HostBoard::RingMapping::~RingMapping() {
+  if (area != nullptr) munmap(area, sizeof(RingArea));
+}
 
 std::unique_ptr<HostBoard> HostBoard::create(const HostConfig& config, std::string& error) {
   std::unique_ptr<HostBoard> b(new HostBoard(config));
   const bool lockstep = config.lockstep_fd >= 0;
-  b->clock_ = std::make_unique<HostClock>(config.lockstep_fd, config.speed, config.node_id);
+  if (config.rings_fd >= 0) {
+    struct stat st {};
+    void* p = fstat(config.rings_fd, &st) == 0 && static_cast<size_t>(st.st_size) >= sizeof(RingArea)
+                  ? mmap(nullptr, sizeof(RingArea), PROT_READ | PROT_WRITE, MAP_SHARED, config.rings_fd, 0)
+                  : MAP_FAILED;
+    if (p == MAP_FAILED || static_cast<RingArea*>(p)->magic != RingArea::kMagic ||
+        static_cast<RingArea*>(p)->bytes != sizeof(RingArea)) {
+      if (p != MAP_FAILED) munmap(p, sizeof(RingArea));
+      error = "--rings-fd=" + std::to_string(config.rings_fd) + ": not a ring area of " +
+              std::to_string(sizeof(RingArea)) + " bytes from this rig";
+      return nullptr;
+    }
+    close(config.rings_fd);  // the mapping stays
+    b->rings_.area = static_cast<RingArea*>(p);
+  }
+  RingArea* rings = b->rings_.area;
+  b->clock_ = std::make_unique<HostClock>(config.lockstep_fd, config.speed, config.node_id,
+                                          rings != nullptr ? &rings->slot[0] : nullptr);
   HostClock& clock = *b->clock_;
   b->cycles_ = std::make_unique<SimCycleCounter>(clock);
 
@@ -41,7 +65,8 @@ std::unique_ptr<HostBoard> HostBoard::create(const HostConfig& config, std::stri
     std::string why;
     std::unique_ptr<CanLink> link = c.kind == CanConfig::Kind::socketcan
                                         ? open_socketcan(c.interface, why)
-                                        : open_fd_can(c.fd, why);
+                                        : open_fd_can(c.fd, why, false,
+                                                      rings != nullptr ? &rings->slot[i + 1] : nullptr);
     if (!link) {
       error = "--can" + std::to_string(i + 1) + ": " + why;
       return nullptr;

@@ -11,8 +11,8 @@ namespace hal::host {
 
 namespace ls = protocols::lockstep;
 
-HostClock::HostClock(int lockstep_fd, double speed, uint16_t node_id)
-    : fd_(lockstep_fd), speed_(speed), node_id_(node_id), wall_start_ns_(wall_now_ns()), packet_(ls::kMaxPacketBytes) {}
+HostClock::HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings)
+    : fd_(lockstep_fd), channel_(lockstep_fd, rings, false), speed_(speed), node_id_(node_id), wall_start_ns_(wall_now_ns()), packet_(ls::kMaxPacketBytes) {}
 
 TimeUs HostClock::now_us() const {
   if (lockstep()) return now_us_;
@@ -42,12 +42,12 @@ void HostClock::stamp_bus_request() {
   if (!lockstep() || !running_) return;
   uint8_t buf[ls::kHeaderBytes + ls::kBusTimeBodyBytes];
   const size_t n = ls::encode(ls::BusTime{now_us_}, buf, sizeof buf);
-  if (!send_packet(fd_, buf, n)) running_ = false;
+  if (!channel_.send(buf, n)) running_ = false;
 }
 
 bool HostClock::take_bus_reply(TimeUs& due_us) {
   if (!lockstep() || !running_) return false;
-  const long n = peek_packet(fd_, packet_.data(), packet_.size());
+  const long n = channel_.peek(packet_.data(), packet_.size());
   if (n == 0) {
     running_ = false;  // the rig is gone
     return false;
@@ -56,7 +56,7 @@ bool HostClock::take_bus_reply(TimeUs& due_us) {
   if (n < 0 || !ls::peek_type(packet_.data(), static_cast<size_t>(n), type) ||
       type != ls::MessageType::bus_reply)
     return false;
-  recv_packet(fd_, packet_.data(), packet_.size(), 0);
+  channel_.recv(packet_.data(), packet_.size(), 0);
   ls::BusReplyDue due;
   if (!ls::decode(packet_.data(), static_cast<size_t>(n), due).ok()) return false;
   due_us = due.due_us;
@@ -67,7 +67,7 @@ bool HostClock::start() {
   if (!lockstep()) return true;
   uint8_t buf[ls::kMaxPacketBytes];
   const size_t n = ls::encode(ls::Hello{node_id_, static_cast<uint32_t>(getpid())}, buf, sizeof buf);
-  if (!send_packet(fd_, buf, n)) {
+  if (!channel_.send(buf, n)) {
     running_ = false;
     return false;
   }
@@ -90,7 +90,7 @@ void HostClock::end_quantum() {
   if (!running_) done_.flags |= ls::kDoneStopping;
   const size_t n = ls::encode(done_, packet_.data(), packet_.size());
   grant_open_ = false;
-  if (n == 0 || !send_packet(fd_, packet_.data(), n)) {
+  if (n == 0 || !channel_.send(packet_.data(), n)) {
     running_ = false;
     return;
   }
@@ -99,7 +99,7 @@ void HostClock::end_quantum() {
 
 bool HostClock::await_grant() {
   uint8_t* buf = packet_.data();
-  const long n = recv_packet(fd_, buf, packet_.size(), -1, &grant_spin_);
+  const long n = channel_.recv(buf, packet_.size(), -1, &grant_spin_);
   if (n <= 0) {  // the rig closed the channel (or died): stop
     running_ = false;
     return false;
@@ -145,7 +145,7 @@ void HostClock::fault(ls::FaultCode code, const std::string& text) {
   std::fprintf(stderr, "host port (node %u): lockstep fault: %s\n", node_id_, text.c_str());
   uint8_t buf[ls::kMaxPacketBytes];
   const size_t n = ls::encode(ls::make_fault(code, text.c_str()), buf, sizeof buf);
-  send_packet(fd_, buf, n);
+  channel_.send(buf, n);
 }
 
 }  // namespace hal::host

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hal/clock.hpp"
+#include "hal/host/channel.hpp"
 #include "hal/host/spin_policy.hpp"
 #include "protocols/lockstep.hpp"
 #include "quantum_participant.hpp"
@@ -16,8 +17,9 @@ namespace hal::host {
 
 class HostClock final : public hal::Clock {
  public:
-  // lockstep_fd < 0: free-running.
-  HostClock(int lockstep_fd, double speed, uint16_t node_id);
+  // lockstep_fd < 0: free-running. rings: the lockstep channel's rings
+  // (--rings-fd), or nullptr for plain packets.
+  HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings = nullptr);
 
   void add_participant(QuantumParticipant& p) { participants_.push_back(&p); }
 
@@ -51,6 +53,7 @@ class HostClock final : public hal::Clock {
   void fault(protocols::lockstep::FaultCode code, const std::string& text);
 
   int fd_;
+  Channel channel_;
   double speed_;
   uint16_t node_id_;
   uint64_t wall_start_ns_ = 0;

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <new>
 
 #include "hal/host/can_link.hpp"
 #include "protocols/sensor_bus.hpp"
@@ -27,6 +28,7 @@ namespace {
 
 constexpr int kLockstepChildFd = 10;
 constexpr int kFirstBusChildFd = 11;
+constexpr int kRingsChildFd = 9;
 constexpr size_t kStderrKeepBytes = 4096;
 
 uint64_t now_ns() {
@@ -39,26 +41,6 @@ uint64_t now_ms() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<uint64_t>(ts.tv_sec) * 1000u + static_cast<uint64_t>(ts.tv_nsec) / 1000000u;
-}
-
-bool send_packet(int fd, const uint8_t* data, size_t n) {
-  for (;;) {
-    const ssize_t w = send(fd, data, n, MSG_NOSIGNAL);
-    if (w == static_cast<ssize_t>(n)) return true;
-    if (w < 0 && errno == EINTR) continue;
-    return false;
-  }
-}
-
-// Packet length, 0 when the peer closed, -1 when nothing is there (or error).
-long recv_now(int fd, uint8_t* out, size_t cap) {
-  for (;;) {
-    const ssize_t r = recv(fd, out, cap, MSG_DONTWAIT);
-    if (r >= 0) return static_cast<long>(r);
-    if (errno == EINTR) continue;
-    if (errno == ECONNRESET) return 0;
-    return -1;
-  }
 }
 
 }  // namespace
@@ -86,6 +68,7 @@ FirmwareProcess::~FirmwareProcess() {
     unregister_child_group(pid_);
   }
   if (lockstep_fd_ >= 0) close(lockstep_fd_);
+  if (rings_ != nullptr) munmap(rings_, sizeof(hal::host::RingArea));
   if (stderr_fd_ >= 0) close(stderr_fd_);
 }
 
@@ -144,12 +127,38 @@ bool FirmwareProcess::start(std::string& error) {
                    ":" + std::to_string(u.baud));
   }
 
+  // Rings for the lockstep channel and the rig-internal buses (channel.hpp):
+  // messages through shared memory, the sockets only for doorbells and for
+  // seeing the other end go. Not with a SocketCAN bus: that path waits on
+  // the lockstep socket for BusReply while it waits on the interface.
+  bool use_rings = true;
+  for (const CanSpec& c : spec_.cans)
+    if (!c.socketcan_interface.empty()) use_rings = false;
+  if (use_rings) {
+    const int memfd = memfd_create("firmware-rings", MFD_CLOEXEC);
+    void* p = memfd >= 0 && ftruncate(memfd, sizeof(hal::host::RingArea)) == 0
+                  ? mmap(nullptr, sizeof(hal::host::RingArea), PROT_READ | PROT_WRITE, MAP_SHARED, memfd, 0)
+                  : MAP_FAILED;
+    if (p == MAP_FAILED) {
+      error = prefix + "shared memory for the rings: " + std::strerror(errno);
+      if (memfd >= 0) close(memfd);
+      return false;
+    }
+    rings_ = new (p) hal::host::RingArea();
+    child_ends.push_back(memfd);
+    fds.push_back({memfd, kRingsChildFd});
+    argv.push_back("--rings-fd=" + std::to_string(kRingsChildFd));
+  }
+
   int ls_pair[2];
   if (socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, ls_pair) != 0) {
     error = prefix + "socketpair: " + std::strerror(errno);
+    close_child_ends();
     return false;
   }
   lockstep_fd_ = ls_pair[0];
+  lockstep_ = std::make_unique<hal::host::Channel>(lockstep_fd_, rings_ != nullptr ? &rings_->slot[0] : nullptr,
+                                                   true);
   child_ends.push_back(ls_pair[1]);
   fds.push_back({ls_pair[1], kLockstepChildFd});
   argv.push_back("--lockstep-fd=" + std::to_string(kLockstepChildFd));
@@ -171,7 +180,8 @@ bool FirmwareProcess::start(std::string& error) {
         close_child_ends();
         return false;
       }
-      bus.link = hal::host::open_fd_can(pair[0], why, true);
+      bus.link = hal::host::open_fd_can(pair[0], why, true,
+                                        rings_ != nullptr ? &rings_->slot[c.bus] : nullptr, true);
       child_ends.push_back(pair[1]);
       fds.push_back({pair[1], next_child_fd});
       argv.push_back("--can" + std::to_string(c.bus) + "=fd:" + std::to_string(next_child_fd));
@@ -203,11 +213,9 @@ bool FirmwareProcess::start(std::string& error) {
   register_child_group(pid_);
 
   // Hello, within the reply bound; an early exit (bad arguments) is named.
-  pollfd p{lockstep_fd_, POLLIN, 0};
-  const int pr = poll(&p, 1, static_cast<int>(spec_.reply_timeout_ms));
-  const long n = pr > 0 ? recv_now(lockstep_fd_, packet_.data(), packet_.size()) : -1;
+  const long n = lockstep_->recv(packet_.data(), packet_.size(), static_cast<int>(spec_.reply_timeout_ms));
   if (n <= 0) {
-    if (pr == 0) {
+    if (n == -2) {
       fail(Outcome::hung, "sent no Hello within " + std::to_string(spec_.reply_timeout_ms) + " ms");
     } else {
       ended("start-up");
@@ -343,7 +351,7 @@ bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
   frames_.clear();
   pins_.clear();
   const size_t n = ls::encode(g, packet_.data(), packet_.size());
-  if (n == 0 || !send_packet(lockstep_fd_, packet_.data(), n)) {
+  if (n == 0 || !lockstep_->send(packet_.data(), n)) {
     result_ = QuantumResult{};
     ended("grant #" + std::to_string(g.sequence));
     failure = std::move(result_);
@@ -362,7 +370,7 @@ void FirmwareProcess::poll_fds(std::vector<pollfd>& out) const {
 }
 
 bool FirmwareProcess::handle_lockstep_packet() {
-  const long n = recv_now(lockstep_fd_, packet_.data(), packet_.size());
+  const long n = lockstep_->recv(packet_.data(), packet_.size(), 0);
   if (n < 0) return false;  // nothing there
   // Built only for a message about a failure: this runs for every packet.
   auto during = [this] {
@@ -489,7 +497,7 @@ void FirmwareProcess::serve_bus(size_t index) {
     // Ahead of the frames, on the other socket: the port takes it once the
     // response is complete (or at once, for kBusReplyNever).
     const size_t n = ls::encode(ls::BusReplyDue{replies.due_us}, packet_.data(), packet_.size());
-    if (!send_packet(lockstep_fd_, packet_.data(), n)) {
+    if (!lockstep_->send(packet_.data(), n)) {
       fail(Outcome::io_error, "lockstep socket refused a BusReply");
       return;
     }
@@ -510,9 +518,19 @@ void FirmwareProcess::finish_done() {
     Bus& b = buses_[i];
     const uint16_t want = result_.done.can_tx[b.number - 1];
     while (waiting_ && b.received < want) {
+      hal::host::Channel* ch = b.link->channel();
+      if (ch != nullptr && ch->ring_ready()) {
+        serve_bus(i);
+        continue;
+      }
       pollfd p{b.link->poll_fd(), POLLIN, 0};
+      if (ch != nullptr) ch->arm();
       const uint64_t t = now_ms();
-      if (t >= deadline || poll(&p, 1, static_cast<int>(deadline - t)) <= 0) {
+      const bool ready = ch != nullptr && ch->ring_ready();  // came just before arm()
+      const int pr = ready || t >= deadline ? 0 : poll(&p, 1, static_cast<int>(deadline - t));
+      if (ch != nullptr) ch->disarm();
+      if (pr > 0 && ch != nullptr && ch->ringed()) ch->drain_doorbells();
+      if (!ready && !(ch != nullptr && ch->ring_ready()) && (pr <= 0 || now_ms() >= deadline)) {
         fail(Outcome::io_error, "named " + std::to_string(want) + " frames on can" +
                                     std::to_string(b.number) + ", " + std::to_string(b.received) +
                                     " arrived");
@@ -538,14 +556,41 @@ void FirmwareProcess::finish_done() {
   waiting_ = false;
 }
 
+bool FirmwareProcess::ring_ready() const {
+  if (lockstep_->ring_ready()) return true;
+  for (const Bus& b : buses_)
+    if (const hal::host::Channel* ch = b.link->channel(); ch != nullptr && ch->ring_ready()) return true;
+  return false;
+}
+
+bool FirmwareProcess::ringed() const { return lockstep_->ringed(); }
+
+void FirmwareProcess::arm_rings(bool on) {
+  auto set = [on](hal::host::Channel* ch) {
+    if (ch == nullptr) return;
+    if (on) ch->arm();
+    else ch->disarm();
+  };
+  set(lockstep_.get());
+  for (Bus& b : buses_) set(b.link->channel());
+}
+
 void FirmwareProcess::service(const pollfd* fds) {
   if (!waiting_) return;
-  if (fds[0].revents != 0) {
+  // fds == nullptr: only what is waiting in the rings (no system call).
+  const bool ls_signalled = fds != nullptr && fds[0].revents != 0;
+  if (ls_signalled && lockstep_->ringed()) lockstep_->drain_doorbells();  // EOF: recv() says 0
+  if (ls_signalled || lockstep_->ring_ready()) {
     while (waiting_ && handle_lockstep_packet() && !have_done_) {
     }
   }
-  for (size_t i = 0; i < buses_.size() && waiting_; ++i)
-    if (fds[1 + i].revents != 0) serve_bus(i);
+  for (size_t i = 0; i < buses_.size() && waiting_; ++i) {
+    hal::host::Channel* ch = buses_[i].link->channel();
+    const bool signalled = fds != nullptr && fds[1 + i].revents != 0;
+    if (signalled && ch != nullptr && ch->ringed()) ch->drain_doorbells();
+    if (signalled || (ch != nullptr && ch->ring_ready())) serve_bus(i);
+    while (waiting_ && ch != nullptr && ch->ring_ready()) serve_bus(i);
+  }
   if (waiting_ && have_done_) finish_done();
 }
 
@@ -574,14 +619,14 @@ QuantumResult FirmwareProcess::shutdown() {
     return result_;
   }
   const size_t n = ls::encode_shutdown(packet_.data(), packet_.size());
-  send_packet(lockstep_fd_, packet_.data(), n);
+  lockstep_->send(packet_.data(), n);
   // Wait for the socket to close (the process ends), bounded.
   waiting_ = true;
   const uint64_t deadline = now_ms() + spec_.reply_timeout_ms;
   while (waiting_) {
     const uint64_t t = now_ms();
-    pollfd p{lockstep_fd_, POLLIN, 0};
-    if (t >= deadline || poll(&p, 1, static_cast<int>(deadline - t)) <= 0) {
+    const long r = t < deadline ? lockstep_->recv(packet_.data(), packet_.size(), static_cast<int>(deadline - t)) : -2;
+    if (r < 0) {
       fail(Outcome::hung, "did not exit within " + std::to_string(spec_.reply_timeout_ms) +
                               " ms of Shutdown");
       kill(-pid_, SIGKILL);
@@ -590,7 +635,6 @@ QuantumResult FirmwareProcess::shutdown() {
       pid_ = -1;
       break;
     }
-    const long r = recv_now(lockstep_fd_, packet_.data(), packet_.size());
     if (r == 0) ended("shutdown");
   }
   return std::move(result_);
@@ -606,35 +650,69 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
   const uint64_t deadline = now_ms() + timeout_ms;
   std::vector<pollfd>& fds = fds_;
   std::vector<size_t>& first = first_;
+  auto waiting_ring_ready = [&] {
+    for (FirmwareProcess* p : processes_)
+      if (p->waiting() && p->ring_ready()) return true;
+    return false;
+  };
   for (;;) {
     fds.clear();
     first.clear();
+    bool all_ringed = true;
     for (FirmwareProcess* p : processes_) {
       first.push_back(fds.size());
-      if (p->waiting()) p->poll_fds(fds);
+      if (!p->waiting()) continue;
+      p->poll_fds(fds);
+      all_ringed = all_ringed && p->ringed();
     }
     if (fds.empty()) break;
+    // What is in the rings already: served without a system call.
+    if (waiting_ring_ready()) {
+      for (FirmwareProcess* p : processes_)
+        if (p->waiting()) p->service(nullptr);
+      continue;
+    }
     const uint64_t t = now_ms();
     if (t >= deadline) {
       for (FirmwareProcess* p : processes_) p->on_deadline();
       break;
     }
     // Spin first: the next request or Done is usually microseconds away, and
-    // letting this core go idle costs more than that to wake it again.
+    // letting this core go idle costs more than that to wake it again. On
+    // rings the spin reads memory; on sockets it polls them.
     int pr = 0;
     if (const uint64_t budget = spin_.budget_ns(); budget > 0) {
       const uint64_t until = now_ns() + budget;
-      do {
-        pr = poll(fds.data(), fds.size(), 0);
-        if (pr == 0) sched_yield();  // a firmware runnable on this core goes first
-      } while (pr == 0 && now_ns() < until);
-      if (pr == 0) spin_.miss();
-      else spin_.hit();
+      bool got = false;
+      for (unsigned k = 1; !got; ++k) {
+        if (all_ringed) {
+          got = waiting_ring_ready();
+        } else {
+          pr = poll(fds.data(), fds.size(), 0);
+          got = pr > 0;
+        }
+        if (got) break;
+        if (!all_ringed || (k & 63) == 0) {
+          if (now_ns() >= until) break;
+          sched_yield();  // a firmware runnable on this core goes first
+        }
+        __builtin_ia32_pause();
+      }
+      if (got) spin_.hit();
+      else spin_.miss();
+      if (got && all_ringed) continue;
     }
-    if (pr == 0) pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
+    if (pr == 0) {
+      // Block: say so in the rings first, then look once more.
+      for (FirmwareProcess* p : processes_)
+        if (p->waiting()) p->arm_rings(true);
+      if (!waiting_ring_ready()) pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
+      for (FirmwareProcess* p : processes_)
+        if (p->waiting()) p->arm_rings(false);
+    }
     if (pr < 0 && errno != EINTR) break;
     for (size_t i = 0; i < processes_.size(); ++i)
-      if (processes_[i]->waiting()) processes_[i]->service(&fds[first[i]]);
+      if (processes_[i]->waiting()) processes_[i]->service(pr > 0 ? &fds[first[i]] : nullptr);
   }
   for (size_t i = 0; i < processes_.size(); ++i)
     if (results[i].message.empty() && results[i].outcome == Outcome::done)

@@ -17,3 +17,8 @@ add_executable(hal_host_fd_can_link_test fd_can_link_test.cpp)
 target_link_libraries(hal_host_fd_can_link_test PRIVATE hal_host_port protocols GTest::gtest_main)
 rig_warnings(hal_host_fd_can_link_test)
 gtest_discover_tests(hal_host_fd_can_link_test PROPERTIES LABELS unit)
+
+add_executable(hal_host_channel_test channel_test.cpp)
+target_link_libraries(hal_host_channel_test PRIVATE hal_host_port Threads::Threads GTest::gtest_main)
+rig_warnings(hal_host_channel_test)
+gtest_discover_tests(hal_host_channel_test PROPERTIES LABELS unit)

@@ -2,6 +2,9 @@
 // and every bad one is named.
 #include "hal/host/host_config.hpp"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "hal/host/host_board.hpp"
@@ -13,7 +16,7 @@ TEST(HostCommandLine, EveryArgumentParses) {
   const auto r = parse_command_line({"--usart1=/dev/pts/3:9600", "--usart6=/tmp/x", "--can1=vcan0",
                                      "--can2=fd:11", "--i2c1=can2", "--spi3=can1", "--gpio=can1",
                                      "--i2c-hz=100000", "--spi-hz=1000000", "--bus-timeout-ms=50",
-                                     "--rx-timeout-ms=70", "--camera-shm=/cam", "--lockstep-fd=10",
+                                     "--rx-timeout-ms=70", "--camera-shm=/cam", "--lockstep-fd=10", "--rings-fd=9",
                                      "--speed=2.5", "--node-id=2", "--seed=12345678901"});
   ASSERT_TRUE(r.ok) << r.error;
   const auto& c = r.config;
@@ -36,6 +39,7 @@ TEST(HostCommandLine, EveryArgumentParses) {
   EXPECT_EQ(c.rx_timeout_ms, 70u);
   EXPECT_EQ(c.camera_shm, "/cam");
   EXPECT_EQ(c.lockstep_fd, 10);
+  EXPECT_EQ(c.rings_fd, 9);
   EXPECT_NEAR(c.speed, 2.5, 1e-12);
   EXPECT_EQ(c.node_id, 2);
   EXPECT_EQ(c.seed, 12345678901u);
@@ -71,6 +75,7 @@ TEST(HostCommandLine, BadArgumentsAreNamed) {
       {"--node-id=70000", "0..65535"},
       {"--seed=-1", "unsigned"},
       {"--lockstep-fd=", "descriptor"},
+      {"--rings-fd=x", "descriptor"},
       {"--camera-shm=/a/b", "'/'"},
       {"--frobnicate", "unknown"},
       {"usart1=/dev/null", "unknown"},
@@ -109,4 +114,17 @@ TEST(HostCommandLine, AMissingCanInterfaceIsNamedOnAnyKernel) {
   EXPECT_TRUE(error.find("does not exist") != std::string::npos ||
               error.find("no SocketCAN") != std::string::npos)
       << error;
+}
+
+TEST(HostCommandLine, RingsThatAreNotARingAreaAreNamed) {
+  // A descriptor of the wrong size (an empty memfd) is refused, not mapped.
+  const int fd = memfd_create("not-rings", MFD_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  const auto r = parse_command_line({"--rings-fd=" + std::to_string(fd)});
+  ASSERT_TRUE(r.ok) << r.error;
+  std::string error;
+  EXPECT_EQ(hal::host::HostBoard::create(r.config, error), nullptr);
+  EXPECT_NE(error.find("--rings-fd=" + std::to_string(fd)), std::string::npos) << error;
+  EXPECT_NE(error.find("ring area"), std::string::npos) << error;
+  close(fd);
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "hal/host/channel.hpp"
 #include "protocols/can_frame.hpp"
 
 namespace hal::host {
@@ -47,6 +48,9 @@ class CanLink {
   virtual LinkRecv receive(protocols::CanFrame& out, int timeout_ms) = 0;
   // The descriptor to poll for readability (the rig multiplexes many links).
   virtual int poll_fd() const = 0;
+  // The rig-internal bus's channel (rings: readiness without a system call);
+  // nullptr for SocketCAN.
+  virtual Channel* channel() { return nullptr; }
 
   // Whole packets: only the rig-internal bus carries them (SocketCAN frames
   // go one by one, with BusTime/BusReply on the lockstep socket).
@@ -68,8 +72,10 @@ class CanLink {
 // interface (missing interface, no SocketCAN in this kernel).
 std::unique_ptr<CanLink> open_socketcan(const std::string& interface, std::string& error);
 // The rig-internal bus on an inherited SOCK_SEQPACKET socket carrying
-// BusPacket messages. owns_fd: close it with the link (the rig's end); an
+// BusPacket messages, through `rings` when given (channel.hpp; rig_side says
+// which end this is). owns_fd: close it with the link (the rig's end); an
 // inherited fd in a firmware process is not.
-std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error, bool owns_fd = false);
+std::unique_ptr<CanLink> open_fd_can(int fd, std::string& error, bool owns_fd = false,
+                                     ChannelRings* rings = nullptr, bool rig_side = false);
 
 }  // namespace hal::host

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hal/board.hpp"
+#include "hal/host/channel.hpp"
 #include "hal/host/host_config.hpp"
 
 namespace hal::host {
@@ -65,6 +66,12 @@ class HostBoard final : public hal::Board {
   explicit HostBoard(const HostConfig& config);
 
   HostConfig config_;
+  // The inherited rings (--rings-fd), mapped before and unmapped after
+  // everything that uses them.
+  struct RingMapping {
+    RingArea* area = nullptr;
+    ~RingMapping();
+  } rings_;
   std::unique_ptr<HostClock> clock_;
   std::unique_ptr<SimCycleCounter> cycles_;
   std::array<std::unique_ptr<PtyUart>, 6> usarts_;

@@ -35,6 +35,7 @@ struct HostConfig {
   uint32_t rx_timeout_ms = 5000;
   std::string camera_shm;
   int lockstep_fd = -1;               // -1: free-running real-time mode
+  int rings_fd = -1;                  // inherited RingArea (channel.hpp), or -1: plain packets
   double speed = 1.0;                 // free-running: simulated s per wall s
   uint16_t node_id = 0;
   uint64_t seed = 0;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/host/channel.hpp"
 #include "hal/host/spin_policy.hpp"
 #include "protocols/can_frame.hpp"
 #include "protocols/lockstep.hpp"
@@ -137,8 +138,14 @@ class FirmwareProcess {
   // The two halves of run_until, for Lockstep (several processes at once).
   bool begin_quantum(TimeUs end_us, QuantumResult& failure);
   void poll_fds(std::vector<pollfd>& out) const;
-  // Handles what poll() reported on this process's fds (starting at fds).
+  // Handles what poll() reported on this process's fds (starting at fds),
+  // and what is waiting in its rings (fds == nullptr: only that).
   void service(const pollfd* fds);
+  // Rings (hal/host/channel.hpp): a message is waiting in one (no system
+  // call); all channels ringed; the waiting flags around a blocking poll().
+  bool ring_ready() const;
+  bool ringed() const;
+  void arm_rings(bool on);
   bool waiting() const { return waiting_; }
   void on_deadline();
   QuantumResult take_result() { return std::move(result_); }
@@ -159,6 +166,8 @@ class FirmwareProcess {
   FirmwareSpec spec_;
   pid_t pid_ = -1;
   int lockstep_fd_ = -1;
+  hal::host::RingArea* rings_ = nullptr;         // shared with the firmware; nullptr: plain packets
+  std::unique_ptr<hal::host::Channel> lockstep_;  // on lockstep_fd_
   int stderr_fd_ = -1;
   std::string stderr_text_;
   std::array<std::unique_ptr<PtyPair>, 6> ptys_;
