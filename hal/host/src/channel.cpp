@@ -68,6 +68,7 @@ bool Channel::send(const uint8_t* data, size_t n) {
   // Publish, then look whether the reader said it is blocking; it sets that
   // flag before its last look at head, so one of the two sees the other.
   out_->head.store(head + need, std::memory_order_seq_cst);
+  std::atomic_thread_fence(std::memory_order_seq_cst);
   if (out_->waiting.load(std::memory_order_seq_cst) != 0) {
     const uint8_t bell = 1;
     for (;;) {
@@ -100,7 +101,11 @@ bool Channel::ring_ready() const {
 }
 
 void Channel::arm() {
-  if (ringed()) in_->waiting.store(1, std::memory_order_seq_cst);
+  if (!ringed()) return;
+  in_->waiting.store(1, std::memory_order_seq_cst);
+  // The caller's next look at head must not move before this store (the
+  // writer's side: publish head, then read waiting).
+  std::atomic_thread_fence(std::memory_order_seq_cst);
 }
 
 void Channel::disarm() {
