@@ -61,10 +61,14 @@ void DetectorCommands::on_result(const protocols::LgmdResult& r, hal::TimeUs now
     case EscapeCommand::right: v.y = -s; break;
     case EscapeCommand::none: break;
   }
-  if (!demand_.active) ++stats_.escapes_started;
-  demand_.active = true;
-  demand_.command = r.escape;
-  demand_.body_velocity_mps = v;
+  if (demand_.active) {
+    if (r.escape != demand_.command) ++stats_.direction_changes_ignored;
+  } else {
+    ++stats_.escapes_started;
+    demand_.active = true;
+    demand_.command = r.escape;
+    demand_.body_velocity_mps = v;
+  }
   hold_until_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_min_hold_ms * 1000.0f);
 }
 

@@ -74,6 +74,25 @@ TEST(DetectorCommands, EscapeIsHeldForTheMinimumTimeThenReleased) {
   EXPECT_EQ(l.cmd.stats().escapes_started, 1u);
 }
 
+TEST(DetectorCommands, AnEscapeKeepsItsDirectionWhileItLasts) {
+  Link l;
+  l.deliver(frame(1, l.now - 5000, true, EscapeCommand::right));
+  l.advance_ms(34);
+  l.deliver(frame(2, l.now - 5000, true, EscapeCommand::up));  // the vehicle's own motion
+  EXPECT_EQ(l.cmd.demand().command, EscapeCommand::right);
+  EXPECT_FLOAT_EQ(l.cmd.demand().body_velocity_mps.y, -l.p.speed0_mps);
+  EXPECT_FLOAT_EQ(l.cmd.demand().body_velocity_mps.z, 0.0f);
+  EXPECT_EQ(l.cmd.stats().direction_changes_ignored, 1u);
+  // ... but it extends the hold, and once released a new escape may go elsewhere.
+  l.advance_ms(static_cast<uint64_t>(l.p.escape_min_hold_ms) - 10);
+  EXPECT_TRUE(l.cmd.demand().active);
+  l.advance_ms(20);
+  EXPECT_FALSE(l.cmd.demand().active);
+  l.deliver(frame(3, l.now - 5000, true, EscapeCommand::up));
+  EXPECT_EQ(l.cmd.demand().command, EscapeCommand::up);
+  EXPECT_EQ(l.cmd.stats().escapes_started, 2u);
+}
+
 TEST(DetectorCommands, CorruptedFrameIsDroppedAndCountedEveryByte) {
   const auto good = frame(1, 995000, true, EscapeCommand::right);
   for (size_t i = 0; i < good.size(); ++i) {

@@ -16,6 +16,12 @@
 // demand is the expected body velocity of seed Algorithm 1: up/down -> z =
 // +/-speed0, left/right -> y = +/-speed0, the other components 0. It is held
 // for escape_min_hold_ms after the last confirming result, then released.
+// An escape keeps the direction of the result that started it: later
+// confirmations extend the hold but do not turn it (counted as
+// direction_changes_ignored). Once the vehicle moves, its own motion shifts
+// the whole image and Algorithm 1's least-excited subfield flickers between
+// the others (seen in the rig: right, up, down, up in 0.2 s), which would
+// make the vehicle dither instead of escape.
 //
 // The link counts as alive while accepted results keep coming within
 // link_timeout_ms (heartbeats alone do not carry detections, so they do not
@@ -44,6 +50,7 @@ struct CommandStats {
   uint32_t inconsistent = 0;
   uint32_t sequence_gaps = 0;   // results missing between two accepted ones (not an error of the frame)
   uint32_t escapes_started = 0;
+  uint32_t direction_changes_ignored = 0;  // confirmations in another direction during an escape
   uint32_t link_timeouts = 0;   // times the link went silent
   uint32_t rx_overruns = 0;     // from the USART
 };
