@@ -31,6 +31,9 @@ struct Params {
   float height_gain_pos = 3.0f;           // [0.1, 20] 1/s, ranger correction of height
   float height_gain_vel = 3.0f;           // [0, 50]   1/s^2, ranger correction of climb rate
   float height_gain_bias = 0.5f;          // [0, 20]   1/s^3, ranger correction of vertical accel bias
+  float ranger_gate_m = 0.3f;             // [0, 2]    a range this far from the predicted height is
+                                          //           not the floor (an object passing under): ignored...
+  float ranger_relock_ms = 1500.0f;       // [0, 10000] ...unless it persists this long (a new floor level)
   float ranger_min_m = 0.17f;             // [0, 1]    SRF02 minimum range (datasheet ~16 cm): readings at
                                           //           or below it mean "this close or closer"
   float flow_vel_gain = 4.0f;             // [0.1, 50] 1/s, flow correction of accel-predicted velocity
@@ -73,6 +76,8 @@ struct Params {
   float escape_refractory_ms = 1000.0f;   // [0, 10000] escapes are ignored this long after the flight phase starts
                                           //           and after an escape ends: the vehicle's own climb-out and
                                           //           escape manoeuvre loom in the camera (a self-induced escape)
+  float escape_accel_max_mps2 = 6.0f;     // [0.5, 15] horizontal accel limit while escaping (cruise: accel_max_mps2)
+  float escape_tilt_max_rad = 0.6f;       // [0.05, 0.8] 34 deg while escaping: 12 N of the 24 N the motors give
   float escape_vel_kp = 4.0f;             // [0, 10]   1/s, velocity loop gain while escaping: the object
                                           //           is confirmed ~0.8 s before contact (docs/fc_firmware.md),
                                           //           vel_kp's 0.67 s time constant would use it all up

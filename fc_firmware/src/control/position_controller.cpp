@@ -38,14 +38,15 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
     vel_integral_.y = clamp(vel_integral_.y + p_.vel_ki * err.y * dt, -lim, lim);
     a = (sp.vel_kp_per_s > 0.0f ? sp.vel_kp_per_s : p_.vel_kp) * err + vel_integral_;
     const float a_h = std::sqrt(a.x * a.x + a.y * a.y);
-    if (a_h > p_.accel_max_mps2) a *= p_.accel_max_mps2 / a_h;
+    const float a_max = sp.accel_max_mps2 > 0.0f ? sp.accel_max_mps2 : p_.accel_max_mps2;
+    if (a_h > a_max) a *= a_max / a_h;
   }
 
   // --- acceleration -> thrust direction, tilt-limited ---
   Vec3 f{a.x, a.y, math::kGravity + az};
   if (f.z < 0.2f * math::kGravity) f.z = 0.2f * math::kGravity;  // never ask to push down
   const float h = std::sqrt(f.x * f.x + f.y * f.y);
-  const float h_max = f.z * std::tan(p_.tilt_max_rad);
+  const float h_max = f.z * std::tan(sp.tilt_max_rad > 0.0f ? sp.tilt_max_rad : p_.tilt_max_rad);
   if (h > h_max) { f.x *= h_max / h; f.y *= h_max / h; }
 
   AttitudeTarget out;

@@ -182,6 +182,8 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     paused = true;
     const float yaw = est.attitude.yaw();
     sp.vel_kp_per_s = p_.escape_vel_kp;
+    sp.accel_max_mps2 = p_.escape_accel_max_mps2;
+    sp.tilt_max_rad = p_.escape_tilt_max_rad;
     sp.horizontal = HorizontalMode::velocity;
     sp.velocity_mps = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
     if (escape.body_velocity_mps.z > 0.0f) {

@@ -27,6 +27,8 @@ struct Setpoint {
   float max_speed_mps = 1.0f;  // horizontal speed limit in position mode
   float max_climb_mps = 5.0f;  // climb/descent limit in height mode (also capped by climb_rate_max_mps)
   float vel_kp_per_s = 0.0f;   // > 0: the velocity loop's gain for this cycle instead of Params::vel_kp
+  float accel_max_mps2 = 0.0f; // > 0: horizontal accel limit instead of Params::accel_max_mps2
+  float tilt_max_rad = 0.0f;   // > 0: tilt limit instead of Params::tilt_max_rad
 };
 
 }  // namespace fc::control
