@@ -1,5 +1,7 @@
 #include "fc/estimation/estimator.hpp"
 
+#include <cmath>
+
 namespace fc::estimation {
 
 using math::Vec3;
@@ -41,10 +43,28 @@ void Estimator::on_range(const drivers::RangeSample& s) {
   const float cos_tilt = attitude_.attitude().rotate({0.0f, 0.0f, 1.0f}).z;
   if (cos_tilt < 0.5f) return;  // tilted past 60 degrees: the beam misses the floor below
   const float dt = have_range_ ? static_cast<float>(s.measured_us - last_range_us_) * 1e-6f : 0.2f;
-  if (!have_range_) height_.reset(s.range_m * cos_tilt);
-  height_.correct(s.range_m * cos_tilt, dt);
-  last_range_us_ = s.measured_us;
+  const float measured_m = s.range_m * cos_tilt;
+  if (!have_range_) height_.reset(measured_m);
+  last_range_us_ = s.measured_us;  // the ranger is alive, whether or not the reading is used
   have_range_ = true;
+  // Innovation gate: the downward ranger also sees what passes under the
+  // vehicle (an intruder, a table). Such a reading is ignored and counted;
+  // one that persists for ranger_relock_ms is a new floor level and is used.
+  const bool outside = params_.ranger_gate_m > 0.0f &&
+                       std::fabs(measured_m - height_.height_m()) > params_.ranger_gate_m;
+  if (outside) {
+    if (!gated_) { gated_ = true; gated_since_us_ = s.measured_us; }
+    const auto relock_us = static_cast<hal::TimeUs>(params_.ranger_relock_ms * 1000.0f);
+    if (s.measured_us - gated_since_us_ < relock_us) {
+      ++ranger_rejected_;
+      return;
+    }
+    height_.rebase(measured_m);  // a new floor level: jump to it rather than fly a transient
+    gated_ = false;
+  } else {
+    gated_ = false;
+  }
+  height_.correct(measured_m, dt);
   state_.height_m = height_.height_m();
   state_.climb_rate_mps = height_.climb_rate_mps();
 }

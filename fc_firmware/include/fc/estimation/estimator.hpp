@@ -45,6 +45,8 @@ class Estimator {
   hal::TimeUs last_flow_us() const { return last_flow_us_; }
   const FlowVelocity& last_flow() const { return last_flow_; }
   bool have_range() const { return have_range_; }
+  // Ranger readings ignored by the innovation gate (Params::ranger_gate_m).
+  uint32_t ranger_rejected() const { return ranger_rejected_; }
   bool have_flow() const { return have_flow_; }
 
  private:
@@ -56,6 +58,9 @@ class Estimator {
   hal::TimeUs last_range_us_ = 0;
   hal::TimeUs last_flow_us_ = 0;
   bool have_range_ = false;
+  bool gated_ = false;              // readings have been outside the gate since gated_since_us_
+  hal::TimeUs gated_since_us_ = 0;
+  uint32_t ranger_rejected_ = 0;
   bool have_flow_ = false;
   // the vehicle's horizontal acceleration from successive flow velocities,
   // low-passed: the attitude filter's reference (AttitudeFilter)

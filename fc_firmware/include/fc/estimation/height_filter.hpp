@@ -18,6 +18,9 @@ class HeightFilter {
   explicit HeightFilter(const Gains& gains) : gains_(gains) {}
 
   void reset(float height_m) { h_ = height_m; vz_ = 0.0f; bias_ = 0.0f; }
+  // A new floor level (the ranger's reference moved): height only, keeping
+  // the climb rate and the accelerometer bias.
+  void rebase(float height_m) { h_ = height_m; innovation_ = 0.0f; }
   // world vertical specific force minus g would be the acceleration; a_up_mps2
   // is (R * accel).z - g
   void predict(float a_up_mps2, float dt_s);
