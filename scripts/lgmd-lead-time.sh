@@ -25,7 +25,7 @@ for trial in "$@"; do
     echo "$trial: camera frames are not consecutive (record with --save-camera-every 1)" >&2; continue
   fi
   contact=$(grep -o '"collisions": \[{"t_s": [0-9.]*' "$trial/verdict.json" | grep -o '[0-9.]*$' || true)
-  "$bin/lgmd-replay" "$trial/camera/frame_%05d.png" --csv "$tmp/r.csv" --params "$params" > /dev/null
+  "$bin/lgmd-replay" "$trial/camera/frame_%05d.png" --csv "$tmp/r.csv" --params "$params" --resample camera > /dev/null
   # Join replay rows (frame k = k-th saved frame) with the VSYNC times.
   awk -F, -v contact="${contact:-}" -v name="$(basename "$trial")" '
     FNR == NR { if (FNR > 1) t[$1] = $2; next }

@@ -8,7 +8,7 @@ rig_warnings(replay_csv)
 add_library(replay_video STATIC src/video_source.cpp)
 target_include_directories(replay_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(replay_video SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(replay_video PUBLIC ${OpenCV_LIBS})
+target_link_libraries(replay_video PUBLIC ${OpenCV_LIBS} PRIVATE detector_core)
 rig_warnings(replay_video)
 
 add_library(replay_app STATIC src/replay_options.cpp src/replay_run.cpp)

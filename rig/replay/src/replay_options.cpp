@@ -6,8 +6,10 @@ namespace replay {
 
 std::string replay_usage() {
   return "usage: lgmd-replay VIDEO --csv OUT.csv [--size 99x72] [--params FILE.yaml] "
-         "[--plot OUT.png]\n"
+         "[--plot OUT.png] [--resample area|camera]\n"
          "  VIDEO: anything OpenCV reads (avi, mp4, an image pattern like dir/%04d.png)\n"
+         "  --resample camera: the detector firmware's box filter (frames up to 160 px wide,\n"
+         "    e.g. a trial's camera/ frames), so they replay as the board saw them\n"
          "  writes one row per frame: frame,t_s,U,D,L,R,kappa,ffi,spike,collision,command\n";
 }
 
@@ -61,6 +63,15 @@ bool parse_replay_options(int argc, const char* const* argv, ReplayOptions& out,
       if (!value(o.plot_path)) return false;
     } else if (a == "--params") {
       if (!value(o.params_path)) return false;
+    } else if (a == "--resample") {
+      std::string r;
+      if (!value(r)) return false;
+      if (r == "area") o.resample = Resample::area;
+      else if (r == "camera") o.resample = Resample::camera;
+      else {
+        error = "--resample: '" + r + "' is not one of area, camera";
+        return false;
+      }
     } else if (a == "--size") {
       std::string s;
       if (!value(s) || !parse_size(s, kReplayMaxWidth, kReplayMaxHeight, o.width, o.height, error))

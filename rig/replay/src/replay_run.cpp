@@ -29,7 +29,7 @@ int run_replay(const ReplayOptions& o, std::ostream& out, std::ostream& err,
     return 1;
   }
   VideoSource video;
-  if (!video.open(o.video, o.width, o.height, error)) {
+  if (!video.open(o.video, o.width, o.height, error, o.resample)) {
     err << "lgmd-replay: " << error << "\n";
     return 1;
   }
@@ -59,6 +59,11 @@ int run_replay(const ReplayOptions& o, std::ostream& out, std::ostream& err,
       }
     }
   }
+  if (!video.error().empty()) {
+    err << "lgmd-replay: " << o.video << ": " << video.error() << "\n";
+    return 1;  // the writer's destructor removes the temp file
+  }
+
   summary.frames = static_cast<uint32_t>(rows.size());
   if (rows.empty()) {
     err << "lgmd-replay: " << o.video << ": no frames could be read (empty or unreadable video)\n";

@@ -1,7 +1,10 @@
 #pragma once
 // Command line of lgmd-replay:
 //   lgmd-replay VIDEO --csv OUT.csv [--size 99x72] [--params FILE] [--plot OUT.png]
+//               [--resample area|camera]
 #include <string>
+
+#include "replay/video_source.hpp"
 
 namespace replay {
 
@@ -14,6 +17,7 @@ struct ReplayOptions {
   std::string csv_path;
   std::string params_path;  // empty: lgmd::Params{} defaults
   std::string plot_path;    // empty: no plot
+  Resample resample = Resample::area;  // camera: the detector firmware's box filter
   int width = 99;
   int height = 72;
   bool help = false;
