@@ -27,7 +27,8 @@ namespace detector {
 
 constexpr lgmd::Params flight_model_params() {
   lgmd::Params p{};
-  p.t_s = 40.0f;
+  p.t_s = 30.0f;
+  p.rise_smoothing = 0.3f;
   p.selectivity = lgmd::Selectivity::rising_accelerating;
   p.rise_window = 4;
   p.rise_ratio = 1.2f;
