@@ -114,6 +114,8 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
       }
       case protocols::TelemetryId::lgmd: {
         const auto& l = m.lgmd;
+        estimate_.lgmd = l;
+        ++estimate_.lgmd_reports;
         std::snprintf(line, sizeof line,
                       "%.6f,lgmd,command=%u flags=0x%02x detector_status=0x%04x U=%.2f D=%.2f L=%.2f "
                       "R=%.2f\n",

@@ -319,7 +319,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
   TimeUs next_row_us = 0;
   TimeUs stop_us = end_us;
   size_t collisions_seen = 0;
-  uint64_t status_reports_seen = 0;  // FC status telemetry frames already looked at
+  uint64_t lgmd_reports_seen = 0;  // FC lgmd telemetry frames already looked at
   bool failed = false;
 
   while (t < stop_us) {
@@ -411,12 +411,16 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       }
     }
     fc_io.collect_telemetry(t_next);
-    if (fc_io.estimate().status_reports != status_reports_seen) {
-      status_reports_seen = fc_io.estimate().status_reports;
-      if (fc_io.estimate().status.mode == protocols::FlightMode::escape) {
+    // An escape was acted on when the FC, in escape mode, reports flying that
+    // very command (it keeps the first direction of an episode).
+    if (fc_io.estimate().lgmd_reports != lgmd_reports_seen) {
+      lgmd_reports_seen = fc_io.estimate().lgmd_reports;
+      const FcEstimate& fe = fc_io.estimate();
+      if (fe.have_status && fe.status.mode == protocols::FlightMode::escape) {
         const double now_s = static_cast<double>(t_next) * 1e-6;
+        const std::string flying = command_name(fe.lgmd.last_command);
         for (auto& e : o.escapes)
-          if (e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
+          if (e.command == flying && e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
       }
     }
     report.other_s += seconds_since(io0);

@@ -29,7 +29,9 @@ struct FcEstimate {
   protocols::PositionTelemetry position;
   protocols::StatusTelemetry status;
   protocols::FaultTelemetry faults;
+  protocols::LgmdTelemetry lgmd;  // the escape the FC is flying (last_command)
   uint64_t status_reports = 0;  // status frames received so far
+  uint64_t lgmd_reports = 0;    // lgmd frames received so far
 };
 
 class FcPeripherals {

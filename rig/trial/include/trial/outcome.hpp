@@ -10,8 +10,9 @@ struct EscapeEvent {
   double t_s = 0;          // simulated time the rig decoded the command's first frame
   std::string command;     // up, down, left, right
   uint32_t detector_seq = 0;
-  // The FC acted on it: its telemetry reported escape mode within
-  // kEscapeActWindow_s after the command. The FC ignores escapes outside its
+  // The FC acted on it: within kEscapeActWindow_s after the command its
+  // telemetry reported escape mode, flying this command (the FC keeps the
+  // first direction of an escape, so later turns are listed, not flown). The FC ignores escapes outside its
   // flying phases (take-off, landing) and in its refractory time, so only
   // these are judged against pass.escape_allowed.
   bool acted = false;
