@@ -3,7 +3,7 @@
 //   lgmd-rig list [--fixtures DIR]           scenarios shipped in fixtures/scenarios
 //   lgmd-rig check SCENARIO...               validate scenario files, report every error
 //   lgmd-rig run [SCENARIO] [--seed N] [--out DIR]   one whole-system trial
-//   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K]  N seeds of each, a table
+//   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K] [--max-collisions K]  N seeds of each
 //   lgmd-rig --help
 //
 // Exit status: 0 success (run: the trial passed); 1 a check or the trial
@@ -35,7 +35,8 @@ constexpr const char* kUsage =
     "  check SCENARIO...        check scenario files against the schema\n"
     "  run [SCENARIO]           run one whole-system trial (default: " RIG_DEFAULT_SCENARIO ")\n"
     "  sweep SCENARIO...        run seeds 1..N of each scenario; exit 0 when at least\n"
-    "                           --min-pass K of all the trials passed (default: all)\n"
+    "                           --min-pass K of all the trials passed (default: all) and\n"
+    "                           at most --max-collisions of them collided\n"
     "\n"
     "options:\n"
     "  --fixtures DIR           fixtures folder (default: " RIG_DEFAULT_FIXTURES_DIR ")\n"
@@ -49,6 +50,7 @@ constexpr const char* kUsage =
     "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
+    "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
     "  -h, --help               this text\n"
     "\n"
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
@@ -66,6 +68,7 @@ struct Options {
   uint32_t save_camera_every = 30;
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
+  std::optional<uint64_t> max_collisions;
 };
 
 bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
@@ -90,7 +93,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
     }
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
-                             a == "--min-pass" || a == "--duration-s" ||
+                             a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
@@ -124,7 +127,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.save_camera_every = static_cast<uint32_t>(v);
-    } else if (a == "--seeds" || a == "--min-pass") {
+    } else if (a == "--seeds" || a == "--min-pass" || a == "--max-collisions") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
         error = a + " '" + argv[i] + "': expected a count";
@@ -132,8 +135,10 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       }
       if (a == "--seeds")
         o.seeds = v;
-      else
+      else if (a == "--min-pass")
         o.min_pass = v;
+      else
+        o.max_collisions = v;
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || v < 1000 || v % 1000 != 0) {
@@ -216,8 +221,9 @@ std::string self_directory(const char* argv0) {
 }
 
 // Runs one trial and prints its verdict; 0 pass, 1 fail or could not start.
+// collided (if given) is set when the trial ran and its vehicle hit something.
 int run_one(const Options& o, const char* argv0, const std::string& name,
-            std::optional<uint64_t> seed, const std::string& out_dir) {
+            std::optional<uint64_t> seed, const std::string& out_dir, bool* collided = nullptr) {
   rig::scenario::Diagnostics diag;
   const auto scenario = rig::scenario::load_scenario(resolve_scenario(name, o.fixtures), o.fixtures, diag);
   if (!scenario) {
@@ -241,6 +247,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
     return 1;
   }
   const auto& out = report->outcome;
+  if (collided != nullptr) *collided = !out.collisions.empty();
   std::printf("%s (seed %llu): %s\n", scenario->name.c_str(),
               static_cast<unsigned long long>(out.seed), report->verdict.passed ? "PASS" : "FAIL");
   for (const auto& why : report->verdict.reasons) std::printf("  - %s\n", why.c_str());
@@ -273,24 +280,30 @@ int sweep(const Options& o, const char* argv0) {
     return 2;
   }
   const std::string base = o.out_dir.empty() ? "out/sweep" : o.out_dir;
-  uint64_t trials = 0, passed = 0;
+  uint64_t trials = 0, passed = 0, collisions = 0;
   std::vector<std::string> failed;
   for (const auto& name : o.args) {
     for (uint64_t seed = 1; seed <= o.seeds; ++seed) {
       const std::string dir = base + "/" + fs::path(name).stem().string() + "/seed" + std::to_string(seed);
       ++trials;
-      if (run_one(o, argv0, name, seed, dir) == 0)
+      bool collided = false;
+      if (run_one(o, argv0, name, seed, dir, &collided) == 0)
         ++passed;
       else
-        failed.push_back(name + " seed " + std::to_string(seed));
+        failed.push_back(name + " seed " + std::to_string(seed) + (collided ? " (collided)" : ""));
+      if (collided) ++collisions;
     }
   }
   const uint64_t need = o.min_pass.value_or(trials);
   std::printf("\nsweep: %llu of %llu trials passed (need %llu)\n",
               static_cast<unsigned long long>(passed), static_cast<unsigned long long>(trials),
               static_cast<unsigned long long>(need));
+  std::printf("sweep: %llu collided", static_cast<unsigned long long>(collisions));
+  if (o.max_collisions) std::printf(" (at most %llu allowed)", static_cast<unsigned long long>(*o.max_collisions));
+  std::printf("\n");
   for (const auto& f : failed) std::printf("  failed: %s\n", f.c_str());
-  return passed >= need ? 0 : 1;
+  const bool collisions_ok = !o.max_collisions || collisions <= *o.max_collisions;
+  return passed >= need && collisions_ok ? 0 : 1;
 }
 
 }  // namespace

@@ -50,3 +50,14 @@ if(TARGET fc-firmware AND TARGET lgmd-detector)
     set_tests_properties(trial.${scenario} PROPERTIES LABELS trial TIMEOUT 600)
   endforeach()
 endif()
+
+# The paper's hovering test: an object pushed toward the hovering vehicle from
+# each of four directions, 10 seeds each. Every escape the FC acts on must go
+# away from the object in at least 39 of the 40 trials, and none may collide.
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  add_test(NAME trial.hovering_sweep
+           COMMAND lgmd-rig sweep hover-push-left hover-push-right hover-push-up hover-push-down
+                   --seeds 10 --min-pass 39 --max-collisions 0 --save-camera-every 0
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep)
+  set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
+endif()
