@@ -364,6 +364,29 @@ bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
   return true;
 }
 
+bool FirmwareProcess::grant_ahead(TimeUs end_us, QuantumResult& failure) {
+  if (ahead_) {
+    failure = QuantumResult{};
+    failure.outcome = Outcome::protocol_error;
+    failure.message = who() + " was granted ahead twice (to " + std::to_string(end_us_) + " and " +
+                      std::to_string(end_us) + " us)";
+    return false;
+  }
+  if (!begin_quantum(end_us, failure)) return false;
+  ahead_ = true;
+  return true;
+}
+
+bool FirmwareProcess::collect_ahead(TimeUs end_us, QuantumResult& failure) {
+  ahead_ = false;
+  if (end_us == end_us_) return true;
+  failure = QuantumResult{};
+  failure.outcome = Outcome::protocol_error;
+  failure.message = who() + " was granted ahead to " + std::to_string(end_us_) + " us but run to " +
+                    std::to_string(end_us) + " us";
+  return false;
+}
+
 void FirmwareProcess::poll_fds(std::vector<pollfd>& out) const {
   out.push_back({lockstep_fd_, POLLIN, 0});
   for (const Bus& b : buses_) out.push_back({b.link->poll_fd(), POLLIN, 0});
@@ -644,8 +667,13 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
   std::vector<QuantumResult> results(processes_.size());
   uint32_t timeout_ms = 0;
   for (size_t i = 0; i < processes_.size(); ++i) {
-    if (!processes_[i]->begin_quantum(end_us, results[i])) continue;
-    if (processes_[i]->reply_timeout_ms() > timeout_ms) timeout_ms = processes_[i]->reply_timeout_ms();
+    FirmwareProcess& p = *processes_[i];
+    if (p.granted_ahead()) {
+      if (!p.collect_ahead(end_us, results[i])) continue;
+    } else if (!p.begin_quantum(end_us, results[i])) {
+      continue;
+    }
+    if (p.reply_timeout_ms() > timeout_ms) timeout_ms = p.reply_timeout_ms();
   }
   const uint64_t deadline = now_ms() + timeout_ms;
   std::vector<pollfd>& fds = fds_;

@@ -423,6 +423,17 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
           if (e.command == flying && e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
       }
     }
+    // The detector needs nothing of the next quantum's world unless a camera
+    // frame is due in it: grant it that quantum now, so that it runs while
+    // the world steps (the same grant as it would get next, only sooner).
+    if (det_io->streaming() && det_io->next_frame_us() > t_next + q && t_next + q <= stop_us) {
+      rig::process::QuantumResult ahead;
+      if (!det->grant_ahead(t_next + q, ahead)) {
+        o.firmware_failure = describe_failure(*det, ahead);
+        failed = true;
+        break;
+      }
+    }
     report.other_s += seconds_since(io0);
 
     // Physics to t_next in steps; each ESC pulse change takes effect at the

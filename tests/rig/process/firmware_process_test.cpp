@@ -460,3 +460,33 @@ TEST(FirmwareProcess, TwoRunsGiveIdenticalByteLogs) {
   EXPECT_GT(first.size(), 1000u) << first;
   EXPECT_EQ(first, second);
 }
+
+TEST(FirmwareProcess, AQuantumGrantedAheadIsCollectedByTheNextRun) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  const uint8_t msg[] = {'a', 'b'};
+  std::string error;
+  ASSERT_TRUE(fw->deliver_usart(1, msg, sizeof msg, 100, kSpacingNs, error)) << error;
+  rp::QuantumResult failure;
+  ASSERT_TRUE(fw->grant_ahead(1000, failure)) << failure.message;
+  EXPECT_TRUE(fw->granted_ahead());
+  EXPECT_FALSE(fw->grant_ahead(2000, failure));  // one quantum ahead at most
+  EXPECT_EQ(failure.outcome, rp::Outcome::protocol_error);
+  EXPECT_NE(failure.message.find("ahead twice"), std::string::npos) << failure.message;
+  // The same quantum as a plain run: its Done, with the bytes it delivered.
+  rp::QuantumResult r = fw->run_until(1000);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(fw->granted_ahead());
+  EXPECT_EQ(r.done.now_us, 1000u);
+  ASSERT_EQ(r.tx[0].size(), sizeof msg);  // echoed within the quantum
+  EXPECT_EQ(r.tx[0][0], 'a');
+  EXPECT_EQ(r.tx[0][1], 'b');
+  r = fw->run_until(2000);  // a normal grant again
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.done.now_us, 2000u);
+  // Collected at another end: named, not run.
+  ASSERT_TRUE(fw->grant_ahead(3000, failure)) << failure.message;
+  r = fw->run_until(4000);
+  EXPECT_EQ(r.outcome, rp::Outcome::protocol_error);
+  EXPECT_NE(r.message.find("granted ahead to 3000 us but run to 4000 us"), std::string::npos) << r.message;
+}

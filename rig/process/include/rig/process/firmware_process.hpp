@@ -130,6 +130,12 @@ class FirmwareProcess {
   // Grants (previous end, end_us] with everything delivered since the last
   // grant, and waits for Done.
   QuantumResult run_until(TimeUs end_us);
+  // Grants (previous end, end_us] now, with what was delivered so far, and
+  // returns at once: the next run_until(end_us), or a Lockstep's, collects
+  // its Done instead of granting again. For a process that needs nothing
+  // more for that quantum, so that it runs while the rig does other work.
+  bool grant_ahead(TimeUs end_us, QuantumResult& failure);
+  bool granted_ahead() const { return ahead_; }
   // Sends Shutdown and waits (bounded) for the process to exit; outcome
   // exited with its status, or crashed/hung.
   QuantumResult shutdown();
@@ -137,6 +143,8 @@ class FirmwareProcess {
 
   // The two halves of run_until, for Lockstep (several processes at once).
   bool begin_quantum(TimeUs end_us, QuantumResult& failure);
+  // For a quantum granted ahead: false (failure says why) unless it is end_us.
+  bool collect_ahead(TimeUs end_us, QuantumResult& failure);
   void poll_fds(std::vector<pollfd>& out) const;
   // Handles what poll() reported on this process's fds (starting at fds),
   // and what is waiting in its rings (fds == nullptr: only that).
@@ -189,6 +197,7 @@ class FirmwareProcess {
   TimeUs bus_now_us_ = 0;
   bool waiting_ = false;
   bool have_done_ = false;
+  bool ahead_ = false;  // granted by grant_ahead(), not yet collected
   QuantumResult result_;
   std::vector<uint8_t> packet_;
 };
