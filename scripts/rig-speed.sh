@@ -8,9 +8,9 @@
 # Runs `lgmd-rig run` (default scenario arena-static-left, seed 1) RUNS times
 # (default 5), prints each run's own summary line, then the median run's
 # real-time factor and its wall time per simulated second split into
-# physics, rendering, firmware quanta (the two firmware processes' CPU, and
-# the rest: waiting on and serving the lockstep and sensor-bus IPC) and
-# links+logs. Then the renderer's cost per 160x120 frame (rig-render-bench)
+# physics, rendering, firmware quanta (granting, serving the sensor buses,
+# waiting for the Dones) and links+logs, with the firmware processes' own
+# CPU time beside. Then the renderer's cost per 160x120 frame (rig-render-bench)
 # and the lockstep quantum costs (rig_process_bench), when they are built.
 # The machine's load moves these figures: compare runs taken together.
 set -euo pipefail
@@ -76,9 +76,9 @@ printf '%s\n' "${lines[@]}" | awk '
     printf "wall ms per simulated second (median run):\n"
     printf "  physics           %6.1f\n", P[m] * ms
     printf "  render            %6.1f\n", R[m] * ms
-    printf "  firmware quanta   %6.1f  (fc cpu %.1f, detector cpu %.1f: compute and their system calls;\n", Q[m] * ms, C[m] * ms, D[m] * ms
-    printf "                            the rest is the rig serving the buses and waiting on IPC)\n"
-    printf "  links+logs        %6.1f\n", L[m] * ms
+    printf "  firmware quanta   %6.1f  (the rig granting, serving the sensor buses, waiting on Dones)\n", Q[m] * ms
+    printf "  links+logs        %6.1f  (and granting the detector ahead)\n", L[m] * ms
+    printf "  firmware CPU: fc %.1f, detector %.1f (compute, system calls and spin-waits, in any phase)\n", C[m] * ms, D[m] * ms
     printf "  outside the loop  %6.1f  (start-up, plots, shutdown)\n", (W[m] - P[m] - R[m] - Q[m] - L[m]) * ms
   }'
 
