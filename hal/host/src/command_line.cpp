@@ -38,7 +38,16 @@ bool parse_can_ref(std::string_view v, uint8_t& bus) {
          bus >= 1 && bus <= 2;
 }
 
-std::string quoted(std::string_view arg) { return "'" + std::string(arg) + "'"; }
+// Appended piecewise: GCC 12 at -O3 reports a false -Wrestrict on
+// "'" + std::string(arg) + "'" (GCC bug 105329), which -Werror turns fatal.
+std::string quoted(std::string_view arg) {
+  std::string s;
+  s.reserve(arg.size() + 2);
+  s += '\'';
+  s.append(arg);
+  s += '\'';
+  return s;
+}
 
 }  // namespace
 
