@@ -33,15 +33,15 @@ struct Prepared {
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;  // image rectangle the object can cover
   double shade_by_face[6] = {};  // box: light factor of faces -x, +x, -y, +y, -z, +z
   detail::BoxFaces faces;        // box: the faces turned towards the camera
+  // Per face in `faces`, what shade() needs: the two in-plane axes and the
+  // light factor (hoisted out of the per-sample loop, same values).
+  int face_a1[3] = {}, face_a2[3] = {};
+  double face_light[3] = {};
+  // Cylinder: the cap test's thresholds, hh (1 - 1e-9) and r r (1 - 1e-9).
+  double cap_z = 0.0, cap_r2 = 0.0;
+  TextureSampler texture;
 };
 
-// What a sample's ray hit first.
-struct Hit {
-  const Prepared* object = nullptr;
-  double t = 0.0;
-  Eigen::Vector3d d{0, 0, 0};
-  int face = -1;  // boxes: index into object->faces
-};
 
 double light_factor(const CameraParams& cam, const Eigen::Vector3d& light, const Eigen::Vector3d& n_world) {
   return cam.ambient + (1.0 - cam.ambient) * (0.5 + 0.5 * n_world.dot(light));
@@ -117,31 +117,46 @@ std::vector<Prepared> prepare(const world::Scene& scene, const Pose& cam_pose, c
       n[k / 2] = (k % 2) ? 1.0 : -1.0;
       p.shade_by_face[k] = light_factor(cam, light, p.to_world * n);
     }
+    for (int k = 0; k < p.faces.count; ++k) {
+      const int axis = p.faces.axis[k];
+      p.face_a1[k] = axis == 0 ? 1 : 0;
+      p.face_a2[k] = axis == 2 ? 1 : 2;
+      p.face_light[k] = p.shade_by_face[2 * axis + (p.faces.value[k] > 0.0 ? 1 : 0)];
+    }
+    p.cap_z = p.half.z() * (1.0 - 1e-9);
+    p.cap_r2 = p.half.x() * p.half.x() * (1.0 - 1e-9);
+    p.texture = TextureSampler(o.texture);
     out.push_back(p);
   }
   return out;
 }
 
-// Grey level in [0, 1] of a hit.
-double shade(const Hit& hit, const CameraParams& cam, const Eigen::Vector3d& light) {
-  const Prepared& p = *hit.object;
-  const Eigen::Vector3d q = p.origin + hit.t * hit.d;
-  const auto& tex = p.object->texture;
-  if (p.object->shape == ShapeKind::box) {
-    const int axis = p.faces.axis[hit.face];
-    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-    const double g = albedo(tex, q[a1] + p.half[a1], q[a2] + p.half[a2]);
-    return g * p.shade_by_face[2 * axis + (p.faces.value[hit.face] > 0.0 ? 1 : 0)];
-  }
+// Grey level in [0, 1] of a hit at 1/t = inv_t along the ray
+// p.origin + t (row_d + u p.du) (face: boxes, index into p.faces). t and the
+// hit point are computed only when the value depends on them, each with the
+// same operations as ever, so the grey is bit for bit the same.
+double shade_box(const Prepared& p, double inv_t, const Eigen::Vector3d& row_d, double u, int face) {
+  if (p.texture.constant()) return p.texture(0.0, 0.0) * p.face_light[face];
+  const double t = 1.0 / inv_t;
+  const int a1 = p.face_a1[face], a2 = p.face_a2[face];
+  const double q1 = p.origin[a1] + t * (row_d[a1] + u * p.du[a1]);
+  const double q2 = p.origin[a2] + t * (row_d[a2] + u * p.du[a2]);
+  return p.texture(q1 + p.half[a1], q2 + p.half[a2]) * p.face_light[face];
+}
+
+double shade_cylinder(const Prepared& p, double inv_t, const Eigen::Vector3d& row_d, double u, const CameraParams& cam,
+                      const Eigen::Vector3d& light) {
+  const Eigen::Vector3d d = row_d + u * p.du;
+  const Eigen::Vector3d q = p.origin + (1.0 / inv_t) * d;
   const double r = p.half.x(), hh = p.half.z();
   Eigen::Vector3d n_local;
   double g = 0.0;
-  if (std::abs(q.z()) >= hh * (1.0 - 1e-9) && q.x() * q.x() + q.y() * q.y() < r * r * (1.0 - 1e-9)) {
+  if (std::abs(q.z()) >= p.cap_z && q.x() * q.x() + q.y() * q.y() < p.cap_r2) {
     n_local = {0.0, 0.0, q.z() > 0.0 ? 1.0 : -1.0};
-    g = albedo(tex, q.x() + r, q.y() + r);
+    g = p.texture(q.x() + r, q.y() + r);
   } else {
     n_local = Eigen::Vector3d(q.x(), q.y(), 0.0) / r;
-    g = albedo(tex, (std::atan2(q.y(), q.x()) + kPi) * r, q.z() + hh);
+    g = p.texture.constant() ? p.texture(0.0, 0.0) : p.texture((std::atan2(q.y(), q.x()) + kPi) * r, q.z() + hh);
   }
   return g * light_factor(cam, light, p.to_world * n_local);
 }
@@ -239,7 +254,10 @@ void render_rows(const std::vector<Prepared>& objects, const CameraParams& cam, 
           const double t = detail::ray_cylinder(p->origin, *c.row_d + u * p->du, p->half.x(), p->half.z());
           if (t > 0.0 && t * best_inv_t < 1.0) best_inv_t = 1.0 / t, best = p, best_row_d = c.row_d, best_face = -1;
         }
-        if (best) row_sum[col] += shade({best, 1.0 / best_inv_t, *best_row_d + u * best->du, best_face}, cam, light);
+        if (best) {
+          row_sum[col] += best_face >= 0 ? shade_box(*best, best_inv_t, *best_row_d, u, best_face)
+                                         : shade_cylinder(*best, best_inv_t, *best_row_d, u, cam, light);
+        }
       }
     }
     auto* out = gray_out.ptr<uint8_t>(row);

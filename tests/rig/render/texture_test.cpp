@@ -3,6 +3,10 @@
 
 #include "rig/render/texture.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <random>
+
 namespace rig::render {
 namespace {
 using world::TexturePattern;
@@ -45,6 +49,49 @@ TEST(Texture, BricksHaveMortarLines) {
   const TextureSpec t{TexturePattern::bricks, 0.1, 0.3, 0.9, 1};
   EXPECT_NEAR(albedo(t, 0.05, 0.005), 0.3, 1e-12);  // bed joint at the bottom of a row
   EXPECT_NEAR(albedo(t, 0.1, 0.05), 0.9, 1e-12);    // middle of a brick
+}
+
+// The renderer samples through TextureSampler, which avoids albedo()'s
+// divisions where it can prove the answer unchanged; every image depends on
+// it giving exactly albedo()'s bits, above all next to cell edges (where it
+// must fall back to dividing) and at scales 1/scale_m does not represent.
+TEST(Texture, SamplerGivesAlbedoBitForBit) {
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> coord(-12.0, 12.0);
+  std::uniform_int_distribution<int> ulps(-8, 8), cell(-200, 200);
+  const double scales[] = {0.1, 0.125, 0.05, 0.2, 0.3, 0.5, 1.0, 1e-3, 0.07, 3.7, 100.0};
+  const TexturePattern patterns[] = {TexturePattern::plain, TexturePattern::checker, TexturePattern::stripes,
+                                     TexturePattern::noise, TexturePattern::bricks};
+  auto bits = [](double x) {
+    uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  // A coordinate a few ulps from k * scale, where u / scale and u * (1 / scale) may straddle k.
+  auto near_edge = [&](double scale) {
+    double u = cell(rng) * scale;
+    for (int n = ulps(rng); n != 0; n += n > 0 ? -1 : 1) u = std::nextafter(u, n > 0 ? INFINITY : -INFINITY);
+    return u;
+  };
+  long checked = 0;
+  for (const double scale : scales) {
+    for (const TexturePattern pattern : patterns) {
+      const TextureSpec t{pattern, scale, 0.15, 0.85, 7};
+      const TextureSampler sampler(t);
+      for (int i = 0; i < 20000; ++i) {
+        const double u = (i % 2) ? near_edge(scale) : coord(rng);
+        const double v = (i % 3) ? near_edge(scale) : coord(rng);
+        ASSERT_EQ(bits(sampler(u, v)), bits(albedo(t, u, v)))
+            << "pattern " << static_cast<int>(pattern) << " scale " << scale << " at (" << u << ", " << v << ")";
+        ++checked;
+      }
+      for (const double u : {0.0, -0.0, 1e-300, -1e-300, 4.9e-324, -4.9e-324, 3e13, -3e13}) {
+        ASSERT_EQ(bits(sampler(u, 0.5 * scale)), bits(albedo(t, u, 0.5 * scale))) << "u " << u;
+        ASSERT_EQ(bits(sampler(0.5 * scale, u)), bits(albedo(t, 0.5 * scale, u))) << "v " << u;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 11L * 5 * 20000);
 }
 
 }  // namespace
