@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -178,6 +179,24 @@ void validate(const CameraParams& c) {
 
 namespace {
 
+// The first column c in [0, width] whose sample u = c + u_offset passes
+// `passes` (width if none), for a test that, once passed, passes for every
+// later column: a binary search, evaluating the test on the same u the
+// sample loop computes.
+template <class Test>
+int first_column(int width, double u_offset, Test passes) {
+  int fails = -1, holds = width;  // at(-1) taken as failing, at(width) as holding
+  while (holds - fails > 1) {
+    const int mid = fails + (holds - fails) / 2;
+    if (passes(static_cast<double>(mid) + u_offset)) {
+      holds = mid;
+    } else {
+      fails = mid;
+    }
+  }
+  return holds;
+}
+
 // Renders rows [row_begin, row_end) taken one at a time from `next_row`, so
 // several threads can share one image: every row is computed from the
 // prepared objects alone, the same way on any thread, so the bytes do not
@@ -206,6 +225,15 @@ void render_rows(const std::vector<Prepared>& objects, const CameraParams& cam, 
     const Eigen::Vector3d* row_d;
   };
   std::vector<Eigen::Vector3d> row_d(objects.size());
+  // Which spans cover which columns: span k covers the columns [begin,
+  // end) exactly where the test u_lo <= u <= u_hi passes (u grows with the
+  // column, so they are one run), found once per row of samples instead of
+  // per sample; bit k of starts[col] / ends[col] turns it on / off. The
+  // nearest face is then searched among the covering spans alone, still in
+  // span order (ties go to the first, as before). Up to 64 spans; more
+  // (never in practice) are tested one by one as before.
+  const int width = cam.width_px;
+  std::vector<uint64_t> starts(width + 1), ends(width + 1);
   std::vector<Span> spans;
   std::vector<Cylinder> cylinders;
   spans.reserve(3 * objects.size());
@@ -235,6 +263,17 @@ void render_rows(const std::vector<Prepared>& objects, const CameraParams& cam, 
           }
         }
       }
+      const bool by_mask = spans.size() <= 64;
+      if (by_mask) {
+        std::fill(starts.begin(), starts.end(), 0);
+        std::fill(ends.begin(), ends.end(), 0);
+        for (size_t k = 0; k < spans.size(); ++k) {
+          const int begin = first_column(width, u_offset, [&](double u) { return !(u < spans[k].span.u_lo); });
+          const int end = first_column(width, u_offset, [&](double u) { return u > spans[k].span.u_hi; });
+          if (begin < end) starts[begin] |= uint64_t{1} << k, ends[end] |= uint64_t{1} << k;
+        }
+      }
+      uint64_t covering = 0;
       for (int col = 0; col < cam.width_px; ++col) {
         const double u = col + u_offset;
         // Nearest = largest 1/t. t is comparable across objects: every
@@ -243,10 +282,19 @@ void render_rows(const std::vector<Prepared>& objects, const CameraParams& cam, 
         const Prepared* best = nullptr;
         const Eigen::Vector3d* best_row_d = nullptr;
         int best_face = -1;
-        for (const Span& sp : spans) {
-          if (u < sp.span.u_lo || u > sp.span.u_hi) continue;
-          const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
-          if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_row_d = sp.row_d, best_face = sp.face;
+        if (by_mask) {
+          covering = (covering | starts[col]) & ~ends[col];
+          for (uint64_t left = covering; left != 0; left &= left - 1) {
+            const Span& sp = spans[static_cast<size_t>(__builtin_ctzll(left))];
+            const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
+            if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_row_d = sp.row_d, best_face = sp.face;
+          }
+        } else {
+          for (const Span& sp : spans) {
+            if (u < sp.span.u_lo || u > sp.span.u_hi) continue;
+            const double inv_t = sp.span.inv_t0 + u * sp.span.inv_t1;
+            if (inv_t > best_inv_t) best_inv_t = inv_t, best = sp.object, best_row_d = sp.row_d, best_face = sp.face;
+          }
         }
         for (const Cylinder& c : cylinders) {
           const Prepared* p = c.object;
