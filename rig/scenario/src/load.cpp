@@ -110,12 +110,20 @@ LinkSpec read_link(Fields& f) {
     x.byte_drop_rate = faults->number_or("byte_drop_rate", 0.0, 0.0, 1.0);
     x.garbage_rate = faults->number_or("garbage_rate", 0.0, 0.0, 1.0);
     x.duplicate_rate = faults->number_or("duplicate_rate", 0.0, 0.0, 1.0);
-    for (auto& w : faults->seq_of_maps("silent_windows")) {
-      const double from = w.get_number("from_s", 0.0, kBig);
-      const double to = w.get_number("to_s", 0.0, kBig);
-      if (to <= from) w.error("to_s", "must be after from_s");
-      x.silent_windows_s.push_back({from, to});
-      w.finish();
+    x.burst_rate = faults->number_or("burst_rate", 0.0, 0.0, 1.0);
+    x.burst_length_bytes = static_cast<uint32_t>(faults->integer_or("burst_length_bytes", 8, 1, 65536));
+    x.jitter_max_s = faults->number_or("jitter_max_s", 0.0, 0.0, 1.0);
+    // 8N1 survives about +-4 %; the line model takes (-50, 50).
+    x.baud_mismatch_pct = faults->number_or("baud_mismatch_pct", 0.0, -20.0, 20.0);
+    for (const char* key : {"silent_windows", "stall_windows"}) {
+      auto& into = std::string(key) == "silent_windows" ? x.silent_windows_s : x.stall_windows_s;
+      for (auto& w : faults->seq_of_maps(key)) {
+        const double from = w.get_number("from_s", 0.0, kBig);
+        const double to = w.get_number("to_s", 0.0, kBig);
+        if (to <= from) w.error("to_s", "must be after from_s");
+        into.push_back({from, to});
+        w.finish();
+      }
     }
     faults->finish();
   }

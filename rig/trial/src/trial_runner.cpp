@@ -74,13 +74,21 @@ links::FaultConfig faults_from(const scenario::LinkFaults& f) {
   c.drop_probability = f.byte_drop_rate;
   c.garbage_probability = f.garbage_rate;
   c.duplicate_probability = f.duplicate_rate;
-  for (const auto& w : f.silent_windows_s) {
-    links::OutageWindow o;
-    o.start_ns = static_cast<links::TimeNs>(std::llround(w[0] * 1e9));
-    o.duration_ns = static_cast<links::TimeNs>(std::llround((w[1] - w[0]) * 1e9));
-    o.kind = links::OutageKind::disconnect;
-    c.outage_windows.push_back(o);
-  }
+  c.burst_probability = f.burst_rate;
+  c.burst_length_chars = f.burst_length_bytes;
+  c.jitter_max_ns = static_cast<links::TimeNs>(std::llround(f.jitter_max_s * 1e9));
+  c.baud_mismatch_pct = f.baud_mismatch_pct;
+  auto windows = [&](const std::vector<std::array<double, 2>>& ws, links::OutageKind kind) {
+    for (const auto& w : ws) {
+      links::OutageWindow o;
+      o.start_ns = static_cast<links::TimeNs>(std::llround(w[0] * 1e9));
+      o.duration_ns = static_cast<links::TimeNs>(std::llround((w[1] - w[0]) * 1e9));
+      o.kind = kind;
+      c.outage_windows.push_back(o);
+    }
+  };
+  windows(f.silent_windows_s, links::OutageKind::disconnect);
+  windows(f.stall_windows_s, links::OutageKind::stall);
   return c;
 }
 

@@ -54,7 +54,9 @@ camera: {width_px: 99, height_px: 72, horizontal_fov_deg: 70}
 links:
   detector_fc:
     baud: 57600
-    faults: {bit_error_rate: 1e-5, silent_windows: [{from_s: 2, to_s: 3}]}
+    faults: {bit_error_rate: 1e-5, silent_windows: [{from_s: 2, to_s: 3}],
+             stall_windows: [{from_s: 5, to_s: 5.5}], burst_rate: 0.001, burst_length_bytes: 4,
+             jitter_max_s: 0.002, baud_mismatch_pct: -2.5}
 lgmd: {avoidance: false}
 pass: {collision: required, min_clearance_m: 0.05, escape_allowed: [right, up]}
 )";
@@ -81,9 +83,28 @@ TEST_F(ScenarioLoad, GoodFileReadsBackEveryField) {
   EXPECT_EQ(s->detector_link.baud, 57600u);
   EXPECT_DOUBLE_EQ(s->detector_link.faults.bit_error_rate, 1e-5);
   ASSERT_EQ(s->detector_link.faults.silent_windows_s.size(), 1u);
+  ASSERT_EQ(s->detector_link.faults.stall_windows_s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s->detector_link.faults.stall_windows_s[0][1], 5.5);
+  EXPECT_DOUBLE_EQ(s->detector_link.faults.burst_rate, 0.001);
+  EXPECT_EQ(s->detector_link.faults.burst_length_bytes, 4u);
+  EXPECT_DOUBLE_EQ(s->detector_link.faults.jitter_max_s, 0.002);
+  EXPECT_DOUBLE_EQ(s->detector_link.faults.baud_mismatch_pct, -2.5);
   EXPECT_FALSE(s->lgmd.avoidance);
   EXPECT_EQ(s->pass.collision, rig::scenario::CollisionRule::required);
   EXPECT_EQ(s->pass.escape_allowed, (std::vector<std::string>{"right", "up"}));
+}
+
+TEST_F(ScenarioLoad, LinkFaultOutOfRangeAndBackwardStallAreNamed) {
+  Diagnostics diag;
+  auto s = load(
+      "name: x\nduration_s: 5\nmission: {kind: hover}\n"
+      "links:\n  detector_fc:\n    faults:\n      baud_mismatch_pct: 30\n"
+      "      stall_windows: [{from_s: 3, to_s: 2}]\n",
+      diag);
+  EXPECT_FALSE(s.has_value());
+  ASSERT_EQ(diag.errors.size(), 2u) << diag.joined();
+  EXPECT_NE(diag.joined().find("baud_mismatch_pct"), std::string::npos) << diag.joined();
+  EXPECT_NE(diag.joined().find("stall_windows"), std::string::npos) << diag.joined();
 }
 
 TEST_F(ScenarioLoad, UnknownFieldIsNamedWithItsLine) {

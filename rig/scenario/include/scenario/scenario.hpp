@@ -70,6 +70,11 @@ struct LinkFaults {
   double garbage_rate = 0.0;        // inserted random bytes per byte sent
   double duplicate_rate = 0.0;      // per write chunk
   std::vector<std::array<double, 2>> silent_windows_s;  // [start, end]: nothing delivered
+  std::vector<std::array<double, 2>> stall_windows_s;   // [start, end]: held, all delivered at the end
+  double burst_rate = 0.0;          // corruption bursts started per byte
+  uint32_t burst_length_bytes = 8;  // bytes each burst corrupts
+  double jitter_max_s = 0.0;        // each write delayed by a further uniform [0, jitter_max_s]
+  double baud_mismatch_pct = 0.0;   // receiver's baud relative to the sender's, percent
 };
 
 struct LinkSpec {
