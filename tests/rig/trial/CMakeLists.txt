@@ -61,3 +61,11 @@ if(TARGET fc-firmware AND TARGET lgmd-detector)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep)
   set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
 endif()
+
+# The escape survives a bad detector link, and the FC counts what it dropped.
+if(TARGET fc-firmware AND TARGET lgmd-detector)
+  add_test(NAME trial.link_faults
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                   ${CMAKE_CURRENT_BINARY_DIR}/link_faults)
+  set_tests_properties(trial.link_faults PROPERTIES LABELS trial TIMEOUT 600)
+endif()
