@@ -90,7 +90,6 @@ bool Core::configure(const Params& params, uint16_t width, uint16_t height) {
 void Core::reset() {
   have_frame_ = false;
   newest_ = 0;
-  kbar_prev_ = 0.0f;
   for (float& k : kbar_hist_) k = 0.0f;
   kbar_head_ = 0;
   frame_count_ = 0;
@@ -319,7 +318,8 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
   }
 
   // Selectivity (params.hpp): on the smoothed potential Kbar.
-  const float kbar = kbar_prev_ + params_.rise_smoothing * (res.k0 - kbar_prev_);
+  const float kbar_prev = kbar_hist_[kbar_head_];  // Kbar_{f-1}
+  const float kbar = kbar_prev + params_.rise_smoothing * (res.k0 - kbar_prev);
   res.kbar = kbar;
   // Kbar_{f-w}: w-1 slots back from Kbar_{f-1} in the ring.
   const uint8_t w = params_.rise_window;
@@ -335,7 +335,6 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
     case Selectivity::rising_potential: res.rising = rises; break;
     case Selectivity::rising_accelerating: res.rising = rises && accelerates; break;
   }
-  kbar_prev_ = kbar;
   kbar_head_ = static_cast<uint8_t>((kbar_head_ + 1u) % kMaxSpikeHistory);
   kbar_hist_[kbar_head_] = kbar;
   res.spike = kappa >= params_.t_s && !res.ffi_active && res.rising;

@@ -140,7 +140,6 @@ class Core {
   uint8_t newest_ = 0;  // index into st_.lum of L_{f-1}
   const char* error_ = "not configured";
   FrameResult result_{};
-  float kbar_prev_ = 0.0f;   // Kbar_{f-1} of the selectivity rule
   // Kbar of the last kMaxSpikeHistory frames (ring; kbar_hist_[kbar_head_] is
   // Kbar_{f-1}); frames before the first count as 0. Holds Kbar_{f-2w} for
   // rise_window w <= kMaxRiseWindow.

@@ -115,13 +115,14 @@ LinkSpec read_link(Fields& f) {
     x.jitter_max_s = faults->number_or("jitter_max_s", 0.0, 0.0, 1.0);
     // 8N1 survives about +-4 %; the line model takes (-50, 50).
     x.baud_mismatch_pct = faults->number_or("baud_mismatch_pct", 0.0, -20.0, 20.0);
-    for (const char* key : {"silent_windows", "stall_windows"}) {
-      auto& into = std::string(key) == "silent_windows" ? x.silent_windows_s : x.stall_windows_s;
+    using Windows = std::vector<std::array<double, 2>>;
+    for (const auto& [key, into] : {std::pair<const char*, Windows*>{"silent_windows", &x.silent_windows_s},
+                                    std::pair<const char*, Windows*>{"stall_windows", &x.stall_windows_s}}) {
       for (auto& w : faults->seq_of_maps(key)) {
         const double from = w.get_number("from_s", 0.0, kBig);
         const double to = w.get_number("to_s", 0.0, kBig);
         if (to <= from) w.error("to_s", "must be after from_s");
-        into.push_back({from, to});
+        into->push_back({from, to});
         w.finish();
       }
     }

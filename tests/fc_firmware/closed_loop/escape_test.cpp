@@ -134,21 +134,36 @@ TEST(ClosedLoopEscapeHeading, BodyFrameEscapeIsTurnedByTheHeading) {
   EXPECT_LT(std::fabs(v.quad.position.y - y0), 0.03);
 }
 
-TEST(ClosedLoopEscapeFloor, EscapingDownStopsAboveTheFloor) {
-  fc::Params p;
+// From a hover, `command` confirmed for `seconds`: the lowest and highest
+// heights flown meanwhile.
+struct HeightSpan {
+  double lowest_m = 1e9, highest_m = -1e9;
+};
+HeightSpan escape_for(SimVehicle& v, EscapeCommand command, double seconds) {
+  HeightSpan span;
+  EXPECT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.detector.collision = true;
+  v.detector.escape = command;
+  for (int i = 0; i < static_cast<int>(seconds * 100.0 + 0.5); ++i) {
+    v.run_for_s(0.01);
+    span.lowest_m = std::fmin(span.lowest_m, v.quad.position.z);
+    span.highest_m = std::fmax(span.highest_m, v.quad.position.z);
+  }
+  return span;
+}
+
+fc::mission::Mission long_hover() {
   fc::mission::Mission m;
   m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
-  SimVehicle v(p, m);
-  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
-  v.detector.collision = true;
-  v.detector.escape = EscapeCommand::down;
-  double lowest = 10.0;
-  for (int i = 0; i < 400; ++i) {  // 4 s of "go down"
-    v.run_for_s(0.01);
-    lowest = std::fmin(lowest, v.quad.position.z);
-  }
+  return m;
+}
+
+TEST(ClosedLoopEscapeFloor, EscapingDownStopsAboveTheFloor) {
+  fc::Params p;
+  SimVehicle v(p, long_hover());
+  const HeightSpan span = escape_for(v, EscapeCommand::down, 4.0);
   EXPECT_EQ(v.fc->mode(), FlightMode::escape);
-  EXPECT_GT(lowest, p.escape_min_height_m - 0.03);
+  EXPECT_GT(span.lowest_m, p.escape_min_height_m - 0.03);
   EXPECT_NEAR(v.quad.position.z, p.escape_min_height_m, 0.05);
 }
 
@@ -157,9 +172,7 @@ TEST(ClosedLoopEscapeFloor, EscapingDownStopsAboveTheFloor) {
 // are ignored (and counted).
 TEST(ClosedLoopEscapeRefractory, EscapesAreIgnoredRightAfterTakeOffAndAfterAnEscape) {
   fc::Params p;
-  fc::mission::Mission m;
-  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
-  SimVehicle v(p, m);
+  SimVehicle v(p, long_hover());
   ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
   v.detector.collision = true;
   v.detector.escape = EscapeCommand::right;
@@ -183,19 +196,10 @@ TEST(ClosedLoopEscapeRefractory, EscapesAreIgnoredRightAfterTakeOffAndAfterAnEsc
 // An escape up stops at escape_max_height_m (indoors the ceiling is an obstacle too).
 TEST(ClosedLoopEscapeCeiling, EscapingUpStopsBelowTheMaxHeight) {
   fc::Params p;
-  fc::mission::Mission m;
-  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
-  SimVehicle v(p, m);
-  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
-  v.detector.collision = true;
-  v.detector.escape = EscapeCommand::up;
-  double highest = 0.0;
-  for (int i = 0; i < 600; ++i) {  // 6 s of "go up"
-    v.run_for_s(0.01);
-    highest = std::fmax(highest, v.quad.position.z);
-  }
+  SimVehicle v(p, long_hover());
+  const HeightSpan span = escape_for(v, EscapeCommand::up, 6.0);
   EXPECT_EQ(v.fc->mode(), FlightMode::escape);
-  EXPECT_LT(highest, p.escape_max_height_m + 0.05);
+  EXPECT_LT(span.highest_m, p.escape_max_height_m + 0.05);
   EXPECT_NEAR(v.quad.position.z, p.escape_max_height_m, 0.05);
 }
 
