@@ -4,9 +4,7 @@
 #   host  (default): firmware host builds, emulators, rig, tools, tests, benchmarks
 #   board (-DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-arm-none-eabi.cmake):
 #         the portable libraries and the two firmware images for the STM32F407
-# Each top-level folder owns one job (docs/ARCHITECTURE.md); a folder joins the
-# build when it has a CMakeLists.txt, so work in progress elsewhere never
-# breaks a folder that is finished.
+# Each top-level folder owns one job (docs/architecture.md, "Layout").
 cmake_minimum_required(VERSION 3.25)
 project(lgmd_rig VERSION 0.1.0 LANGUAGES C CXX ASM)
 
@@ -42,22 +40,15 @@ if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
   include(HostDependencies)  # OpenCV, Eigen3, Bullet (one precision), GTest, benchmark
 endif()
 
-# Order follows the dependency rule: protocols <- hal <- firmware <- rig.
+# Order follows the dependency rule (docs/architecture.md, "Include rules"):
+# protocols <- hal <- lgmd <- firmwares; emulators <- rig <- tools.
 # A fuzzing build (clang, -DRIG_FUZZ=ON) holds only the decoders under fuzz.
-set(_rig_folders protocols hal lgmd emulators fc_firmware rig)
+set(_rig_folders protocols hal lgmd detector_firmware emulators fc_firmware rig tools)
 if(RIG_FUZZ)
   set(_rig_folders protocols)
 endif()
-# For work in progress in a shared tree: -DRIG_SKIP="fc_firmware;rig" leaves
-# those top-level folders out of this build directory.
-set(RIG_SKIP "" CACHE STRING "Top-level folders to leave out of this build")
 foreach(dir IN LISTS _rig_folders)
-  if(dir IN_LIST RIG_SKIP)
-    continue()
-  endif()
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 if(NOT RIG_BOARD_BUILD AND RIG_BUILD_TESTS AND NOT RIG_FUZZ)

@@ -1,5 +1,5 @@
 # lgmd: the C-LGMD model library (portable: board and host), its host-only
-# YAML parameter loader, and the detector firmware (lgmd/detector, its own owner).
+# YAML parameter loader. The detector firmware that flies it is detector_firmware/.
 add_library(lgmd STATIC src/model.cpp src/params.cpp src/escape.cpp)
 target_include_directories(lgmd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 rig_firmware_flags(lgmd)
@@ -19,8 +19,4 @@ if(RIG_BOARD_BUILD)
   target_link_options(lgmd-size-probe PRIVATE --specs=nosys.specs -Wl,--gc-sections
                       -Wl,-Map=$<TARGET_FILE:lgmd-size-probe>.map)
   rig_firmware_flags(lgmd-size-probe)
-endif()
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detector/CMakeLists.txt)
-  add_subdirectory(detector)
 endif()

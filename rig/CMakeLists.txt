@@ -6,8 +6,7 @@ file(GLOB _parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *)
 list(SORT _parts)
 foreach(part IN LISTS _parts)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${part}
-     AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt
-     AND NOT "rig/${part}" IN_LIST RIG_SKIP)
+     AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()

@@ -11,11 +11,6 @@ list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir}
      AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    # RIG_SKIP (top-level CMakeLists) names source folders ("fc_firmware")
-    # or test folders alone ("tests/lgmd").
-    if(dir IN_LIST RIG_SKIP OR "tests/${dir}" IN_LIST RIG_SKIP)
-      continue()
-    endif()
     if(dir STREQUAL "bench" AND NOT RIG_BUILD_BENCHMARKS)
       continue()
     endif()

@@ -129,6 +129,4 @@ function(rig_board_image target)
 endfunction()
 
 # The QEMU smoke firmware lives with the board tests (tests/ is host-only).
-if(EXISTS ${CMAKE_SOURCE_DIR}/tests/board/CMakeLists.txt)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/tests/board ${CMAKE_BINARY_DIR}/tests/board)
-endif()
+add_subdirectory(${CMAKE_SOURCE_DIR}/tests/board ${CMAKE_BINARY_DIR}/tests/board)

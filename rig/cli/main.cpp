@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/load.hpp"
-#include "trial/trial_runner.hpp"
+#include "rig/scenario/load.hpp"
+#include "rig/trial/trial_runner.hpp"
 
 #ifndef RIG_DEFAULT_FIXTURES_DIR
 #error "RIG_DEFAULT_FIXTURES_DIR must name the fixtures folder"

@@ -14,7 +14,7 @@
 
 #include "lgmd/model.hpp"
 #include "opencv_lgmd.hpp"
-#include "stimgen/stimulus.hpp"
+#include "tools/stimgen/stimulus.hpp"
 
 namespace {
 
@@ -24,18 +24,18 @@ using BenchModel = lgmd::BasicModel<640, 480, lgmd::FrameStorage::keep_s>;
 using BoardModel = lgmd::BasicModel<640, 480, lgmd::FrameStorage::recompute_s>;
 
 std::vector<cv::Mat> frames_at(int w, int h) {
-  stimgen::StimulusSpec s;
+  tools::stimgen::StimulusSpec s;
   s.width = w;
   s.height = h;
-  s.shape = stimgen::Shape::disc;
-  s.texture = stimgen::Texture::blobs;
+  s.shape = tools::stimgen::Shape::disc;
+  s.texture = tools::stimgen::Texture::blobs;
   s.noise_sigma = 2.0;
   s.lead_in = 2;
   s.frames = 30;
   s.hold = 0;
   s.size_end = 0.8;
   s.seed = 7;
-  return stimgen::render_all(s);
+  return tools::stimgen::render_all(s);
 }
 
 bool close(double a, double b) { return std::fabs(a - b) <= 1e-4 * std::max({std::fabs(a), std::fabs(b), 1.0}); }

@@ -1,5 +1,4 @@
-# Tests of lgmd/ (the model library and its YAML loader). lgmd/detector has
-# its own folder and owner (tests/lgmd/detector).
+# Tests of lgmd/ (the model library and its YAML loader).
 add_executable(lgmd_tests test_layers.cpp test_subfield.cpp test_model.cpp test_escape.cpp
                           test_params.cpp test_directional.cpp test_distractors.cpp)
 target_link_libraries(lgmd_tests PRIVATE lgmd stimgen GTest::gtest_main)
@@ -19,7 +18,3 @@ target_link_libraries(lgmd_stimuli_tests PRIVATE lgmd replay_video GTest::gtest_
 target_compile_definitions(lgmd_stimuli_tests PRIVATE LGMD_STIMULI_DIR="${LGMD_STIMULI_DIR}")
 rig_warnings(lgmd_stimuli_tests)
 gtest_discover_tests(lgmd_stimuli_tests PROPERTIES LABELS stimuli)
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detector/CMakeLists.txt)
-  add_subdirectory(detector)
-endif()

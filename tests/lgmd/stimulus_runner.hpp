@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lgmd/model.hpp"
-#include "stimgen/stimulus.hpp"
+#include "tools/stimgen/stimulus.hpp"
 
 namespace lgmd_test {
 
@@ -16,12 +16,12 @@ struct Run {
   float max_kappa = 0.0f;
 };
 
-inline Run run_stimulus(const stimgen::StimulusSpec& spec, const lgmd::Params& params = lgmd::Params{},
+inline Run run_stimulus(const tools::stimgen::StimulusSpec& spec, const lgmd::Params& params = lgmd::Params{},
                         int w = lgmd::kDefaultWidth, int h = lgmd::kDefaultHeight) {
   static lgmd::Model model;  // 39 KB: kept off the stack; reconfigured per run
   Run run;
   if (!model.configure(params, uint16_t(w), uint16_t(h))) return run;
-  stimgen::Generator gen(spec);
+  tools::stimgen::Generator gen(spec);
   cv::Mat frame, small;
   for (int f = 0; f < gen.frame_count(); ++f) {
     gen.render(f, frame);

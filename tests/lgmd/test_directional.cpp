@@ -12,17 +12,17 @@
 
 namespace {
 
-using stimgen::Where;
+using tools::stimgen::Where;
 
-stimgen::StimulusSpec varied(Where where, int i) {
-  stimgen::StimulusSpec s;
-  s.kind = stimgen::Kind::approach;
+tools::stimgen::StimulusSpec varied(Where where, int i) {
+  tools::stimgen::StimulusSpec s;
+  s.kind = tools::stimgen::Kind::approach;
   s.where = where;
   s.width = 320;
   s.height = 240;
-  s.shape = i % 2 ? stimgen::Shape::disc : stimgen::Shape::square;
-  s.polarity = (i / 2) % 2 ? stimgen::Polarity::light : stimgen::Polarity::dark;
-  const stimgen::Texture textures[] = {stimgen::Texture::none, stimgen::Texture::blobs, stimgen::Texture::checker};
+  s.shape = i % 2 ? tools::stimgen::Shape::disc : tools::stimgen::Shape::square;
+  s.polarity = (i / 2) % 2 ? tools::stimgen::Polarity::light : tools::stimgen::Polarity::dark;
+  const tools::stimgen::Texture textures[] = {tools::stimgen::Texture::none, tools::stimgen::Texture::blobs, tools::stimgen::Texture::checker};
   s.texture = textures[i % 3];
   s.texture_contrast = 15.0 + 5.0 * (i % 4);
   s.noise_sigma = (i % 4) * 1.5;
@@ -31,8 +31,8 @@ stimgen::StimulusSpec varied(Where where, int i) {
   s.frames = 24 + 4 * (i % 6);
   s.lead_in = 6 + i % 3;
   s.hold = 4;
-  s.background = s.polarity == stimgen::Polarity::dark ? 170 + 6 * i : 50 + 5 * i;
-  s.object = s.polarity == stimgen::Polarity::dark ? 30 + 5 * i : 200 + 4 * i;
+  s.background = s.polarity == tools::stimgen::Polarity::dark ? 170 + 6 * i : 50 + 5 * i;
+  s.object = s.polarity == tools::stimgen::Polarity::dark ? 30 + 5 * i : 200 + 4 * i;
   // Off the subfield's centre line, along and across it.
   const double along = 0.04 * ((i % 3) - 1), across = 0.05 * (((i + 1) % 3) - 1);
   const bool horizontal = where == Where::left || where == Where::right;
@@ -63,9 +63,9 @@ TEST(LgmdDirectional, HoveringTestFourDirectionsTenStimuliEach) {
   int led = 0, collided = 0;
   for (Where where : {Where::up, Where::down, Where::left, Where::right}) {
     for (int i = 0; i < 10; ++i) {
-      const stimgen::StimulusSpec spec = varied(where, i);
+      const tools::stimgen::StimulusSpec spec = varied(where, i);
       const lgmd_test::Run run = lgmd_test::run_stimulus(spec);
-      const std::string name = std::string(stimgen::to_string(where)) + "#" + std::to_string(i);
+      const std::string name = std::string(tools::stimgen::to_string(where)) + "#" + std::to_string(i);
       if (run.first_collision < 0) {
         ADD_FAILURE() << name << ": no collision (max kappa " << run.max_kappa << ")";
         continue;

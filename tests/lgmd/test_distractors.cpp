@@ -10,11 +10,11 @@
 
 namespace {
 
-using stimgen::Kind;
-using stimgen::Shape;
-using stimgen::StimulusSpec;
-using stimgen::Texture;
-using stimgen::Where;
+using tools::stimgen::Kind;
+using tools::stimgen::Shape;
+using tools::stimgen::StimulusSpec;
+using tools::stimgen::Texture;
+using tools::stimgen::Where;
 
 void expect_no_collision(const StimulusSpec& s, const std::string& name) {
   const lgmd_test::Run run = lgmd_test::run_stimulus(s);
@@ -107,13 +107,13 @@ TEST(LgmdDistractors, SensorNoiseAloneNeverCollides) {
 TEST(LgmdDistractors, CentredApproachesCollideDuringTheApproach) {
   int i = 0;
   for (Shape shape : {Shape::square, Shape::disc}) {
-    for (auto pol : {stimgen::Polarity::dark, stimgen::Polarity::light}) {
+    for (auto pol : {tools::stimgen::Polarity::dark, tools::stimgen::Polarity::light}) {
       StimulusSpec s;
       s.kind = Kind::approach;
       s.shape = shape;
       s.polarity = pol;
-      s.background = pol == stimgen::Polarity::dark ? 200 : 40;
-      s.object = pol == stimgen::Polarity::dark ? 40 : 210;
+      s.background = pol == tools::stimgen::Polarity::dark ? 200 : 40;
+      s.object = pol == tools::stimgen::Polarity::dark ? 40 : 210;
       s.size_end = 0.9;
       s.texture = i % 2 ? Texture::blobs : Texture::none;
       s.seed = 500u + uint32_t(i++);

@@ -1,4 +1,4 @@
-#include "plot/time_series_plot.hpp"
+#include "rig/plot/time_series_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace plot {
+namespace rig::plot {
 
 namespace {
 
@@ -185,4 +185,4 @@ bool write_png(const Figure& fig, const std::string& path, std::string& error) {
   return true;
 }
 
-}  // namespace plot
+}  // namespace rig::plot

@@ -1,4 +1,4 @@
-#include "scenario/load.hpp"
+#include "rig/scenario/load.hpp"
 
 #include <filesystem>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "scenario/yaml_fields.hpp"
+#include "rig/scenario/yaml_fields.hpp"
 
 #include <cmath>
 #include <filesystem>

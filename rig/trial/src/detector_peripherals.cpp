@@ -1,4 +1,4 @@
-#include "trial/detector_peripherals.hpp"
+#include "rig/trial/detector_peripherals.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "trial/fc_peripherals.hpp"
+#include "rig/trial/fc_peripherals.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "trial/mission_console.hpp"
+#include "rig/trial/mission_console.hpp"
 
 #include <cstdio>
 

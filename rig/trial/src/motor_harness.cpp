@@ -1,4 +1,4 @@
-#include "trial/motor_harness.hpp"
+#include "rig/trial/motor_harness.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,11 +1,11 @@
-#include "trial/plots.hpp"
+#include "rig/trial/plots.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "plot/time_series_plot.hpp"
+#include "rig/plot/time_series_plot.hpp"
 
 namespace rig::trial {
 
@@ -121,15 +121,15 @@ bool write_trajectory_png(const scenario::Scenario& s, const Timeline& timeline,
 bool write_potentials_png(const scenario::Scenario& s, const Timeline& timeline,
                           const TrialOutcome& outcome, float spike_threshold,
                           const std::string& path, std::string& error) {
-  plot::Figure fig;
+  rig::plot::Figure fig;
   fig.title = s.name + ": C-LGMD potentials on the detector link";
   fig.x_label = "simulated time [s]";
-  plot::Panel pot;
+  rig::plot::Panel pot;
   pot.title = "U, D, L, R and kappa";
   pot.fixed_y = true;
   pot.y_min = 0;
   pot.y_max = 255;
-  plot::Series u{"U", {}, {}, {200, 40, 40}}, d{"D", {}, {}, {40, 40, 200}},
+  rig::plot::Series u{"U", {}, {}, {200, 40, 40}}, d{"D", {}, {}, {40, 40, 200}},
       l{"L", {}, {}, {40, 160, 40}}, r{"R", {}, {}, {200, 140, 0}},
       k{"kappa", {}, {}, {0, 0, 0}, 2};
   for (const auto& row : timeline) {
@@ -144,19 +144,19 @@ bool write_potentials_png(const scenario::Scenario& s, const Timeline& timeline,
   pot.hlines.push_back({"T_s", static_cast<double>(spike_threshold), {120, 120, 120}, true});
   for (const auto& c : outcome.collisions) pot.bands.push_back({c.t_s - 0.05, c.t_s + 0.05, {255, 200, 200}});
 
-  plot::Panel cmd;
+  rig::plot::Panel cmd;
   cmd.title = "escape commands (1 up, 2 down, 3 left, 4 right)";
   cmd.fixed_y = true;
   cmd.y_min = 0;
   cmd.y_max = 5;
-  plot::Series cs{"command", {}, {}, {30, 160, 30}, 3, false, true};
+  rig::plot::Series cs{"command", {}, {}, {30, 160, 30}, 3, false, true};
   for (const auto& e : outcome.escapes) {
     cs.x.push_back(e.t_s);
     cs.y.push_back(e.command == "up" ? 1 : e.command == "down" ? 2 : e.command == "left" ? 3 : 4);
   }
   if (!cs.x.empty()) cmd.series.push_back(cs);
   fig.panels = {pot, cmd};
-  return plot::write_png(fig, path, error);
+  return rig::plot::write_png(fig, path, error);
 }
 
 }  // namespace rig::trial

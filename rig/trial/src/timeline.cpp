@@ -1,4 +1,4 @@
-#include "trial/timeline.hpp"
+#include "rig/trial/timeline.hpp"
 
 #include <cstdio>
 

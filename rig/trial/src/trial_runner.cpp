@@ -1,4 +1,4 @@
-#include "trial/trial_runner.hpp"
+#include "rig/trial/trial_runner.hpp"
 
 #include <unistd.h>
 
@@ -19,13 +19,13 @@
 #include "rig/process/firmware_process.hpp"
 #include "rig/world/vehicle_params_file.hpp"
 #include "rig/world/world.hpp"
-#include "trial/detector_peripherals.hpp"
-#include "trial/fc_peripherals.hpp"
-#include "trial/mission_console.hpp"
-#include "trial/motor_harness.hpp"
-#include "trial/plots.hpp"
-#include "trial/timeline.hpp"
-#include "trial/world_from_scenario.hpp"
+#include "rig/trial/detector_peripherals.hpp"
+#include "rig/trial/fc_peripherals.hpp"
+#include "rig/trial/mission_console.hpp"
+#include "rig/trial/motor_harness.hpp"
+#include "rig/trial/plots.hpp"
+#include "rig/trial/timeline.hpp"
+#include "rig/trial/world_from_scenario.hpp"
 
 namespace rig::trial {
 

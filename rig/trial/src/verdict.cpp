@@ -1,4 +1,4 @@
-#include "trial/verdict.hpp"
+#include "rig/trial/verdict.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "trial/world_from_scenario.hpp"
+#include "rig/trial/world_from_scenario.hpp"
 
 #include <cmath>
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "lgmd/model.hpp"
-#include "replay/video_source.hpp"
+#include "tools/replay/video_source.hpp"
 
 namespace {
 
@@ -28,7 +28,7 @@ Replay replay(const std::string& name) {
                   << "' does not exist: set -DLGMD_STIMULI_DIR=<folder with da.avi, la.avi, ...>";
     return out;
   }
-  replay::VideoSource video;
+  tools::replay::VideoSource video;
   std::string error;
   if (!video.open(path, lgmd::kDefaultWidth, lgmd::kDefaultHeight, error)) {
     ADD_FAILURE() << error;

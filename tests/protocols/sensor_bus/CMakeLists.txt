@@ -2,7 +2,5 @@ protocols_test(sensor_bus_test)
 # BusReply mirrors emulators::bus::Reply; protocols may not include emulators,
 # but its test may check the mirror at compile time.
 set(_emulator_bus_include ${CMAKE_SOURCE_DIR}/emulators/bus/include)
-if(EXISTS ${_emulator_bus_include}/emulators/bus/targets.hpp)
-  protocols_test(sensor_bus_reply_mirror_test)
-  target_include_directories(sensor_bus_reply_mirror_test PRIVATE ${_emulator_bus_include})
-endif()
+protocols_test(sensor_bus_reply_mirror_test)
+target_include_directories(sensor_bus_reply_mirror_test PRIVATE ${_emulator_bus_include})

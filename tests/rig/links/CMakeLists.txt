@@ -14,7 +14,7 @@ rig_warnings(rig_links_test)
 gtest_discover_tests(rig_links_test TEST_PREFIX "links." PROPERTIES LABELS unit)
 
 # Figures, not a test: `rig_links_bench` prints characters per host second.
-if(RIG_BUILD_BENCHMARKS AND TARGET benchmark::benchmark)
+if(RIG_BUILD_BENCHMARKS)
   add_executable(rig_links_bench link_model_bench.cpp)
   target_link_libraries(rig_links_bench PRIVATE rig_links benchmark::benchmark)
   rig_warnings(rig_links_bench)

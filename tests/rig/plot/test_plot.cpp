@@ -1,58 +1,20 @@
-// rig/plot: PNGs of the expected size, deterministic bytes, named errors.
+// rig/plot: named errors for figures that cannot be drawn.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <opencv2/imgcodecs.hpp>
-
-#include "plot/lgmd_figure.hpp"
-#include "plot/time_series_plot.hpp"
+#include "rig/plot/time_series_plot.hpp"
 
 namespace {
 
-std::vector<replay::ResultRow> rows() {
-  std::vector<replay::ResultRow> r(30);
-  for (uint32_t i = 0; i < r.size(); ++i) {
-    r[i].frame = i;
-    r[i].l = float(i * i) / 4;
-    r[i].kappa = r[i].l;
-    r[i].spike = i > 20;
-    r[i].collision = i > 24;
-  }
-  return r;
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-TEST(Plot, LgmdFigureIsAPngOfTheStatedSizeAndDeterministic) {
-  const std::string a = testing::TempDir() + "plot_a.png", b = testing::TempDir() + "plot_b.png";
-  std::string err;
-  ASSERT_TRUE(plot::write_lgmd_png(rows(), 60.0f, "test", a, err)) << err;
-  ASSERT_TRUE(plot::write_lgmd_png(rows(), 60.0f, "test", b, err)) << err;
-  const cv::Mat img = cv::imread(a);
-  ASSERT_FALSE(img.empty());
-  EXPECT_EQ(img.cols, 1000);
-  EXPECT_EQ(img.rows, 34 + 3 * 240);
-  EXPECT_EQ(slurp(a), slurp(b));
-  std::filesystem::remove(a);
-  std::filesystem::remove(b);
-}
-
 TEST(Plot, MismatchedSeriesAndEmptyFiguresAreNamedErrors) {
-  plot::Figure f;
+  rig::plot::Figure f;
   std::string err;
-  EXPECT_FALSE(plot::write_png(f, testing::TempDir() + "x.png", err));
-  plot::Panel p;
+  EXPECT_FALSE(rig::plot::write_png(f, testing::TempDir() + "x.png", err));
+  rig::plot::Panel p;
   p.title = "potentials";
   p.series.push_back({"U", {1, 2, 3}, {1, 2}, {}, 1, false});
   f.panels.push_back(p);
-  EXPECT_FALSE(plot::write_png(f, testing::TempDir() + "x.png", err));
+  EXPECT_FALSE(rig::plot::write_png(f, testing::TempDir() + "x.png", err));
   EXPECT_NE(err.find("'potentials', series 'U'"), std::string::npos) << err;
-  EXPECT_FALSE(plot::write_lgmd_png({}, 60.0f, "t", testing::TempDir() + "y.png", err));
 }
 
 }  // namespace

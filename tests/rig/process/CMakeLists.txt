@@ -44,7 +44,7 @@ rig_warnings(rig_process_socketcan_test)
 gtest_discover_tests(rig_process_socketcan_test PROPERTIES LABELS socketcan TIMEOUT 120)
 
 # What a quantum costs (prints figures; not a test).
-if(RIG_BUILD_BENCHMARKS AND TARGET benchmark::benchmark)
+if(RIG_BUILD_BENCHMARKS)
   add_executable(rig_process_bench lockstep_bench.cpp)
   target_link_libraries(rig_process_bench PRIVATE rig_process emulators_bus protocols benchmark::benchmark)
   target_compile_definitions(rig_process_bench PRIVATE ECHO_FIRMWARE="$<TARGET_FILE:echo_firmware>")

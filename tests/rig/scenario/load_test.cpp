@@ -1,6 +1,6 @@
 // The scenario loader: a good file reads back field by field; every kind of
 // mistake is reported with the file, the line and the field path.
-#include "scenario/load.hpp"
+#include "rig/scenario/load.hpp"
 
 #include <gtest/gtest.h>
 

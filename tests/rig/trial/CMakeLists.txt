@@ -6,66 +6,54 @@ gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 add_executable(rig_motor_harness_test motor_harness_test.cpp)
 target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_motor_harness_test PRIVATE
-  RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
+  RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_motor_harness_test)
 gtest_discover_tests(rig_motor_harness_test PROPERTIES LABELS unit)
 
 # Whole-system trials (label "trial"): both firmware processes, the Bullet
 # world and every emulator, through lgmd-rig.
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  add_test(NAME trial.determinism
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:lgmd-rig>
-                   hover-push-left ${CMAKE_CURRENT_BINARY_DIR}/determinism)
-  set_tests_properties(trial.determinism PROPERTIES LABELS trial TIMEOUT 600)
-endif()
+add_test(NAME trial.determinism
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:lgmd-rig>
+                 hover-push-left ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+set_tests_properties(trial.determinism PROPERTIES LABELS trial TIMEOUT 600)
 
 # The SocketCAN path: a whole trial with the FC's sensor bus on vcan0, seen
 # by candump (label socketcan: .ci/steps/30-socketcan.sh runs it inside UML).
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  add_test(NAME trial.socketcan_vcan0
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_trial.sh $<TARGET_FILE:lgmd-rig>
-                   ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
-  set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
-endif()
+add_test(NAME trial.socketcan_vcan0
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
+set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
 
 # The control run: the arena flight with the FC ignoring escapes must collide
 # (lgmd-rig exits 0 only when the required collision happened), so the arena
 # trials are able to fail.
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  add_test(NAME trial.control_collides
-           COMMAND lgmd-rig run control-no-avoidance --out ${CMAKE_CURRENT_BINARY_DIR}/control
-                   --save-camera-every 0)
-  set_tests_properties(trial.control_collides PROPERTIES LABELS trial TIMEOUT 600)
-endif()
+add_test(NAME trial.control_collides
+         COMMAND lgmd-rig run control-no-avoidance --out ${CMAKE_CURRENT_BINARY_DIR}/control
+                 --save-camera-every 0)
+set_tests_properties(trial.control_collides PROPERTIES LABELS trial TIMEOUT 600)
 
 # The paper's arena flights (seed 1 of each; `lgmd-rig sweep` runs other
 # seeds): the vehicle must not collide, and every escape the FC acts on must
 # go to the free side (pass.escape_allowed in each scenario).
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  foreach(scenario arena-static-left arena-static-right arena-static-above arena-static-below
-                   arena-intruder-headon arena-intruder-side)
-    add_test(NAME trial.${scenario}
-             COMMAND lgmd-rig run ${scenario} --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/${scenario}
-                     --save-camera-every 0)
-    set_tests_properties(trial.${scenario} PROPERTIES LABELS trial TIMEOUT 600)
-  endforeach()
-endif()
+foreach(scenario arena-static-left arena-static-right arena-static-above arena-static-below
+                 arena-intruder-headon arena-intruder-side)
+  add_test(NAME trial.${scenario}
+           COMMAND lgmd-rig run ${scenario} --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/${scenario}
+                   --save-camera-every 0)
+  set_tests_properties(trial.${scenario} PROPERTIES LABELS trial TIMEOUT 600)
+endforeach()
 
 # The paper's hovering test: an object pushed toward the hovering vehicle from
 # each of four directions, 10 seeds each. Every escape the FC acts on must go
 # away from the object in at least 39 of the 40 trials, and none may collide.
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  add_test(NAME trial.hovering_sweep
-           COMMAND lgmd-rig sweep hover-push-left hover-push-right hover-push-up hover-push-down
-                   --seeds 10 --min-pass 39 --max-collisions 0 --save-camera-every 0
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep)
-  set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
-endif()
+add_test(NAME trial.hovering_sweep
+         COMMAND lgmd-rig sweep hover-push-left hover-push-right hover-push-up hover-push-down
+                 --seeds 10 --min-pass 39 --max-collisions 0 --save-camera-every 0
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep)
+set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
 
 # The escape survives a bad detector link, and the FC counts what it dropped.
-if(TARGET fc-firmware AND TARGET lgmd-detector)
-  add_test(NAME trial.link_faults
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_faults_trial.sh $<TARGET_FILE:lgmd-rig>
-                   ${CMAKE_CURRENT_BINARY_DIR}/link_faults)
-  set_tests_properties(trial.link_faults PROPERTIES LABELS trial TIMEOUT 600)
-endif()
+add_test(NAME trial.link_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/link_faults)
+set_tests_properties(trial.link_faults PROPERTIES LABELS trial TIMEOUT 600)

@@ -1,5 +1,5 @@
 // The FC-timer -> ESC -> rotor wiring of a trial (rig/trial/motor_harness).
-#include "trial/motor_harness.hpp"
+#include "rig/trial/motor_harness.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The trajectory figure draws the scene where it is: an obstacle's pixels
 // carry the obstacle colour, the flown path its own, and an unwritable path
 // is an error rather than a silent success.
-#include "trial/plots.hpp"
+#include "rig/trial/plots.hpp"
 
 #include <gtest/gtest.h>
 

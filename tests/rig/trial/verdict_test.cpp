@@ -1,6 +1,6 @@
 // Verdicts: each pass criterion can fail a trial on its own, every reason is
 // listed, and verdict.json carries the fields CI and users read.
-#include "trial/verdict.hpp"
+#include "rig/trial/verdict.hpp"
 
 #include <gtest/gtest.h>
 

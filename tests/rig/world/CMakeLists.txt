@@ -10,7 +10,7 @@ add_executable(rig_world_test
   world_spec_test.cpp)
 target_link_libraries(rig_world_test PRIVATE rig_world GTest::gtest_main)
 target_compile_definitions(rig_world_test PRIVATE
-  RIG_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../fixtures")
+  RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_world_test)
 gtest_discover_tests(rig_world_test PROPERTIES LABELS unit)
 

@@ -32,7 +32,7 @@ enum class Optics : uint8_t {
   // Each sensor pixel (cx, cy) shows scene pixel (floor(cx*Ws/Wc),
   // floor(cy*Hs/Hc)); the scene must not be larger than the sensor output.
   // A scene already at the model size then reaches the model unchanged
-  // through the firmware's box down-sampling (lgmd/detector/downsample.hpp):
+  // through the firmware's box down-sampling (detector_firmware/downsample.hpp):
   // the open-loop trial uses this to compare against lgmd-replay bit for bit.
   replicate = 1,
 };

@@ -1,0 +1,18 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "rig/scenario/scenario.hpp"
+#include "rig/scenario/yaml_fields.hpp"
+
+namespace rig::scenario {
+
+// Reads and checks a scenario file. On any error returns nullopt and fills
+// diag with one line per problem ("file:line: field: what is wrong").
+// Relative paths inside the file (vehicle, lgmd.params) are resolved against
+// the scenario's folder; `fixtures_dir` resolves bare vehicle names
+// ("quad330" -> fixtures_dir/vehicles/quad330.yaml).
+std::optional<Scenario> load_scenario(const std::string& path, const std::string& fixtures_dir,
+                                      Diagnostics& diag);
+
+}  // namespace rig::scenario

@@ -1,0 +1,73 @@
+#pragma once
+// Everything the detector board's camera connector reaches, as the rig wires
+// it: the OV7670 emulator on I2C2 (SCCB) behind a sensor-bus server, the
+// camera's frames rendered from the Bullet world at the detector camera's
+// pose, put on the sensor by the stimulus injector and written into the
+// camera shared memory that the firmware's DCMI port reads.
+//
+// The frame schedule starts once the firmware has reset and configured the
+// sensor (1 ms without SCCB traffic), as on the board: a frame's VSYNC falls
+// every frame period of the mode the firmware chose.
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "detector/ov7670_setup.hpp"
+#include "emulators/camera/frame_source.hpp"
+#include "emulators/camera/ov7670.hpp"
+#include "emulators/camera/stimulus_injector.hpp"
+#include "rig/process/camera_writer.hpp"
+#include "rig/process/firmware_process.hpp"
+#include "rig/render/renderer.hpp"
+#include "rig/sensor_bus/candump_writer.hpp"
+#include "rig/sensor_bus/sensor_bus_server.hpp"
+#include "rig/world/world.hpp"
+#include "rig/scenario/scenario.hpp"
+#include "rig/trial/bus_bridge.hpp"
+
+namespace rig::trial {
+
+class DetectorPeripherals {
+ public:
+  // The camera mode the detector firmware configures (its OV7670 set-up)
+  // and the shm carries.
+  static constexpr uint16_t kSensorWidth = detector::kCameraWidth;
+  static constexpr uint16_t kSensorHeight = detector::kCameraHeight;
+
+  // Throws std::runtime_error when the camera shared memory cannot be made.
+  DetectorPeripherals(const scenario::CameraSpec& camera, const world::World& world,
+                      std::ostream& candump, const std::string& shm_name);
+
+  rig::process::BusHandler bus_handler() { return bridge_.handler(); }
+  const std::string& shm_name() const { return shm_->name(); }
+
+  // Starts the frame schedule once the sensor is configured; false with
+  // `error` if the firmware chose a mode the camera port does not carry.
+  bool poll_configuration(uint64_t now_us, std::string& error);
+  bool streaming() const { return injector_.started(); }
+  // VSYNC time of the next frame (streaming only).
+  uint64_t next_frame_us() const { return injector_.next_due_us(); }
+  // Renders the frame due at next_frame_us() from `state` and hands it to the
+  // firmware's camera port. False when the sensor delivered nothing (a fault).
+  bool deliver_frame(const world::TrueState& state, rig::process::FirmwareProcess& detector);
+
+  uint32_t frames_delivered() const { return frames_; }
+  const rig::sensor_bus::SensorBusServer& server() const { return server_; }
+  const cv::Mat& last_image() const { return image_; }
+
+ private:
+  emulators::camera::Ov7670 sensor_;
+  emulators::camera::PushedFrameSource rendered_{"rig/render"};
+  emulators::camera::StimulusInjector injector_;
+  rig::render::Renderer renderer_;
+  rig::sensor_bus::CandumpWriter candump_;
+  BusBridge bridge_;
+  rig::sensor_bus::SensorBusServer server_;
+  std::unique_ptr<rig::process::CameraWriter> shm_;
+  std::vector<uint8_t> pixels_;
+  cv::Mat image_;
+  uint32_t frames_ = 0;
+};
+
+}  // namespace rig::trial

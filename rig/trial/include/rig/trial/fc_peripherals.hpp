@@ -1,0 +1,66 @@
+#pragma once
+// Everything the flight controller's sensor bus reaches, as the rig wires it:
+// the MPU6050, PX4Flow and SRF02 on I2C1, the nRF24L01 on SPI1 (CE and IRQ
+// on GPIO), behind one sensor-bus server with its candump log. The physical
+// faces are set from the world's true state at the start of every quantum;
+// the radio's payloads are decoded as telemetry for the ground-station log.
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "emulators/mpu6050/mpu6050_emulator.hpp"
+#include "emulators/nrf24l01/nrf24l01_emulator.hpp"
+#include "emulators/px4flow/px4flow_emulator.hpp"
+#include "emulators/ranger/srf02_emulator.hpp"
+#include "protocols/telemetry.hpp"
+#include "rig/process/firmware_process.hpp"
+#include "rig/sensor_bus/candump_writer.hpp"
+#include "rig/sensor_bus/sensor_bus_server.hpp"
+#include "rig/world/world.hpp"
+#include "rig/trial/bus_bridge.hpp"
+
+namespace rig::trial {
+
+// The FC's latest estimate as its telemetry reported it.
+struct FcEstimate {
+  bool have_attitude = false, have_position = false, have_status = false;
+  protocols::AttitudeTelemetry attitude;
+  protocols::PositionTelemetry position;
+  protocols::StatusTelemetry status;
+  protocols::FaultTelemetry faults;
+  protocols::LgmdTelemetry lgmd;  // the escape the FC is flying (last_command)
+  uint64_t status_reports = 0;  // status frames received so far
+  uint64_t lgmd_reports = 0;    // lgmd frames received so far
+};
+
+class FcPeripherals {
+ public:
+  FcPeripherals(uint64_t seed, std::ostream& candump, std::ostream& ground_station);
+
+  rig::process::BusHandler bus_handler() { return bridge_.handler(); }
+  // Physical faces from the true state at now_us.
+  void update(const world::World& world, const world::TrueState& state, uint64_t now_us);
+  // Decodes the payloads the ground station received up to now_us.
+  void collect_telemetry(uint64_t now_us);
+
+  const FcEstimate& estimate() const { return estimate_; }
+  const rig::sensor_bus::SensorBusServer& server() const { return server_; }
+  uint64_t telemetry_packets() const { return packets_; }
+  uint64_t telemetry_bad() const { return bad_packets_; }
+
+ private:
+  emulators::mpu6050::Mpu6050Emulator imu_;
+  emulators::px4flow::Px4FlowEmulator flow_;
+  emulators::ranger::Srf02Emulator ranger_;
+  emulators::nrf24l01::Nrf24l01Emulator radio_;
+  rig::sensor_bus::CandumpWriter candump_;
+  BusBridge bridge_;
+  rig::sensor_bus::SensorBusServer server_;
+  std::ostream& ground_station_;
+  size_t radio_taken_ = 0;
+  uint64_t packets_ = 0, bad_packets_ = 0;
+  FcEstimate estimate_;
+};
+
+}  // namespace rig::trial

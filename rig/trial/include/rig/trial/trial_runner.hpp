@@ -1,0 +1,66 @@
+#pragma once
+// One whole-system trial: the Bullet world, both firmware processes in
+// lockstep, every emulated peripheral and link, the logs and the verdict.
+//
+// Per quantum (t, t + q] (q = 1 ms by default, the physics step):
+//   1. the emulators' physical faces are set from the true state at t;
+//   2. a camera frame whose VSYNC falls in the quantum is rendered from the
+//      state at t and named in the detector's grant;
+//   3. the detector -> FC bytes due by t + q (link model: baud, faults) are
+//      written to the FC's USART2;
+//   4. both firmwares run the quantum concurrently (rig/process Lockstep),
+//      their sensor transactions served by the emulators;
+//   5. the detector's USART1 output enters the link model (and is decoded by
+//      the rig for the timeline), the FC's PWM changes drive the ESC models,
+//      and the world steps to t + q.
+// A firmware that hangs, crashes or exits ends the trial with a verdict that
+// names it; so does a collision (after stop_after_collision_s more).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "rig/scenario/scenario.hpp"
+#include "rig/trial/outcome.hpp"
+#include "rig/trial/verdict.hpp"
+
+namespace rig::trial {
+
+struct TrialOptions {
+  std::string out_dir;                 // created if missing
+  std::optional<uint64_t> seed;        // overrides the scenario's
+  std::string fc_executable;           // fc-firmware host build
+  std::string detector_executable;     // lgmd-detector host build
+  // Lockstep quantum: both firmwares run this much simulated time between
+  // two synchronisations. 2 ms is one FC control cycle (500 Hz); the cost of
+  // a trial is mostly the per-quantum round trip, so longer quanta run
+  // faster, at the price of sensor samples up to one quantum old.
+  uint32_t quantum_us = 2000;
+  uint32_t physics_step_us = 1000;     // Bullet step; the quantum must be a multiple
+  uint32_t timeline_period_us = 10000; // one timeline row per period
+  uint32_t reply_timeout_ms = 5000;    // wall bound on a firmware's answer
+  double stop_after_collision_s = 0.5;
+  bool write_plots = true;
+  // Every n-th camera frame is saved as out/camera/frame_NNNNN.png (what the
+  // detector's sensor saw); 0: none.
+  uint32_t save_camera_every = 30;
+};
+
+struct TrialReport {
+  TrialOutcome outcome;
+  Verdict verdict;
+  std::string out_dir;
+  // Where the wall time went, seconds: physics, render, firmware (waiting
+  // in lockstep, sensor-bus service included), links and logs.
+  double physics_s = 0, render_s = 0, firmware_s = 0, other_s = 0;
+  // CPU time the firmware processes themselves used (user + system, from
+  // /proc); firmware_s minus the larger of them is roughly the lockstep IPC.
+  double fc_cpu_s = 0, detector_cpu_s = 0;
+};
+
+// Runs the trial and writes its outputs. Returns nullopt with `error` set
+// when it could not start (a firmware missing, the out dir not writable);
+// a trial that starts always ends with a report, whatever went wrong in it.
+std::optional<TrialReport> run_trial(const scenario::Scenario& scenario, const TrialOptions& options,
+                                     std::string& error);
+
+}  // namespace rig::trial

@@ -1,4 +1,0 @@
-add_executable(replay_tests test_replay.cpp)
-target_link_libraries(replay_tests PRIVATE replay_app stimgen GTest::gtest_main)
-rig_warnings(replay_tests)
-gtest_discover_tests(replay_tests PROPERTIES LABELS unit)

@@ -1,0 +1,4 @@
+# Tests of tools/, one subfolder per tool.
+add_subdirectory(replay)
+add_subdirectory(stimgen)
+add_subdirectory(openloop)

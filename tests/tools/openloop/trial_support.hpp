@@ -1,0 +1,20 @@
+#pragma once
+// Shared by the open-loop trials: run lgmd-openloop's work and lgmd-replay's
+// on the same video and check that they agree frame by frame.
+#include <string>
+
+#include "tools/openloop/openloop_run.hpp"
+
+namespace openloop_test {
+
+// Runs the open-loop trial (through the lgmd-detector process) and
+// lgmd-replay on `video` at 99x72, into `dir`; EXPECTs, frame by frame:
+// the CSVs are the same text, and every decoded float is bit-equal to the
+// model's output on lgmd-replay's frames. Returns the open-loop summary.
+tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir);
+
+tools::openloop::OpenloopOptions trial_options(const std::string& video, const std::string& csv);
+
+std::string read_text(const std::string& path);
+
+}  // namespace openloop_test

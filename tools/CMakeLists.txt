@@ -1,0 +1,8 @@
+# tools: the offline video tools built on the model library and the rig's
+# parts (each subfolder one tool, in dependency order).
+if(RIG_BOARD_BUILD OR RIG_FUZZ)
+  return()  # host-only code
+endif()
+add_subdirectory(replay)   # lgmd-replay: the paper's video simulation
+add_subdirectory(stimgen)  # lgmd-stimgen: synthetic stimuli
+add_subdirectory(openloop) # lgmd-openloop: the detector firmware fed a video

@@ -1,0 +1,31 @@
+#pragma once
+// Command line of lgmd-openloop:
+//   lgmd-openloop VIDEO --csv OUT.csv [--size WxH] [--params FILE] [--plot OUT.png]
+//                 [--loop N] [--firmware PATH] [--stop-after-frames N] [--no-camera]
+#include <cstdint>
+#include <string>
+
+namespace tools::openloop {
+
+struct OpenloopOptions {
+  std::string video;
+  std::string csv_path;
+  std::string params_path;   // empty: lgmd::Params{} (what the firmware runs)
+  std::string plot_path;     // empty: no plot
+  int width = 99;
+  int height = 72;
+  uint32_t loops = 1;        // plays of the video, >= 1
+  std::string firmware;      // lgmd-detector; empty: beside lgmd-openloop
+  // Fault knobs for trials: the camera stops streaming after N frames (0 =
+  // never); the camera does not answer SCCB at all.
+  uint32_t stop_after_frames = 0;
+  bool no_camera = false;
+  bool help = false;
+};
+
+std::string openloop_usage();
+// False with `error` naming the bad argument.
+bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& out,
+                            std::string& error);
+
+}  // namespace tools::openloop

@@ -1,0 +1,274 @@
+#include "tools/openloop/openloop_run.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+
+#include "detector/flight_params.hpp"
+#include "detector/ov7670_setup.hpp"
+#include "emulators/camera/ov7670.hpp"
+#include "emulators/camera/stimulus_injector.hpp"
+#include "lgmd/params.hpp"
+#include "lgmd/yaml/params_yaml.hpp"
+#include "tools/openloop/replay_frame_source.hpp"
+#include "tools/openloop/result_rows.hpp"
+#include "tools/replay/lgmd_figure.hpp"
+#include "protocols/camera_shm.hpp"
+#include "protocols/sensor_bus.hpp"
+#include "tools/replay/result_csv.hpp"
+#include "rig/process/camera_writer.hpp"
+#include "rig/process/firmware_process.hpp"
+#include "rig/sensor_bus/frame_sink.hpp"
+#include "rig/sensor_bus/sensor_bus_server.hpp"
+#include "self_path.hpp"
+
+namespace tools::openloop {
+
+namespace {
+
+namespace cam = emulators::camera;
+using rig::process::TimeUs;
+
+// What the detector firmware configures (detector_firmware: QQVGA YUV422); the
+// shm is sized for it before the process starts.
+// The mode lgmd-detector configures (its OV7670 set-up) is the mode the
+// camera port carries.
+constexpr uint16_t kCameraWidth = detector::kCameraWidth;
+constexpr uint16_t kCameraHeight = detector::kCameraHeight;
+constexpr uint16_t kShmSlots = 4;
+constexpr TimeUs kQuantumUs = 10'000;          // longest quantum between events
+constexpr TimeUs kConfigQuietUs = 1'000;       // SCCB silent this long: configured
+constexpr TimeUs kConfigDeadlineUs = 5'000'000;  // no configured camera by then: fail
+constexpr uint32_t kGraceFrames = 2;           // frame periods after the last frame
+
+struct Collector {
+  protocols::DetectorLinkDecoder decoder;
+  OpenloopSummary& s;
+  void push(const uint8_t* bytes, size_t n, const protocols::lockstep::Done& done, uint8_t usart) {
+    // The byte times come from the Done's runs for this USART, in order.
+    size_t k = 0;
+    for (size_t r = 0; r < done.n_tx_runs; ++r) {
+      const auto& run = done.tx_runs[r];
+      if (run.usart != usart) continue;
+      for (uint32_t i = 0; i < run.count && k < n; ++i, ++k)
+        take(decoder.push(bytes[k]), protocols::lockstep::byte_time_us(run, i));
+    }
+    for (; k < n; ++k) take(decoder.push(bytes[k]), done.now_us);
+  }
+  void take(protocols::DetectorLinkDecoder::Event e, TimeUs t) {
+    using E = protocols::DetectorLinkDecoder::Event;
+    for (; e != E::none; e = decoder.poll()) {
+      if (e == E::lgmd_result) {
+        s.decoded.push_back(decoder.lgmd_result());
+        s.result_done_us.push_back(t);
+      } else if (e == E::heartbeat) {
+        s.heartbeats.push_back(decoder.heartbeat());
+        s.heartbeat_done_us.push_back(t);
+      }
+    }
+  }
+};
+
+bool same_params(const lgmd::Params& a, const lgmd::Params& b) {
+  return lgmd::params_to_yaml(a) == lgmd::params_to_yaml(b);
+}
+
+}  // namespace
+
+int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
+                 OpenloopSummary* summary_out) {
+  OpenloopSummary local;
+  OpenloopSummary& s = summary_out != nullptr ? *summary_out : local;
+  s = OpenloopSummary{};
+  std::string error;
+  auto fail = [&](const std::string& what) {
+    err << "lgmd-openloop: " << what << "\n";
+    return 1;
+  };
+
+  // The firmware runs its compiled-in parameters (detector_firmware
+  // flight_params.hpp): the detector link has no configuration message, so a
+  // run that asks for anything else is refused rather than mislabelled.
+  lgmd::Params params = detector::flight_model_params();
+  if (!o.params_path.empty()) {
+    if (!lgmd::load_params_yaml(o.params_path, params, error)) return fail(error);
+    if (!same_params(params, detector::flight_model_params()))
+      return fail(o.params_path +
+                  ": lgmd-detector runs its compiled-in flight parameters and cannot be "
+                  "sent others (no configuration message on the detector link); these differ:\n" +
+                  lgmd::params_to_yaml(params));
+  }
+  if (o.width != lgmd::kDefaultWidth || o.height != lgmd::kDefaultHeight)
+    return fail("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                ": lgmd-detector runs its compiled-in model size " +
+                std::to_string(lgmd::kDefaultWidth) + "x" + std::to_string(lgmd::kDefaultHeight));
+
+  // The stimulus: lgmd-replay's reader at the model size, replicated onto the sensor.
+  std::unique_ptr<ReplayFrameSource> video;
+  try {
+    video = std::make_unique<ReplayFrameSource>(o.video, o.width, o.height);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  const float fps = video->fps() > 0.0 ? static_cast<float>(video->fps()) : params.frame_rate_hz;
+
+  cam::Ov7670 sensor;
+  if (o.no_camera) sensor.set_fault(cam::Ov7670Fault::absent);
+  if (o.stop_after_frames > 0) sensor.stop_streaming_after(o.stop_after_frames);
+  cam::InjectorOptions inject;
+  inject.loops = o.loops;
+  inject.optics = cam::Optics::replicate;
+  cam::StimulusInjector injector(*video, sensor, inject);
+
+  // The rig's side of the sensor bus: I2C2 (SCCB) with the OV7670 on it.
+  rig::sensor_bus::FrameQueue responses;
+  rig::sensor_bus::SensorBusServer server(responses);
+  server.i2c_bus(protocols::SensorBusId::i2c2).attach(sensor);
+
+  protocols::camera_shm::Layout layout;
+  protocols::camera_shm::make_layout(0 /* yuv422 */, kCameraWidth, kCameraHeight, kShmSlots, layout);
+  const std::string shm_name = "/lgmd-openloop-" + std::to_string(::getpid());
+  auto camera = rig::process::CameraWriter::create(shm_name, layout, error);
+  if (!camera) return fail("camera shared memory: " + error);
+
+  rig::process::FirmwareSpec spec;
+  spec.name = "lgmd-detector";
+  spec.executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
+  if (::access(spec.executable.c_str(), X_OK) != 0)
+    return fail("firmware '" + spec.executable + "' is not an executable (use --firmware PATH)");
+  spec.usarts = {{1, protocols::kDetectorLinkBaud}};
+  spec.cans = {{1, ""}};
+  spec.camera_shm = camera->name();
+  spec.extra_args = {"--i2c2=can1"};
+  auto fw = rig::process::FirmwareProcess::launch(spec, error);
+  if (!fw) return fail(error);
+  fw->set_bus_handler([&](uint8_t, TimeUs now_us, const protocols::CanFrame& in,
+                          rig::process::BusReplies& replies) {
+    server.receive(in, now_us);
+    for (const auto& f : responses.frames) {
+      replies.frames.push_back(f.frame);
+      if (f.at_us > now_us && f.at_us > replies.due_us) replies.due_us = f.at_us;
+    }
+    responses.frames.clear();
+  });
+
+  Collector collect{protocols::DetectorLinkDecoder{}, s};
+  TimeUs now = 0;
+  TimeUs stop_at = 0;  // 0: not yet known
+  bool ended = false;
+  std::vector<uint8_t> pixels;
+  for (;;) {
+    // When the next quantum ends: the next VSYNC, or kQuantumUs on.
+    TimeUs end = now + kQuantumUs;
+    if (!injector.started() && sensor.stats().resets > 0 && sensor.mode().supported &&
+        now >= sensor.last_access_us() + kConfigQuietUs) {
+      const cam::SensorMode m = sensor.mode();
+      if (m.width != kCameraWidth || m.height != kCameraHeight ||
+          m.format != cam::SensorFormat::yuv422)
+        return fail("the firmware configured the OV7670 for " + std::to_string(m.width) + "x" +
+                    std::to_string(m.height) + " " + cam::to_string(m.format) +
+                    ", the camera port carries 160x120 YUV422");
+      injector.start(now);
+    }
+    if (!injector.started() && o.no_camera && now >= 3'000'000) stop_at = now;  // fault trial
+    if (!injector.started() && !o.no_camera && now > kConfigDeadlineUs)
+      return fail("lgmd-detector did not configure the camera within 5 s of simulated time (" +
+                  std::to_string(sensor.stats().writes) + " SCCB writes, mode: " +
+                  (sensor.mode().supported ? "ok" : sensor.mode().why_unsupported) + ")");
+    if (injector.started() && !ended) end = std::min(end, injector.next_due_us());
+    if (stop_at != 0) end = std::min(end, stop_at);
+    if (end <= now) end = now + 1;
+
+    if (injector.started() && !ended && injector.next_due_us() == end) {
+      cam::SensorMode mode;
+      const cam::InjectOutcome got = injector.render(pixels, mode);
+      if (got == cam::InjectOutcome::frame) {
+        fw->deliver_frame(camera->write(pixels.data(), pixels.size(), end));
+        s.frame_vsync_us.push_back(end);
+        ++s.frames_sent;
+      } else if (got == cam::InjectOutcome::end_of_stimulus ||
+                 (got == cam::InjectOutcome::sensor_not_streaming && o.stop_after_frames > 0 &&
+                  end >= injector.next_due_us() + 1'000'000)) {
+        ended = true;
+        stop_at = end + kGraceFrames * mode.frame_period_us;
+      } else if (got == cam::InjectOutcome::mode_unsupported) {
+        return fail("the OV7670 emulator cannot stream the mode the firmware set: " +
+                    injector.last_reason());
+      }
+      // sensor_not_streaming (a fault knob): time goes on, nothing is delivered.
+      if (got == cam::InjectOutcome::sensor_not_streaming && stop_at == 0)
+        stop_at = end + 2'000'000;  // watch the firmware report it for 2 s, then stop
+    }
+
+    rig::process::QuantumResult q = fw->run_until(end);
+    if (!q.ok()) {
+      s.firmware_stderr = fw->stderr_text();
+      return fail(q.message + (s.firmware_stderr.empty() ? "" : "\nfirmware stderr:\n" + s.firmware_stderr));
+    }
+    collect.push(q.tx[0].data(), q.tx[0].size(), q.done, 1);
+    now = q.done.now_us > end ? q.done.now_us : end;
+    if (stop_at != 0 && now >= stop_at) break;
+  }
+  s.end_us = now;
+  for (int r = 0; r < 256; ++r) s.sensor_registers[size_t(r)] = sensor.peek(static_cast<uint8_t>(r));
+  for (const auto& w : sensor.write_log()) s.sccb_writes.push_back({w.reg, w.value});
+  {
+    const cam::SensorMode m = sensor.mode();
+    s.sensor_width = m.width;
+    s.sensor_height = m.height;
+    s.sensor_frame_period_us = m.frame_period_us;
+    s.sensor_yuyv = m.supported && m.format == cam::SensorFormat::yuv422 &&
+                    m.yuv_order == cam::YuvOrder::yuyv;
+  }
+  rig::process::QuantumResult last = fw->shutdown();
+  if (last.outcome != rig::process::Outcome::exited || last.exit_status != 0) {
+    s.firmware_stderr = fw->stderr_text();
+    return fail("lgmd-detector did not end cleanly at shutdown: " + last.message);
+  }
+  s.results = static_cast<uint32_t>(s.decoded.size());
+  s.link = collect.decoder.stats();
+
+  if (s.link.framing.frames_ok != s.decoded.size() + s.heartbeats.size() || s.link.bad_field != 0)
+    return fail("the detector link carried damaged frames (" +
+                std::to_string(s.link.framing.frames_ok) + " good, " +
+                std::to_string(s.link.bad_field) + " with bad fields)");
+  // Row k is camera frame k: the shm's sequence numbers start at 1.
+  for (size_t k = 0; k < s.decoded.size(); ++k)
+    if (s.decoded[k].seq != k + 1)
+      return fail("result " + std::to_string(k) + " is for camera frame " +
+                  std::to_string(int64_t{s.decoded[k].seq} - 1) + ": frame " + std::to_string(k) +
+                  " got no result (dropped by the firmware)");
+  if (s.decoded.size() != s.frames_sent)
+    return fail(std::to_string(s.frames_sent) + " frames sent, " +
+                std::to_string(s.decoded.size()) + " results received");
+
+  std::vector<tools::replay::ResultRow> rows;
+  rows.reserve(s.decoded.size());
+  for (size_t k = 0; k < s.decoded.size(); ++k)
+    rows.push_back(to_row(s.decoded[k], static_cast<uint32_t>(k), fps));
+  if (rows.empty() && !(o.no_camera || o.stop_after_frames > 0))
+    return fail(o.video + ": no frame reached the firmware");
+
+  tools::replay::ResultCsvWriter csv;
+  if (!csv.open(o.csv_path, error)) return fail(error);
+  for (const auto& row : rows)
+    if (!csv.write(row, error)) return fail(error);
+  if (!o.plot_path.empty() &&
+      !tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-openloop: " + o.video, o.plot_path, error))
+    return fail(error);
+  if (!csv.commit(error)) {
+    if (!o.plot_path.empty()) std::remove(o.plot_path.c_str());
+    return fail(error);
+  }
+  out << "lgmd-openloop: " << rows.size() << " frames through lgmd-detector in "
+      << static_cast<double>(s.end_us) / 1e6 << " s simulated, " << s.heartbeats.size()
+      << " heartbeats (last status 0x" << std::hex
+      << (s.heartbeats.empty() ? 0u : unsigned{s.heartbeats.back().status}) << std::dec << ") -> "
+      << o.csv_path << "\n";
+  return 0;
+}
+
+}  // namespace tools::openloop
