@@ -2,6 +2,7 @@
 # YAML parameter loader. The detector firmware that flies it is detector_firmware/.
 add_library(lgmd STATIC src/model.cpp src/params.cpp src/escape.cpp)
 target_include_directories(lgmd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lgmd PUBLIC protocols)
 rig_firmware_flags(lgmd)
 # The row loops are written for the vectoriser; -O2's "very cheap" cost model
 # leaves most of them scalar.

@@ -2,21 +2,6 @@
 
 namespace detector {
 
-namespace {
-
-protocols::EscapeCommand to_wire(lgmd::EscapeCommand c) {
-  switch (c) {
-    case lgmd::EscapeCommand::none: return protocols::EscapeCommand::none;
-    case lgmd::EscapeCommand::up: return protocols::EscapeCommand::up;
-    case lgmd::EscapeCommand::down: return protocols::EscapeCommand::down;
-    case lgmd::EscapeCommand::left: return protocols::EscapeCommand::left;
-    case lgmd::EscapeCommand::right: return protocols::EscapeCommand::right;
-  }
-  return protocols::EscapeCommand::none;
-}
-
-}  // namespace
-
 Detector::Detector(hal::Board& board, const DetectorParams& params)
     : board_(board), params_(params) {}
 
@@ -128,7 +113,7 @@ void Detector::process_frame(const hal::FrameView& frame) {
   out.spike = r.spike;
   out.collision = r.collision;
   out.ffi_active = r.ffi_active;
-  out.escape = to_wire(r.command);
+  out.escape = r.command;
   out.status = status();
   const hal::TimeUs now = board_.clock().now_us();
   const hal::TimeUs latency = now > frame.captured_us ? now - frame.captured_us : 0;

@@ -18,19 +18,6 @@ const char* state_name(drivers::DeviceState s) {
   return "?";
 }
 
-const char* mode_name(protocols::FlightMode m) {
-  switch (m) {
-    case protocols::FlightMode::disarmed: return "disarmed";
-    case protocols::FlightMode::takeoff: return "takeoff";
-    case protocols::FlightMode::hover: return "hover";
-    case protocols::FlightMode::cruise: return "cruise";
-    case protocols::FlightMode::escape: return "escape";
-    case protocols::FlightMode::land: return "land";
-    case protocols::FlightMode::failsafe: return "failsafe";
-  }
-  return "?";
-}
-
 uint32_t errors_of(const drivers::DeviceHealth& h) {
   return h.nacks + h.timeouts + h.other_errors + h.stuck_events + h.invalid_data;
 }
@@ -328,7 +315,7 @@ void FlightController::execute(const console::Command& c) {
 void FlightController::report_changes(hal::TimeUs now) {
   const uint16_t flags = decision_.flags;
   if (mode_ != reported_mode_) {
-    console_.text("fc: t=").number(static_cast<int64_t>(now / 1000u)).text("ms mode ").text(mode_name(mode_));
+    console_.text("fc: t=").number(static_cast<int64_t>(now / 1000u)).text("ms mode ").text(protocols::to_string(mode_));
     console_.send(console_uart_);
     reported_mode_ = mode_;
   }

@@ -255,7 +255,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.min_clearance_m, out.min_clearance_to.c_str());
   if (out.escapes.empty()) std::printf(" none");
   for (const auto& e : out.escapes)
-    std::printf(" %s@%.2fs%s", e.command.c_str(), e.t_s, e.acted ? "" : "(not acted on)");
+    std::printf(" %s@%.2fs%s", protocols::to_string(e.command), e.t_s, e.acted ? "" : "(not acted on)");
   std::printf("\n  %.1f s simulated in %.1f s (%.1fx real time; physics %.2f s, render %.2f s, "
               "firmware quanta %.2f s [fc cpu %.2f s, detector cpu %.2f s], links+logs %.2f s)\n",
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,

@@ -2,5 +2,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(rig_scenario STATIC src/yaml_fields.cpp src/load.cpp)
 target_include_directories(rig_scenario PUBLIC include)
-target_link_libraries(rig_scenario PUBLIC yaml-cpp)
+target_link_libraries(rig_scenario PUBLIC protocols PRIVATE yaml-cpp)
 rig_warnings(rig_scenario)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string_view>
+#include <type_traits>
 
 #include "lgmd/model.hpp"
 
@@ -37,13 +38,8 @@ TEST(LgmdEscape, OppositeOfStrongest) {
   EXPECT_EQ(choose_escape(kOpp, 4, 4, 4, 4), EscapeCommand::down);  // ties: the earlier (U)
 }
 
-TEST(LgmdEscape, VelocitiesInTheBodyFrame) {
-  static_assert(lgmd::velocity_for(EscapeCommand::up, 0.5f).z_m_s == 0.5f);
-  EXPECT_NEAR(lgmd::velocity_for(EscapeCommand::down, 0.5f).z_m_s, -0.5f, 1e-9f);
-  EXPECT_NEAR(lgmd::velocity_for(EscapeCommand::left, 0.5f).y_m_s, 0.5f, 1e-9f);
-  EXPECT_NEAR(lgmd::velocity_for(EscapeCommand::right, 0.5f).y_m_s, -0.5f, 1e-9f);
-  const auto none = lgmd::velocity_for(EscapeCommand::none, 0.5f);
-  EXPECT_NEAR(none.x_m_s + none.y_m_s + none.z_m_s, 0.0f, 1e-9f);
+TEST(LgmdEscape, TheModelFliesTheProtocolsCommandType) {
+  static_assert(std::is_same_v<lgmd::EscapeCommand, protocols::EscapeCommand>);
   static_assert(std::string_view(lgmd::to_string(EscapeCommand::right)) == "right");
 }
 

@@ -52,15 +52,11 @@ void DetectorCommands::on_result(const protocols::LgmdResult& r, hal::TimeUs now
   alive_ = true;
 
   if (!r.collision) return;
+  // Algorithm 1's expected velocity: speed_0 along the command's direction.
+  const protocols::EscapeDirection dir = protocols::body_direction(r.escape);
   math::Vec3 v{};
-  const float s = p_.speed0_mps;
-  switch (r.escape) {
-    case EscapeCommand::up: v.z = s; break;
-    case EscapeCommand::down: v.z = -s; break;
-    case EscapeCommand::left: v.y = s; break;
-    case EscapeCommand::right: v.y = -s; break;
-    case EscapeCommand::none: break;
-  }
+  v.y = p_.speed0_mps * static_cast<float>(dir.y);
+  v.z = p_.speed0_mps * static_cast<float>(dir.z);
   if (demand_.active) {
     if (r.escape != demand_.command) ++stats_.direction_changes_ignored;
   } else {

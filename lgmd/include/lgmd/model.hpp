@@ -24,43 +24,15 @@
 #include <cstdint>
 
 #include "lgmd/params.hpp"
+#include "protocols/escape_command.hpp"
 #include "lgmd/subfield.hpp"
 
 namespace lgmd {
 
-enum class EscapeCommand : uint8_t { none = 0, up, down, left, right };
-
-constexpr const char* to_string(EscapeCommand c) {
-  switch (c) {
-    case EscapeCommand::none: return "none";
-    case EscapeCommand::up: return "up";
-    case EscapeCommand::down: return "down";
-    case EscapeCommand::left: return "left";
-    case EscapeCommand::right: return "right";
-  }
-  return "none";
-}
-
-// The expected body velocity of Algorithm 1 (body frame: x forward, y left,
-// z up): up -> z = +speed_0, down -> z = -speed_0, left -> y = +speed_0,
-// right -> y = -speed_0.
-struct BodyVelocity {
-  float x_m_s = 0.0f;
-  float y_m_s = 0.0f;
-  float z_m_s = 0.0f;
-};
-
-constexpr BodyVelocity velocity_for(EscapeCommand c, float speed0_m_s) {
-  BodyVelocity v{};
-  switch (c) {
-    case EscapeCommand::up: v.z_m_s = speed0_m_s; break;
-    case EscapeCommand::down: v.z_m_s = -speed0_m_s; break;
-    case EscapeCommand::left: v.y_m_s = speed0_m_s; break;
-    case EscapeCommand::right: v.y_m_s = -speed0_m_s; break;
-    case EscapeCommand::none: break;
-  }
-  return v;
-}
+// The escape command and its names are the protocol's (one type from the
+// model to the flight controller).
+using EscapeCommand = protocols::EscapeCommand;
+using protocols::to_string;
 
 // The DCMD decision for given potentials (exposed for tests and tools).
 EscapeCommand choose_escape(EscapePolicy policy, float u, float d, float l, float r);

@@ -36,6 +36,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "protocols/escape_command.hpp"
 #include "protocols/framing.hpp"
 
 namespace protocols {
@@ -49,16 +50,6 @@ enum class DetectorMessageId : uint8_t {
   heartbeat = 0x02,
 };
 
-// The escape command on the wire (seed Algorithm 1; body frame x forward,
-// y left, z up).
-enum class EscapeCommand : uint8_t {
-  none = 0,
-  up = 1,
-  down = 2,
-  left = 3,
-  right = 4,
-};
-constexpr bool is_valid(EscapeCommand c) { return static_cast<uint8_t>(c) <= 4; }
 
 // Bits of LgmdResult::flags.
 namespace lgmd_flags {

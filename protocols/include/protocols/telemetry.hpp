@@ -59,6 +59,18 @@ enum class FlightMode : uint8_t {
   failsafe = 6,
 };
 constexpr bool is_valid(FlightMode m) { return static_cast<uint8_t>(m) <= 6; }
+constexpr const char* to_string(FlightMode m) {
+  switch (m) {
+    case FlightMode::disarmed: return "disarmed";
+    case FlightMode::takeoff: return "takeoff";
+    case FlightMode::hover: return "hover";
+    case FlightMode::cruise: return "cruise";
+    case FlightMode::escape: return "escape";
+    case FlightMode::land: return "land";
+    case FlightMode::failsafe: return "failsafe";
+  }
+  return "?";
+}
 
 struct AttitudeTelemetry {
   uint32_t time_ms = 0;

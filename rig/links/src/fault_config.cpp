@@ -22,13 +22,13 @@ void check_range(std::vector<ConfigError>& errors, const std::string& field, dou
 std::vector<ConfigError> validate(const FaultConfig& f, const std::string& prefix) {
   std::vector<ConfigError> errors;
   check_range(errors, prefix + "bit_error_rate", f.bit_error_rate, 0.0, 0.5, false);
-  check_range(errors, prefix + "drop_probability", f.drop_probability, 0.0, 1.0, false);
-  check_range(errors, prefix + "garbage_probability", f.garbage_probability, 0.0, 1.0, false);
-  check_range(errors, prefix + "burst_probability", f.burst_probability, 0.0, 1.0, false);
-  if (f.burst_length_chars < 1 || f.burst_length_chars > 65536)
-    errors.push_back({prefix + "burst_length_chars",
-                      std::to_string(f.burst_length_chars) + " is outside [1, 65536]"});
-  check_range(errors, prefix + "duplicate_probability", f.duplicate_probability, 0.0, 1.0, false);
+  check_range(errors, prefix + "byte_drop_rate", f.byte_drop_rate, 0.0, 1.0, false);
+  check_range(errors, prefix + "garbage_rate", f.garbage_rate, 0.0, 1.0, false);
+  check_range(errors, prefix + "burst_rate", f.burst_rate, 0.0, 1.0, false);
+  if (f.burst_length_bytes < 1 || f.burst_length_bytes > 65536)
+    errors.push_back({prefix + "burst_length_bytes",
+                      std::to_string(f.burst_length_bytes) + " is outside [1, 65536]"});
+  check_range(errors, prefix + "duplicate_rate", f.duplicate_rate, 0.0, 1.0, false);
   check_range(errors, prefix + "outage_rate_hz", f.outage_rate_hz, 0.0, 1000.0, false);
   if (f.outage_rate_hz > 0.0 && f.outage_duration_ns == 0)
     errors.push_back({prefix + "outage_duration_ns", "must be > 0 when outage_rate_hz is > 0"});

@@ -55,7 +55,7 @@ std::vector<LineModel::WireChar> LineModel::put_on_wire(std::span<const uint8_t>
                                                         FaultCounts& c) {
   const uint8_t mask = line_.framing.data_mask();
   std::vector<uint8_t> written(bytes.begin(), bytes.end());
-  if (!written.empty() && duplicate_random_.chance(faults_.duplicate_probability)) {
+  if (!written.empty() && duplicate_random_.chance(faults_.duplicate_rate)) {
     ++c.writes_duplicated;
     c.chars_duplicated += bytes.size();
     written.insert(written.end(), bytes.begin(), bytes.end());
@@ -63,7 +63,7 @@ std::vector<LineModel::WireChar> LineModel::put_on_wire(std::span<const uint8_t>
   std::vector<WireChar> wire;
   wire.reserve(written.size());
   for (uint8_t b : written) {
-    if (garbage_random_.chance(faults_.garbage_probability)) {
+    if (garbage_random_.chance(faults_.garbage_rate)) {
       ++c.garbage_chars;
       wire.push_back({static_cast<uint8_t>(garbage_random_.below(256) & mask), true});
     }
@@ -76,9 +76,9 @@ std::vector<LineModel::WireChar> LineModel::put_on_wire(std::span<const uint8_t>
 void LineModel::corrupt(std::vector<WireChar>& wire, FaultCounts& c) {
   const uint8_t mask = line_.framing.data_mask();
   for (WireChar& ch : wire) {
-    if (burst_left_ == 0 && burst_random_.chance(faults_.burst_probability)) {
+    if (burst_left_ == 0 && burst_random_.chance(faults_.burst_rate)) {
       ++c.bursts;
-      burst_left_ = faults_.burst_length_chars;
+      burst_left_ = faults_.burst_length_bytes;
     }
     if (burst_left_ > 0) {
       --burst_left_;
@@ -154,7 +154,7 @@ std::vector<LineModel::Received> LineModel::sample_mismatched(TimeNs first_start
 void LineModel::deliver(std::vector<Received>& received, TimeNs extra_ns, WriteRecord& record,
                         FaultCounts& c) {
   for (const Received& r : received) {
-    if (drop_random_.chance(faults_.drop_probability)) {
+    if (drop_random_.chance(faults_.byte_drop_rate)) {
       ++c.chars_dropped;
       continue;
     }

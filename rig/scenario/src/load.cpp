@@ -14,7 +14,10 @@ constexpr double kBig = 1e6;
 constexpr double kMaxCoordinate_m = 100.0;
 
 const std::vector<std::string> kTextures = {"checker", "stripes", "noise", "plain", "bricks"};
-const std::vector<std::string> kCommands = {"up", "down", "left", "right"};
+// The escape commands a scenario may name (protocols' name table).
+const std::vector<std::string> kCommands = {
+    protocols::to_string(protocols::EscapeCommand::up), protocols::to_string(protocols::EscapeCommand::down),
+    protocols::to_string(protocols::EscapeCommand::left), protocols::to_string(protocols::EscapeCommand::right)};
 
 ObstacleShape read_shape(Fields& f) {
   return f.choice_or("shape", "box", {"box", "cylinder"}) == "cylinder" ? ObstacleShape::cylinder
@@ -208,7 +211,11 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
                                            : CollisionRule::forbidden;
     s.pass.min_clearance_m = pass->number_or("min_clearance_m", 0.0, 0.0, 10.0);
     s.pass.escape_required = pass->bool_or("escape_required", false);
-    s.pass.escape_allowed = pass->string_list("escape_allowed", kCommands);
+    for (const std::string& name : pass->string_list("escape_allowed", kCommands)) {
+      protocols::EscapeCommand c{};
+      protocols::escape_command_from_string(name, c);  // string_list accepted only kCommands
+      s.pass.escape_allowed.push_back(c);
+    }
     pass->finish();
   }
   top.finish();

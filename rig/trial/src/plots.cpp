@@ -75,7 +75,7 @@ void draw_view(cv::Mat& img, const View& v, int axis, const scenario::Scenario& 
     if (const TimelineRow* r = at_time(e.t_s)) {
       const cv::Point p = v.px(r->pos_m[0], r->pos_m[axis]);
       cv::circle(img, p, 5, kEscape, 2, cv::LINE_AA);
-      cv::putText(img, e.command, p + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.4, kEscape, 1,
+      cv::putText(img, protocols::to_string(e.command), p + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.4, kEscape, 1,
                   cv::LINE_AA);
     }
   }
@@ -152,7 +152,7 @@ bool write_potentials_png(const scenario::Scenario& s, const Timeline& timeline,
   rig::plot::Series cs{"command", {}, {}, {30, 160, 30}, 3, false, true};
   for (const auto& e : outcome.escapes) {
     cs.x.push_back(e.t_s);
-    cs.y.push_back(e.command == "up" ? 1 : e.command == "down" ? 2 : e.command == "left" ? 3 : 4);
+    cs.y.push_back(static_cast<double>(e.command));  // the wire values 1..4
   }
   if (!cs.x.empty()) cmd.series.push_back(cs);
   fig.panels = {pot, cmd};

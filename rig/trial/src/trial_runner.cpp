@@ -44,38 +44,14 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-const char* command_name(protocols::EscapeCommand c) {
-  switch (c) {
-    case protocols::EscapeCommand::up: return "up";
-    case protocols::EscapeCommand::down: return "down";
-    case protocols::EscapeCommand::left: return "left";
-    case protocols::EscapeCommand::right: return "right";
-    case protocols::EscapeCommand::none: break;
-  }
-  return "none";
-}
-
-const char* mode_name(protocols::FlightMode m) {
-  switch (m) {
-    case protocols::FlightMode::disarmed: return "disarmed";
-    case protocols::FlightMode::takeoff: return "takeoff";
-    case protocols::FlightMode::hover: return "hover";
-    case protocols::FlightMode::cruise: return "cruise";
-    case protocols::FlightMode::escape: return "escape";
-    case protocols::FlightMode::land: return "land";
-    case protocols::FlightMode::failsafe: return "failsafe";
-  }
-  return "?";
-}
-
 links::FaultConfig faults_from(const scenario::LinkFaults& f) {
   links::FaultConfig c;
   c.bit_error_rate = f.bit_error_rate;
-  c.drop_probability = f.byte_drop_rate;
-  c.garbage_probability = f.garbage_rate;
-  c.duplicate_probability = f.duplicate_rate;
-  c.burst_probability = f.burst_rate;
-  c.burst_length_chars = f.burst_length_bytes;
+  c.byte_drop_rate = f.byte_drop_rate;
+  c.garbage_rate = f.garbage_rate;
+  c.duplicate_rate = f.duplicate_rate;
+  c.burst_rate = f.burst_rate;
+  c.burst_length_bytes = f.burst_length_bytes;
   c.jitter_max_ns = static_cast<links::TimeNs>(std::llround(f.jitter_max_s * 1e9));
   c.baud_mismatch_pct = f.baud_mismatch_pct;
   auto windows = [&](const std::vector<std::array<double, 2>>& ws, links::OutageKind kind) {
@@ -123,7 +99,7 @@ class DetectorTap {
           const auto cmd = latest_.collision ? latest_.escape : protocols::EscapeCommand::none;
           if (cmd != protocols::EscapeCommand::none && cmd != last_command_) {
             o.escapes.push_back({static_cast<double>(protocols::lockstep::byte_time_us(run, i)) * 1e-6,
-                                 command_name(cmd), latest_.seq});
+                                 cmd, latest_.seq});
           }
           last_command_ = cmd;
         }
@@ -426,7 +402,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
       const FcEstimate& fe = fc_io.estimate();
       if (fe.have_status && fe.status.mode == protocols::FlightMode::escape) {
         const double now_s = static_cast<double>(t_next) * 1e-6;
-        const std::string flying = command_name(fe.lgmd.last_command);
+        const protocols::EscapeCommand flying = fe.lgmd.last_command;
         for (auto& e : o.escapes)
           if (e.command == flying && e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
       }
@@ -483,7 +459,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
                          e.position.vz_mmps * 1e-3};
       row.est_rpy_deg = {e.attitude.roll_cdeg * 0.01, e.attitude.pitch_cdeg * 0.01,
                          e.attitude.yaw_cdeg * 0.01};
-      row.fc_mode = e.have_status ? mode_name(e.status.mode) : "";
+      row.fc_mode = e.have_status ? protocols::to_string(e.status.mode) : "";
       for (int ch = 0; ch < 4; ++ch) row.motor_us[static_cast<size_t>(ch)] = harness->pulse_us(ch);
       if (tap.have()) {
         const auto& r = tap.latest();
@@ -494,7 +470,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in,
         row.kappa = r.kappa;
         row.spike = r.spike;
         row.collision = r.collision;
-        row.command = r.collision ? command_name(r.escape) : "none";
+        row.command = protocols::to_string(r.collision ? r.escape : protocols::EscapeCommand::none);
       }
       row.clearance_m = world->clearance_m();
       timeline.write(row);

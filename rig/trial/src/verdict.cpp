@@ -68,7 +68,7 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
       if (!e.acted) continue;  // sent while the FC was not flying or in its refractory time
       if (std::find(pass.escape_allowed.begin(), pass.escape_allowed.end(), e.command) ==
           pass.escape_allowed.end()) {
-        fail("escape '" + e.command + "' at t=" + fixed(e.t_s, 3) +
+        fail(std::string("escape '") + protocols::to_string(e.command) + "' at t=" + fixed(e.t_s, 3) +
              " s goes toward the threat");
       }
     }
@@ -95,7 +95,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
   j += "  \"escapes\": [";
   for (size_t i = 0; i < o.escapes.size(); ++i) {
     j += std::string(i ? ", " : "") + "{\"t_s\": " + fixed(o.escapes[i].t_s, 4) +
-         ", \"command\": " + json_string(o.escapes[i].command) +
+         ", \"command\": " + json_string(protocols::to_string(o.escapes[i].command)) +
          ", \"detector_seq\": " + std::to_string(o.escapes[i].detector_seq) +
          ", \"acted\": " + (o.escapes[i].acted ? "true" : "false") + "}";
   }

@@ -21,10 +21,10 @@ LinkConfig every_fault(uint64_t seed) {
   c.line.latency_ns = 20'000;
   FaultConfig& f = c.a_to_b;
   f.bit_error_rate = 1e-4;
-  f.drop_probability = 1e-3;
-  f.garbage_probability = 1e-3;
-  f.burst_probability = 1e-4;
-  f.duplicate_probability = 0.01;
+  f.byte_drop_rate = 1e-3;
+  f.garbage_rate = 1e-3;
+  f.burst_rate = 1e-4;
+  f.duplicate_rate = 0.01;
   f.jitter_max_ns = 30'000;
   f.outage_rate_hz = 2.0;
   f.outage_duration_ns = 3'000'000;

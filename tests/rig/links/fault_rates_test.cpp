@@ -90,9 +90,9 @@ TEST(FaultRates, BitErrorsStrikeAtTheBitErrorRateAndEachFlipIsCounted) {
 
 TEST(FaultRates, DropsStrikeAtTheirProbabilityAndTheRestArriveInOrder) {
   FaultConfig f;
-  f.drop_probability = 0.01;
+  f.byte_drop_rate = 0.01;
   const RunResult r = run(f);
-  expect_binomial(r.counts.chars_dropped, static_cast<double>(r.sent.size()), f.drop_probability,
+  expect_binomial(r.counts.chars_dropped, static_cast<double>(r.sent.size()), f.byte_drop_rate,
                   "chars_dropped");
   EXPECT_EQ(r.delivered.size() + r.counts.chars_dropped, r.sent.size());
   // What arrives is the sent stream with characters left out.
@@ -105,10 +105,10 @@ TEST(FaultRates, DropsStrikeAtTheirProbabilityAndTheRestArriveInOrder) {
 
 TEST(FaultRates, GarbageIsInsertedAtItsProbabilityAndTakesWireTime) {
   FaultConfig f;
-  f.garbage_probability = 0.02;
+  f.garbage_rate = 0.02;
   const RunResult r = run(f);
   expect_binomial(r.counts.garbage_chars, static_cast<double>(r.sent.size()),
-                  f.garbage_probability, "garbage_chars");
+                  f.garbage_rate, "garbage_chars");
   EXPECT_EQ(r.delivered.size(), r.sent.size() + r.counts.garbage_chars);
   EXPECT_EQ(r.counts.chars_on_wire, r.delivered.size());
   for (size_t i = 1; i < r.delivered.size(); ++i)
@@ -117,15 +117,15 @@ TEST(FaultRates, GarbageIsInsertedAtItsProbabilityAndTakesWireTime) {
 
 TEST(FaultRates, BurstsStartAtTheirProbabilityAndCorruptTheirLength) {
   FaultConfig f;
-  f.burst_probability = 1e-3;
-  f.burst_length_chars = 16;
+  f.burst_rate = 1e-3;
+  f.burst_length_bytes = 16;
   const RunResult r = run(f);
   // Bursts start only outside a burst: n (1 - L b / (1 + L b)) characters are candidates.
   const double n = static_cast<double>(r.sent.size());
-  const double candidates = n / (1.0 + f.burst_length_chars * f.burst_probability);
-  expect_binomial(r.counts.bursts, candidates, f.burst_probability, "bursts");
-  EXPECT_LE(r.counts.burst_chars, r.counts.bursts * f.burst_length_chars);
-  EXPECT_GT(r.counts.burst_chars, (r.counts.bursts - 1) * f.burst_length_chars);
+  const double candidates = n / (1.0 + f.burst_length_bytes * f.burst_rate);
+  expect_binomial(r.counts.bursts, candidates, f.burst_rate, "bursts");
+  EXPECT_LE(r.counts.burst_chars, r.counts.bursts * f.burst_length_bytes);
+  EXPECT_GT(r.counts.burst_chars, (r.counts.bursts - 1) * f.burst_length_bytes);
   ASSERT_EQ(r.delivered.size(), r.sent.size());
   uint64_t corrupted = 0;
   for (size_t i = 0; i < r.sent.size(); ++i) corrupted += r.sent[i] != r.delivered[i].value;
@@ -134,9 +134,9 @@ TEST(FaultRates, BurstsStartAtTheirProbabilityAndCorruptTheirLength) {
 
 TEST(FaultRates, WritesAreDuplicatedAtTheirProbabilityBackToBack) {
   FaultConfig f;
-  f.duplicate_probability = 0.05;
+  f.duplicate_rate = 0.05;
   const RunResult r = run(f);
-  expect_binomial(r.counts.writes_duplicated, kWrites, f.duplicate_probability,
+  expect_binomial(r.counts.writes_duplicated, kWrites, f.duplicate_rate,
                   "writes_duplicated");
   EXPECT_EQ(r.counts.chars_duplicated, r.counts.writes_duplicated * kWriteBytes);
   EXPECT_EQ(r.delivered.size(), r.sent.size() + r.counts.chars_duplicated);

@@ -24,11 +24,11 @@ std::string every_fault_log() {
   c.line.latency_ns = 5'000;
   FaultConfig& f = c.a_to_b;
   f.bit_error_rate = 0.01;
-  f.drop_probability = 0.05;
-  f.garbage_probability = 0.05;
-  f.burst_probability = 0.02;
-  f.burst_length_chars = 3;
-  f.duplicate_probability = 0.2;
+  f.byte_drop_rate = 0.05;
+  f.garbage_rate = 0.05;
+  f.burst_rate = 0.02;
+  f.burst_length_bytes = 3;
+  f.duplicate_rate = 0.2;
   f.jitter_max_ns = 40'000;
   f.outage_rate_hz = 50.0;
   f.outage_duration_ns = 3'000'000;

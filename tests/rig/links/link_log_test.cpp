@@ -34,7 +34,7 @@ TEST(LinkLog, HeaderAndACleanWriteHaveTheDocumentedFormat) {
 
 TEST(LinkLog, FaultsAreListedWithTheirCounts) {
   LinkConfig c = detector_fc();
-  c.a_to_b.drop_probability = 1.0;
+  c.a_to_b.byte_drop_rate = 1.0;
   std::ostringstream log;
   Link link(c, &log);
   link.send(Direction::a_to_b, 0, std::vector<uint8_t>{1, 2, 3});
@@ -48,7 +48,7 @@ TEST(LinkLog, FaultsAreListedWithTheirCounts) {
 TEST(LinkLog, EveryLineParsesBackToWhatWasLogged) {
   LinkConfig c = detector_fc();
   c.a_to_b.bit_error_rate = 0.01;
-  c.a_to_b.duplicate_probability = 0.2;
+  c.a_to_b.duplicate_rate = 0.2;
   std::ostringstream log;
   Link link(c, &log);
   std::vector<WriteRecord> writes;

@@ -30,10 +30,10 @@ void BM_CleanLine(benchmark::State& state) { carry(state, {}); }
 void BM_EveryFault(benchmark::State& state) {
   FaultConfig f;
   f.bit_error_rate = 1e-4;
-  f.drop_probability = 1e-3;
-  f.garbage_probability = 1e-3;
-  f.burst_probability = 1e-4;
-  f.duplicate_probability = 0.01;
+  f.byte_drop_rate = 1e-3;
+  f.garbage_rate = 1e-3;
+  f.burst_rate = 1e-4;
+  f.duplicate_rate = 0.01;
   f.jitter_max_ns = 20'000;
   f.outage_rate_hz = 1.0;
   f.outage_duration_ns = 1'000'000;

@@ -91,7 +91,7 @@ TEST_F(ScenarioLoad, GoodFileReadsBackEveryField) {
   EXPECT_DOUBLE_EQ(s->detector_link.faults.baud_mismatch_pct, -2.5);
   EXPECT_FALSE(s->lgmd.avoidance);
   EXPECT_EQ(s->pass.collision, rig::scenario::CollisionRule::required);
-  EXPECT_EQ(s->pass.escape_allowed, (std::vector<std::string>{"right", "up"}));
+  EXPECT_EQ(s->pass.escape_allowed, (std::vector<protocols::EscapeCommand>{protocols::EscapeCommand::right, protocols::EscapeCommand::up}));
 }
 
 TEST_F(ScenarioLoad, LinkFaultOutOfRangeAndBackwardStallAreNamed) {

@@ -48,10 +48,10 @@ TEST(Verdict, CollisionFailsUnlessRequiredOrIgnored) {
 
 TEST(Verdict, EscapeTowardTheThreatFails) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, "right", 120, true});
-  o.escapes.push_back({5.0, "left", 150, true});
+  o.escapes.push_back({4.0, protocols::EscapeCommand::right, 120, true});
+  o.escapes.push_back({5.0, protocols::EscapeCommand::left, 150, true});
   PassCriteria p;
-  p.escape_allowed = {"right"};
+  p.escape_allowed = {protocols::EscapeCommand::right};
   const auto v = judge(p, o);
   EXPECT_FALSE(v.passed);
   ASSERT_EQ(v.reasons.size(), 1u);
@@ -62,11 +62,11 @@ TEST(Verdict, EscapeTowardTheThreatFails) {
 // the commands it acted on are judged, and one of them must exist.
 TEST(Verdict, OnlyEscapesTheFcActedOnAreJudged) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({3.2, "up", 90, false});  // during take-off
-  o.escapes.push_back({9.0, "right", 270, true});
+  o.escapes.push_back({3.2, protocols::EscapeCommand::up, 90, false});  // during take-off
+  o.escapes.push_back({9.0, protocols::EscapeCommand::right, 270, true});
   PassCriteria p;
   p.escape_required = true;
-  p.escape_allowed = {"right"};
+  p.escape_allowed = {protocols::EscapeCommand::right};
   EXPECT_TRUE(judge(p, o).passed);
 
   o.escapes[1].acted = false;
@@ -92,7 +92,7 @@ TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
 
 TEST(Verdict, JsonCarriesTheRequiredFields) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, "right", 120, true});
+  o.escapes.push_back({4.0, protocols::EscapeCommand::right, 120, true});
   o.firmware_failure = "say \"hi\"";
   const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
   for (const char* key : {"\"result\": \"fail\"", "\"collided\": false",

@@ -2,21 +2,6 @@
 
 namespace tools::openloop {
 
-namespace {
-
-lgmd::EscapeCommand from_wire(protocols::EscapeCommand c) {
-  switch (c) {
-    case protocols::EscapeCommand::none: return lgmd::EscapeCommand::none;
-    case protocols::EscapeCommand::up: return lgmd::EscapeCommand::up;
-    case protocols::EscapeCommand::down: return lgmd::EscapeCommand::down;
-    case protocols::EscapeCommand::left: return lgmd::EscapeCommand::left;
-    case protocols::EscapeCommand::right: return lgmd::EscapeCommand::right;
-  }
-  return lgmd::EscapeCommand::none;
-}
-
-}  // namespace
-
 tools::replay::ResultRow to_row(const protocols::LgmdResult& r, uint32_t frame, float fps) {
   lgmd::FrameResult f;
   f.frame = frame;
@@ -28,7 +13,7 @@ tools::replay::ResultRow to_row(const protocols::LgmdResult& r, uint32_t frame, 
   f.ffi = r.ffi;
   f.spike = r.spike;
   f.collision = r.collision;
-  f.command = from_wire(r.escape);
+  f.command = r.escape;
   return tools::replay::to_row(f, fps);  // the same t_s arithmetic as lgmd-replay
 }
 

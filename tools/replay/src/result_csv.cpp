@@ -102,18 +102,6 @@ void ResultCsvWriter::abandon() {
 
 namespace {
 
-bool parse_command(const std::string& s, lgmd::EscapeCommand& out) {
-  using lgmd::EscapeCommand;
-  for (EscapeCommand c : {EscapeCommand::none, EscapeCommand::up, EscapeCommand::down,
-                          EscapeCommand::left, EscapeCommand::right}) {
-    if (s == lgmd::to_string(c)) {
-      out = c;
-      return true;
-    }
-  }
-  return false;
-}
-
 bool parse_number(const std::string& s, double& out) {
   if (s.empty()) return false;
   char* end = nullptr;
@@ -162,7 +150,7 @@ bool read_result_csv(const std::string& path, std::vector<ResultRow>& rows, std:
         return false;
       }
     }
-    if (!parse_command(cells[10], row.command)) {
+    if (!protocols::escape_command_from_string(cells[10], row.command)) {
       error = path + ":" + std::to_string(line_no) + ": field 'command': unknown '" + cells[10] +
               "'";
       return false;

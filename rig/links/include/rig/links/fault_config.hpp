@@ -38,24 +38,24 @@ struct FaultConfig {
 
   // Probability that a received character is lost (noise swallowed its start
   // bit; it still took its time on the wire). Unit: per character. Range [0, 1].
-  double drop_probability = 0.0;
+  double byte_drop_rate = 0.0;
 
   // Probability that a garbage character (uniform random value) appears on
   // the wire before a sent one, taking a character time. Unit: per sent
   // character. Range [0, 1].
-  double garbage_probability = 0.0;
+  double garbage_rate = 0.0;
 
   // Probability that a burst of corruption starts at a character (checked
   // only outside a burst); each of the burst's characters is XORed with a
   // random non-zero mask. Unit: per character. Range [0, 1].
-  double burst_probability = 0.0;
+  double burst_rate = 0.0;
   // Characters each burst corrupts. Unit: characters. Range [1, 65536].
-  uint32_t burst_length_chars = 8;
+  uint32_t burst_length_bytes = 8;
 
   // Probability that a whole write (one send() call) goes on the wire twice,
   // back to back (a retransmitting modem, a USB-serial adapter replaying a
   // packet). Unit: per write. Range [0, 1].
-  double duplicate_probability = 0.0;
+  double duplicate_rate = 0.0;
 
   // Added to every delivery, on top of the link's latency. Unit: ns.
   TimeNs extra_latency_ns = 0;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "protocols/escape_command.hpp"
+
 namespace rig::scenario {
 
 using Vec3 = std::array<double, 3>;
@@ -96,7 +98,7 @@ enum class CollisionRule { forbidden, required, ignored };
 struct PassCriteria {
   CollisionRule collision = CollisionRule::forbidden;
   double min_clearance_m = 0.0;               // clearance must stay above this
-  std::vector<std::string> escape_allowed;    // commands that count as away from the threat
+  std::vector<protocols::EscapeCommand> escape_allowed;  // commands that count as away from the threat
   bool escape_required = false;               // at least one escape command must occur
 };
 

@@ -4,11 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "protocols/escape_command.hpp"
+
 namespace rig::trial {
 
 struct EscapeEvent {
   double t_s = 0;          // simulated time the rig decoded the command's first frame
-  std::string command;     // up, down, left, right
+  protocols::EscapeCommand command = protocols::EscapeCommand::none;
   uint32_t detector_seq = 0;
   // The FC acted on it: within kEscapeActWindow_s after the command its
   // telemetry reported escape mode, flying this command (the FC keeps the

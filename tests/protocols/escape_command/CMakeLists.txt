@@ -1,0 +1,1 @@
+protocols_test(escape_command_test)
