@@ -18,14 +18,12 @@ target_link_libraries(detector_firmware_main PUBLIC detector_core)
 rig_firmware_flags(detector_firmware_main)
 
 if(RIG_BOARD_BUILD)
-  if(COMMAND rig_board_image)
-    add_executable(lgmd-detector.elf $<TARGET_OBJECTS:detector_firmware_main>)
-    target_link_libraries(lgmd-detector.elf PRIVATE detector_core)
-    # Two QQVGA YUV422 DCMI buffers in SRAM; the static Detector (model and
-    # state, ~58 KB) in CCM, which the DMA never needs (memory_budget.hpp).
-    rig_board_image(lgmd-detector.elf FRAME_BUFFER_BYTES 76800
-                    CCM_BSS_FROM "*firmware_main.cpp.obj")
-  endif()
+  add_executable(lgmd-detector.elf $<TARGET_OBJECTS:detector_firmware_main>)
+  target_link_libraries(lgmd-detector.elf PRIVATE detector_core)
+  # Two QQVGA YUV422 DCMI buffers in SRAM; the static Detector (model and
+  # state, ~58 KB) in CCM, which the DMA never needs (memory_budget.hpp).
+  rig_board_image(lgmd-detector.elf FRAME_BUFFER_BYTES 76800
+                  CCM_BSS_FROM "*firmware_main.cpp.obj")
 else()
   add_executable(lgmd-detector $<TARGET_OBJECTS:detector_firmware_main>)
   target_link_libraries(lgmd-detector PRIVATE detector_core hal_host)

@@ -4,26 +4,21 @@
 #                  Builds for the board (no exceptions, RTTI or heap).
 #   fc_app         the entry point firmware_main(hal::Board&) (app/), so that
 #                  tests can run the whole firmware on a fake board in-process.
-#   fc-firmware    host executable (links hal_host, engineer 3's port)
-#   fc-firmware.elf  board image (rig_board_image from hal/stm32f4, engineer 4)
+#   fc-firmware    host executable (links hal_host, the host port: docs/lockstep.md)
+#   fc-firmware.elf  board image (rig_board_image from hal/stm32f4: docs/board.md)
 file(GLOB_RECURSE _fc_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(fc_core STATIC ${_fc_core_sources})
 target_include_directories(fc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fc_core PUBLIC hal protocols)
 rig_firmware_flags(fc_core)
 
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/firmware_main.cpp)
-  return()  # the scheduler is not written yet
-endif()
 add_library(fc_app STATIC ${CMAKE_CURRENT_SOURCE_DIR}/app/firmware_main.cpp)
 target_link_libraries(fc_app PUBLIC fc_core)
 rig_firmware_flags(fc_app)
 
 if(RIG_BOARD_BUILD)
-  if(COMMAND rig_board_image)
-    rig_board_image(fc-firmware.elf)
-    target_link_libraries(fc-firmware.elf PRIVATE fc_app)
-  endif()
+  rig_board_image(fc-firmware.elf)
+  target_link_libraries(fc-firmware.elf PRIVATE fc_app)
 elseif(NOT RIG_FUZZ)
   # The port owns main(); the executable is the port plus this firmware.
   add_executable(fc-firmware ${CMAKE_CURRENT_SOURCE_DIR}/app/firmware_main.cpp)

@@ -4,7 +4,7 @@
 # Runs CMD inside User-Mode Linux (Debian package user-mode-linux) with the
 # host's root file system mounted as hostfs, SocketCAN loaded and vcan0 up,
 # in the current directory, and exits with CMD's exit status. For kernels
-# without SocketCAN (docs/ARCHITECTURE.md, "Buses").
+# without SocketCAN (docs/architecture.md, "Buses").
 #
 # UML does not hand back its init's exit status, so the guest writes it to a
 # file on the host's file system; no status file means the guest failed

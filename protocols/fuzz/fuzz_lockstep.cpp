@@ -1,5 +1,5 @@
-// Fuzzes the lockstep message decoders (protocols/lockstep.hpp, engineer 3's
-// format) with arbitrary packets: the rig and the firmware port decode what
+// Fuzzes the lockstep message decoders (protocols/lockstep.hpp, docs/lockstep.md)
+// with arbitrary packets: the rig and the firmware port decode what
 // the other side sends, so neither may crash on a bad packet. Property: the
 // format is canonical (reserved bytes zero, counts exact), so a packet that
 // decodes re-encodes to exactly the same bytes.

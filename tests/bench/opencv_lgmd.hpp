@@ -1,5 +1,5 @@
 #pragma once
-// A plain OpenCV version of the C-LGMD equations (docs/LGMD_MODEL.md), one
+// A plain OpenCV version of the C-LGMD equations (docs/lgmd_model.md), one
 // whole-frame operation per layer (cv::filter2D, cv::boxFilter, ...): the
 // baseline lgmd-bench compares the library against, in the benchmark only.
 #include <opencv2/core.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// A naive whole-frame reference of docs/LGMD_MODEL.md for the layer tests:
+// A naive whole-frame reference of docs/lgmd_model.md for the layer tests:
 // double precision, full-frame arrays, literal 2-D convolutions with zero
 // borders. Written independently of lgmd/src (no row rings, no integer
 // ring sums) so that agreement means something.

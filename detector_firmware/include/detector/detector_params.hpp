@@ -13,7 +13,7 @@ namespace detector {
 struct DetectorParams {
   // Model size.  [px], 1..128 x 1..96 (box down-sampled from the camera's
   // 160x120), or exactly 160x120 (the frame read in place).
-  // Source: Colias LGMD board code, 99x72 (docs/LGMD_MODEL.md).
+  // Source: Colias LGMD board code, 99x72 (docs/lgmd_model.md, "Defaults").
   uint16_t model_width = lgmd::kDefaultWidth;
   uint16_t model_height = lgmd::kDefaultHeight;
   // The flight-tuned C-LGMD parameters (flight_params.hpp says why they differ).

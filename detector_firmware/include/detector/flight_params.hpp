@@ -10,14 +10,15 @@
 // at 30 fps needs tau < 0.5 s (camera to object). In the rig's hovering and
 // arena flights that confirmed every collision after contact, or never.
 //
-// Flight rule (docs/detector.md, "Flight parameters"): rising_accelerating
+// Flight rule (docs/detector.md, "Departures and limits"): rising_accelerating
 // over 4-frame windows, Kbar_f >= 1.2 Kbar_{f-4} and the rise not smaller
 // than 1.2x the window before (looming accelerates, an object sliding into
 // view does not), with an onset floor of 0.1 per cell (a rise out of nothing
-// is an edge appearing, not looming) and T_s 40. Measured on recorded
-// flights (scripts/lgmd-lead-time.sh): collisions confirmed 0.5-0.9 s before
-// contact in the hovering test and 0.8-2.1 s in the arena flights, no
-// confirmation on dr, lr, dth or grating, da/la at frame 24. What it gives
+// is an edge appearing, not looming), rise_smoothing 0.3 and T_s 30.
+// Measured on recorded flights (scripts/lgmd-lead-time.sh; the figures are in
+// docs/detector.md): collisions confirmed before contact in the hovering test
+// and the arena flights, no confirmation on dr, lr, dth or grating, da/la at
+// frame 24. What it gives
 // up: big objects (0.4 of the view) sliding in from an edge can confirm
 // (8 of the 16 translating distractors of tests/lgmd/test_distractors.cpp,
 // which tests the video defaults).

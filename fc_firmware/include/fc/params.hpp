@@ -68,8 +68,8 @@ struct Params {
   float landed_time_s = 0.5f;             // [0.1, 5]  ... for this long -> motors off
   float arm_settle_s = 2.0f;              // [0.5, 10] ESC arming pulses and still-on-the-ground time before arming
   float idle_throttle = 0.10f;            // [0.05, 0.3] armed motors spin at this throttle (ESC start 0.05)
-  // --- escape command (seed Algorithm 1, docs/LGMD_MODEL.md) --------------
-  float speed0_mps = 1.0f;                // [0.1, 2]  LGMD_MODEL.md suggests 0.5; see docs/fc_firmware.md "Escapes"
+  // --- escape command (seed Algorithm 1, docs/lgmd_model.md) --------------
+  float speed0_mps = 1.0f;                // [0.1, 2]  the model's default is 0.5; see docs/fc_firmware.md "Escapes"
   float escape_min_height_m = 0.4f;       // [0.2, 2]  an escape down stops here (the floor is an obstacle too)
   float escape_min_hold_ms = 1000.0f;     // [0, 10000] keep escaping this long after the last confirm
   float escape_max_height_m = 2.0f;       // [0.5, 10] an escape up stops here (indoors the ceiling is an obstacle too)

@@ -1,7 +1,7 @@
 #pragma once
 // The competitive LGMD (C-LGMD) of the seed paper, one frame at a time.
 //
-// Layers (docs/LGMD_MODEL.md): P = L_f - L_{f-1}; E = P; I = P_{f-1} (*) w_I
+// Layers (docs/lgmd_model.md): P = L_f - L_{f-1}; E = P; I = P_{f-1} (*) w_I
 // (5x5 seed mask, one frame delayed); S = E - W_I*I; Ce = S (*) ones(3,3)/9;
 // omega = delta_c + max|Ce| / C_w; G = S*Ce/omega, kept where G*C_de >= T_de;
 // four diagonal subfield sums U0, D0, L0, R0 of |G~| (their sum is K0); kappa

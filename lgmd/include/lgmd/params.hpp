@@ -3,8 +3,9 @@
 //
 // Every field carries its unit, its valid range (checked by check_params()
 // and by the YAML loader, both from kFloatParams / kIntParams below) and its
-// source. docs/LGMD_MODEL.md is the specification; docs/lgmd.md records what
-// was calibrated away from its defaults, and why.
+// source. docs/lgmd_model.md is the specification (equations, defaults and
+// their sources in the paper); docs/lgmd.md records what was calibrated away
+// from its defaults, and why.
 //
 // Portable: no heap, no exceptions, no RTTI (builds for the STM32F4 board).
 #include <cstdint>
@@ -32,7 +33,7 @@ enum class EscapePolicy : uint8_t {
 };
 
 // The selectivity rule that separates approach from recession, translation
-// and onsets (docs/LGMD_MODEL.md, "Known limits"). Both rules look at a
+// and onsets (docs/lgmd_model.md, "Known limits"). Both rules look at a
 // smoothed potential Kbar_f = Kbar_{f-1} + rise_smoothing * (K_f0 - Kbar_{f-1}),
 // because at 99x72 a small object's edges move less than a pixel per frame and
 // the raw K_f0 saw-tooths from frame to frame.
@@ -41,7 +42,7 @@ enum class Selectivity : uint8_t {
   // A spike counts only while the potential keeps rising:
   // Kbar_f >= rise_ratio * Kbar_{f-w} (w = rise_window) and
   // Kbar_{f-w} >= rise_floor * n_cell. Source: the "potential keeps rising
-  // across the n_sp frames" rule named in docs/LGMD_MODEL.md.
+  // across the n_sp frames" rule of docs/lgmd_model.md, "Known limits".
   rising_potential = 1,
   // Rising as above, and not decelerating over two windows:
   // Kbar_f - Kbar_{f-w} >= accel_ratio * (Kbar_{f-w} - Kbar_{f-2w}).
@@ -69,7 +70,7 @@ constexpr const char* to_string(Selectivity s) {
 struct Params {
   // -- S layer ---------------------------------------------------------------
   // W_I: weight of the delayed inhibition, S = E - W_I * I.  [-], 0..5.
-  // Source: public LGMD code of Fu et al. (0.3-0.8); LGMD_MODEL.md default 0.3.
+  // Source: public LGMD code of Fu et al. (0.3-0.8); docs/lgmd_model.md default 0.3.
   float w_i = 0.3f;
 
   // -- G layer (Yue & Rind 2006) ---------------------------------------------
@@ -104,7 +105,7 @@ struct Params {
   // Source: Colias board code.
   uint8_t n_sp = 4;
 
-  // -- Selectivity (LGMD_MODEL.md "Known limits"; docs/lgmd.md) ---------------
+  // -- Selectivity (docs/lgmd_model.md "Known limits"; docs/lgmd.md) ----------
   Selectivity selectivity = Selectivity::rising_potential;
   // rise_ratio: a frame spikes only if Kbar_f >= rise_ratio * Kbar_{f-1}.  [-], 1..10.
   float rise_ratio = 1.2f;
@@ -124,7 +125,7 @@ struct Params {
   // -- Escape (seed Algorithm 1) -----------------------------------------------
   EscapePolicy escape_policy = EscapePolicy::algorithm1_least;
   // speed_0: magnitude of the commanded body velocity.  [m/s], 0..5.
-  // Chosen for the 33 cm quadcopter (LGMD_MODEL.md).
+  // Chosen for the 33 cm quadcopter (docs/lgmd_model.md, "Defaults").
   float speed0_m_s = 0.5f;
 
   // -- Timing ----------------------------------------------------------------

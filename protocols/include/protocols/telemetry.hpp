@@ -6,7 +6,7 @@
 // a log file) can be resynchronised and checked the same way.
 // Framing: protocols/framing.hpp with sync 0xC3 0x3C, version 1.
 //
-// World frame ENU, body frame x forward, y left, z up (ARCHITECTURE.md).
+// World frame ENU, body frame x forward, y left, z up (docs/architecture.md).
 // Integer fields are fixed-point in the unit their name carries; the FC fills
 // them with saturate_i16/i32/u16 (clamped at the type's range, never wrapped)
 // and the ground station reads the integers back unchanged.

@@ -1,6 +1,6 @@
 #pragma once
-// A rigid-body quadcopter for closed-loop tests (the rig's Bullet vehicle
-// comes later): four ESC/motor emulators on an X frame, gravity, linear air
+// A rigid-body quadcopter for the FC's closed-loop unit tests, in-process and
+// without Bullet (whole trials fly rig/world's Bullet vehicle): four ESC/motor emulators on an X frame, gravity, linear air
 // drag, a flat floor at z = 0. Double precision, fixed 1 kHz steps. The
 // "true" vehicle deliberately differs a little from the FC's parameter
 // table (mass, inertia, drag) so the tests show the loops are robust to it.

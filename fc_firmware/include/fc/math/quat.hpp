@@ -1,6 +1,6 @@
 #pragma once
 // Unit quaternion for attitude: rotates body-frame vectors into the world
-// frame (ENU world, body x forward, y left, z up; docs/ARCHITECTURE.md).
+// frame (ENU world, body x forward, y left, z up; docs/architecture.md, "Conventions").
 #include <cmath>
 
 #include "fc/math/vec3.hpp"

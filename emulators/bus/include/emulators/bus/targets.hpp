@@ -6,7 +6,7 @@
 // units) is its own class API, set by the rig from the Bullet state.
 //
 // Emulators never include firmware or HAL code; they meet firmware only at
-// these bytes (docs/ARCHITECTURE.md).
+// these bytes (docs/architecture.md, "Include rules").
 #include <cstddef>
 #include <cstdint>
 
