@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # How fast a whole-system trial runs, and where its wall time goes. Not a
-# test: it prints figures (docs/architecture.md, "Speed").
+# test: it prints figures (docs/lockstep.md, "Performance log").
 #
 #   scripts/rig-speed.sh [RUNS] [lgmd-rig run options...]
 #   RIG_BIN=build-speed/bin scripts/rig-speed.sh 5 --quantum-us 1000
