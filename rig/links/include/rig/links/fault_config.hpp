@@ -1,6 +1,6 @@
 #pragma once
 // What can go wrong on one direction of a link: the struct a scenario fills
-// (the lead maps the scenario's YAML onto it field by field). Every fault is
+// (rig/trial maps the scenario's YAML onto it field by field). Every fault is
 // off by default, so a default FaultConfig is a clean line. Every random
 // choice is drawn from the link's seed, one independent stream per fault kind,
 // so switching one kind on never changes where another kind strikes.
@@ -90,7 +90,7 @@ struct ConfigError {
 };
 
 // Every problem found (empty: the config is usable). `prefix` is put before
-// each field name, so the lead can name the scenario's key.
+// each field name, so the caller can name the scenario's key.
 std::vector<ConfigError> validate(const FaultConfig& faults, const std::string& prefix = "");
 
 }  // namespace rig::links
