@@ -2,9 +2,6 @@
 # emulators (bus targets) without processes, for unit and closed-loop tests.
 # Users link test_support by name; CMake resolves the name when it generates,
 # so the order in which tests/ adds its subfolders does not matter.
-if(TARGET test_support)
-  return()
-endif()
 add_library(test_support STATIC
   src/sim_clock.cpp
   src/i2c_over_bus.cpp
