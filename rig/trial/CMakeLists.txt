@@ -10,9 +10,14 @@ add_library(rig_trial STATIC
   src/fc_peripherals.cpp
   src/detector_peripherals.cpp
   src/mission_console.cpp
+  src/fc_bench.cpp
+  src/detector_bench.cpp
+  src/trial_outputs.cpp
+  src/observers.cpp
+  src/quantum_loop.cpp
   src/trial_runner.cpp)
 target_include_directories(rig_trial PUBLIC include)
-target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_links
+target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_endpoint rig_lockstep rig_links
   rig_sensor_bus rig_render emulators_camera emulator_mpu6050 emulator_px4flow
   emulator_ranger emulator_nrf24l01 emulator_esc_motor lgmd fc_core detector_core ${OpenCV_LIBS})
 rig_warnings(rig_trial)

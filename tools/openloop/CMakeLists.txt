@@ -8,7 +8,7 @@ rig_warnings(openloop_stimulus)
 add_library(openloop_app STATIC src/openloop_options.cpp src/openloop_run.cpp src/self_path.cpp)
 target_include_directories(openloop_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(openloop_app PUBLIC openloop_stimulus rig_process rig_sensor_bus
+target_link_libraries(openloop_app PUBLIC openloop_stimulus rig_process rig_trial rig_sensor_bus
                                           lgmd_params_yaml rig_plot replay_app detector_core)
 rig_warnings(openloop_app)
 

@@ -3,6 +3,7 @@
 // unit, range and source. The model's own parameters are lgmd::Params.
 #include <cstdint>
 
+#include "detector/board_pinout.hpp"
 #include "detector/flight_params.hpp"
 #include "detector/ov7670_setup.hpp"
 #include "lgmd/model.hpp"
@@ -19,9 +20,9 @@ struct DetectorParams {
   // The flight-tuned C-LGMD parameters (flight_params.hpp says why they differ).
   lgmd::Params model = flight_model_params();
 
-  // Pin-out (board.hpp naming): result link and SCCB bus.
-  uint8_t link_usart = 1;  // USART1, 115200 8N1 (protocols/detector_link.hpp)
-  uint8_t sccb_i2c = 2;    // I2C2
+  // Pin-out (board_pinout.hpp): result link and SCCB bus.
+  uint8_t link_usart = pinout::kLinkUsart;
+  uint8_t sccb_i2c = pinout::kSccbI2c;
 
   // Main-loop poll period: bounds the capture-to-result latency.  [us], 100..10000.
   // 1 ms keeps it far below the 33.3 ms frame period.

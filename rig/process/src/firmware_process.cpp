@@ -16,7 +16,9 @@
 
 #include "hal/host/can_link.hpp"
 #include "protocols/sensor_bus.hpp"
+#include "rig/endpoint/lockstep.hpp"
 #include "rig/process/child_guard.hpp"
+#include "rig/process/process_cpu.hpp"
 #include "rig/process/pty_pair.hpp"
 #include "spawn.hpp"
 
@@ -31,12 +33,6 @@ constexpr int kFirstBusChildFd = 11;
 constexpr int kRingsChildFd = 9;
 constexpr size_t kStderrKeepBytes = 4096;
 
-uint64_t now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<uint64_t>(ts.tv_sec) * 1000000000u + static_cast<uint64_t>(ts.tv_nsec);
-}
-
 uint64_t now_ms() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -44,19 +40,6 @@ uint64_t now_ms() {
 }
 
 }  // namespace
-
-const char* to_string(Outcome o) {
-  switch (o) {
-    case Outcome::done: return "done";
-    case Outcome::hung: return "hung";
-    case Outcome::crashed: return "crashed";
-    case Outcome::exited: return "exited";
-    case Outcome::faulted: return "faulted";
-    case Outcome::protocol_error: return "protocol error";
-    case Outcome::io_error: return "i/o error";
-  }
-  return "?";
-}
 
 FirmwareProcess::FirmwareProcess(FirmwareSpec spec)
     : spec_(std::move(spec)), packet_(ls::kMaxPacketBytes) {}
@@ -318,7 +301,9 @@ void FirmwareProcess::ended(const std::string& during) {
   waiting_ = false;
 }
 
-bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
+bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) { return grant(end_us, false, failure); }
+
+bool FirmwareProcess::grant(TimeUs end_us, bool ahead, QuantumResult& failure) {
   result_ = QuantumResult{};
   auto refuse = [&](Outcome o, const std::string& what) {
     failure = QuantumResult{};
@@ -333,8 +318,10 @@ bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
                   "has more deliveries than one grant carries (" + std::to_string(runs_.size()) +
                       " byte runs, " + std::to_string(frames_.size()) + " frames, " +
                       std::to_string(pins_.size()) + " pin edges)");
+  std::string why;
   ls::Grant g;
-  g.sequence = ++sequence_;
+  g.sequence = ahead ? ledger_.grant_ahead(end_us, why) : ledger_.grant(end_us, why);
+  if (g.sequence == 0) return refuse(Outcome::protocol_error, why);
   g.end_us = end_us;
   g.n_rx_runs = static_cast<uint8_t>(runs_.size());
   for (size_t i = 0; i < runs_.size(); ++i) g.rx_runs[i] = runs_[i];
@@ -353,11 +340,11 @@ bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
   const size_t n = ls::encode(g, packet_.data(), packet_.size());
   if (n == 0 || !lockstep_->send(packet_.data(), n)) {
     result_ = QuantumResult{};
+    ledger_.reset();
     ended("grant #" + std::to_string(g.sequence));
     failure = std::move(result_);
     return false;
   }
-  end_us_ = end_us;
   bus_now_us_ = end_us;  // until a BusTime says otherwise
   waiting_ = true;
   have_done_ = false;
@@ -365,25 +352,15 @@ bool FirmwareProcess::begin_quantum(TimeUs end_us, QuantumResult& failure) {
 }
 
 bool FirmwareProcess::grant_ahead(TimeUs end_us, QuantumResult& failure) {
-  if (ahead_) {
-    failure = QuantumResult{};
-    failure.outcome = Outcome::protocol_error;
-    failure.message = who() + " was granted ahead twice (to " + std::to_string(end_us_) + " and " +
-                      std::to_string(end_us) + " us)";
-    return false;
-  }
-  if (!begin_quantum(end_us, failure)) return false;
-  ahead_ = true;
-  return true;
+  return grant(end_us, true, failure);
 }
 
 bool FirmwareProcess::collect_ahead(TimeUs end_us, QuantumResult& failure) {
-  ahead_ = false;
-  if (end_us == end_us_) return true;
+  std::string why;
+  if (ledger_.collect_ahead(end_us, why)) return true;
   failure = QuantumResult{};
   failure.outcome = Outcome::protocol_error;
-  failure.message = who() + " was granted ahead to " + std::to_string(end_us_) + " us but run to " +
-                    std::to_string(end_us) + " us";
+  failure.message = who() + " " + why;
   return false;
 }
 
@@ -397,7 +374,7 @@ bool FirmwareProcess::handle_lockstep_packet() {
   if (n < 0) return false;  // nothing there
   // Built only for a message about a failure: this runs for every packet.
   auto during = [this] {
-    return "grant #" + std::to_string(sequence_) + " (to " + std::to_string(end_us_) + " us)";
+    return "grant #" + std::to_string(ledger_.sequence()) + " (to " + std::to_string(ledger_.granted_to_us()) + " us)";
   };
   if (n == 0) {
     ended(during());
@@ -417,15 +394,9 @@ bool FirmwareProcess::handle_lockstep_packet() {
     case ls::MessageType::done:
       r = ls::decode(packet_.data(), len, result_.done);
       if (r.ok()) {
-        if (result_.done.sequence != sequence_) {
-          fail(Outcome::protocol_error, "answered grant #" + std::to_string(sequence_) +
-                                            " with Done #" + std::to_string(result_.done.sequence));
-          return false;
-        }
-        const uint8_t overflow = ls::kDoneTxOverflow | ls::kDonePinOverflow | ls::kDonePwmOverflow;
-        if (result_.done.flags & overflow) {
-          fail(Outcome::protocol_error, "put out more in " + during() + " than a Done carries (flags 0x" +
-                                            std::to_string(result_.done.flags) + ")");
+        std::string why;
+        if (!ledger_.done(result_.done, why)) {
+          fail(Outcome::protocol_error, why);
           return false;
         }
         have_done_ = true;
@@ -619,8 +590,8 @@ void FirmwareProcess::service(const pollfd* fds) {
 
 void FirmwareProcess::on_deadline() {
   if (!waiting_) return;
-  fail(Outcome::hung, "hung: no Done for grant #" + std::to_string(sequence_) + " (to " +
-                          std::to_string(end_us_) + " us) within " +
+  fail(Outcome::hung, "hung: no Done for grant #" + std::to_string(ledger_.sequence()) + " (to " +
+                          std::to_string(ledger_.granted_to_us()) + " us) within " +
                           std::to_string(spec_.reply_timeout_ms) + " ms of wall time");
   kill(-pid_, SIGKILL);
   waitpid(pid_, nullptr, 0);
@@ -628,11 +599,9 @@ void FirmwareProcess::on_deadline() {
   pid_ = -1;
 }
 
-QuantumResult FirmwareProcess::run_until(TimeUs end_us) {
-  Lockstep one;
-  one.add(*this);
-  return std::move(one.run_until(end_us)[0]);
-}
+QuantumResult FirmwareProcess::run_until(TimeUs end_us) { return rig::endpoint::run_until(*this, end_us); }
+
+double FirmwareProcess::cpu_s() const { return pid_ > 0 ? process_cpu_s(pid_) : 0.0; }
 
 QuantumResult FirmwareProcess::shutdown() {
   result_ = QuantumResult{};
@@ -661,91 +630,6 @@ QuantumResult FirmwareProcess::shutdown() {
     if (r == 0) ended("shutdown");
   }
   return std::move(result_);
-}
-
-std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
-  std::vector<QuantumResult> results(processes_.size());
-  uint32_t timeout_ms = 0;
-  for (size_t i = 0; i < processes_.size(); ++i) {
-    FirmwareProcess& p = *processes_[i];
-    if (p.granted_ahead()) {
-      if (!p.collect_ahead(end_us, results[i])) continue;
-    } else if (!p.begin_quantum(end_us, results[i])) {
-      continue;
-    }
-    if (p.reply_timeout_ms() > timeout_ms) timeout_ms = p.reply_timeout_ms();
-  }
-  const uint64_t deadline = now_ms() + timeout_ms;
-  std::vector<pollfd>& fds = fds_;
-  std::vector<size_t>& first = first_;
-  auto waiting_ring_ready = [&] {
-    for (FirmwareProcess* p : processes_)
-      if (p->waiting() && p->ring_ready()) return true;
-    return false;
-  };
-  for (;;) {
-    fds.clear();
-    first.clear();
-    bool all_ringed = true;
-    for (FirmwareProcess* p : processes_) {
-      first.push_back(fds.size());
-      if (!p->waiting()) continue;
-      p->poll_fds(fds);
-      all_ringed = all_ringed && p->ringed();
-    }
-    if (fds.empty()) break;
-    // What is in the rings already: served without a system call.
-    if (waiting_ring_ready()) {
-      for (FirmwareProcess* p : processes_)
-        if (p->waiting()) p->service(nullptr);
-      continue;
-    }
-    const uint64_t t = now_ms();
-    if (t >= deadline) {
-      for (FirmwareProcess* p : processes_) p->on_deadline();
-      break;
-    }
-    // Spin first: the next request or Done is usually microseconds away, and
-    // letting this core go idle costs more than that to wake it again. On
-    // rings the spin reads memory; on sockets it polls them.
-    int pr = 0;
-    if (const uint64_t budget = spin_.budget_ns(); budget > 0) {
-      const uint64_t until = now_ns() + budget;
-      bool got = false;
-      for (unsigned k = 1; !got; ++k) {
-        if (all_ringed) {
-          got = waiting_ring_ready();
-        } else {
-          pr = poll(fds.data(), fds.size(), 0);
-          got = pr > 0;
-        }
-        if (got) break;
-        if (!all_ringed || (k & 63) == 0) {
-          if (now_ns() >= until) break;
-          sched_yield();  // a firmware runnable on this core goes first
-        }
-        __builtin_ia32_pause();
-      }
-      if (got) spin_.hit();
-      else spin_.miss();
-      if (got && all_ringed) continue;
-    }
-    if (pr == 0) {
-      // Block: say so in the rings first, then look once more.
-      for (FirmwareProcess* p : processes_)
-        if (p->waiting()) p->arm_rings(true);
-      if (!waiting_ring_ready()) pr = poll(fds.data(), fds.size(), static_cast<int>(deadline - t));
-      for (FirmwareProcess* p : processes_)
-        if (p->waiting()) p->arm_rings(false);
-    }
-    if (pr < 0 && errno != EINTR) break;
-    for (size_t i = 0; i < processes_.size(); ++i)
-      if (processes_[i]->waiting()) processes_[i]->service(pr > 0 ? &fds[first[i]] : nullptr);
-  }
-  for (size_t i = 0; i < processes_.size(); ++i)
-    if (results[i].message.empty() && results[i].outcome == Outcome::done)
-      results[i] = processes_[i]->take_result();
-  return results;
 }
 
 }  // namespace rig::process

@@ -70,7 +70,7 @@ bool DetectorPeripherals::poll_configuration(uint64_t now_us, std::string& error
 }
 
 bool DetectorPeripherals::deliver_frame(const world::TrueState& state,
-                                        rig::process::FirmwareProcess& detector) {
+                                        rig::endpoint::FirmwareEndpoint& detector) {
   const uint64_t vsync_us = injector_.next_due_us();
   renderer_.render_into(rig::render::Pose{state.position_m, state.attitude}, image_);
   rendered_.push(image_);

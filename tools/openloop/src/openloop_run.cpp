@@ -21,6 +21,7 @@
 #include "tools/replay/result_csv.hpp"
 #include "rig/process/camera_writer.hpp"
 #include "rig/process/firmware_process.hpp"
+#include "rig/trial/detector_bench.hpp"
 #include "rig/sensor_bus/frame_sink.hpp"
 #include "rig/sensor_bus/sensor_bus_server.hpp"
 #include "self_path.hpp"
@@ -134,15 +135,12 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   auto camera = rig::process::CameraWriter::create(shm_name, layout, error);
   if (!camera) return fail("camera shared memory: " + error);
 
-  rig::process::FirmwareSpec spec;
-  spec.name = "lgmd-detector";
-  spec.executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
-  if (::access(spec.executable.c_str(), X_OK) != 0)
-    return fail("firmware '" + spec.executable + "' is not an executable (use --firmware PATH)");
-  spec.usarts = {{1, protocols::kDetectorLinkBaud}};
-  spec.cans = {{1, ""}};
-  spec.camera_shm = camera->name();
-  spec.extra_args = {"--i2c2=can1"};
+  // The same wiring as a trial's detector bench (its pin-out).
+  const std::string executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
+  if (::access(executable.c_str(), X_OK) != 0)
+    return fail("firmware '" + executable + "' is not an executable (use --firmware PATH)");
+  const rig::process::FirmwareSpec spec = rig::trial::DetectorBench::host_firmware_spec(
+      executable, camera->name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
   auto fw = rig::process::FirmwareProcess::launch(spec, error);
   if (!fw) return fail(error);
   fw->set_bus_handler([&](uint8_t, TimeUs now_us, const protocols::CanFrame& in,

@@ -23,6 +23,9 @@
 #include "hal/host/spin_policy.hpp"
 #include "protocols/can_frame.hpp"
 #include "protocols/lockstep.hpp"
+#include "rig/endpoint/firmware_endpoint.hpp"
+#include "rig/endpoint/lockstep.hpp"
+#include "rig/lockstep/grant_ledger.hpp"
 
 namespace hal::host {
 class CanLink;
@@ -59,57 +62,30 @@ struct FirmwareSpec {
   uint32_t reply_timeout_ms = 5000;     // wall bound on Hello and on each Done
 };
 
-enum class Outcome : uint8_t {
-  done = 0,        // the quantum completed
-  hung,            // no Done within reply_timeout_ms
-  crashed,         // ended by a signal
-  exited,          // ended with an exit status
-  faulted,         // the port sent a Fault (then exits 3)
-  protocol_error,  // a message did not decode, or Done overflowed
-  io_error,        // bytes or frames the Done names did not arrive
-};
-const char* to_string(Outcome o);
+// The endpoint types, under the names this module has always used.
+using rig::endpoint::BusHandler;
+using rig::endpoint::BusReplies;
+using rig::endpoint::Outcome;
+using rig::endpoint::QuantumResult;
+using rig::endpoint::to_string;
 
-struct QuantumResult {
-  Outcome outcome = Outcome::done;
-  std::string message;                      // names the firmware and what happened
-  protocols::lockstep::Done done{};         // valid when outcome == done
-  std::array<std::vector<uint8_t>, 6> tx;   // bytes of done.tx_runs per USART (index usart-1)
-  int exit_status = -1;                     // exited
-  int signal = 0;                           // crashed
-  bool ok() const { return outcome == Outcome::done; }
-};
-
-// What the rig answers to one frame from the firmware.
-struct BusReplies {
-  std::vector<protocols::CanFrame> frames;  // sent back on the same bus at once
-  // When the reply is complete at the node, if later than the transaction's
-  // own bus time (an injected delay): sent to the port as a BusReply first.
-  // 0: no delay. protocols::lockstep::kBusReplyNever: this completes a
-  // request that will never be answered (a silent device; frames empty).
-  TimeUs due_us = 0;
-};
-
-// Serves one frame the firmware put on CAN `bus` (a sensor-bus request
-// segment, or anything else it sent); now_us is the simulated start of the
-// transaction (the last BusTime).
-using BusHandler = std::function<void(uint8_t bus, TimeUs now_us, const protocols::CanFrame& in,
-                                      BusReplies& replies)>;
-
-class FirmwareProcess {
+// The host build of a firmware as a process: one FirmwareEndpoint.
+class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
  public:
   static std::unique_ptr<FirmwareProcess> launch(const FirmwareSpec& spec, std::string& error);
-  ~FirmwareProcess();
+  ~FirmwareProcess() override;
   FirmwareProcess(const FirmwareProcess&) = delete;
   FirmwareProcess& operator=(const FirmwareProcess&) = delete;
 
-  const std::string& name() const { return spec_.name; }
+  const std::string& name() const override { return spec_.name; }
+  const char* kind() const override { return "host"; }
+  double cpu_s() const override;
   pid_t pid() const { return pid_; }
-  bool alive() const { return pid_ > 0; }
+  bool alive() const override { return pid_ > 0; }
   // The PTY slave path given to the firmware for that USART ("" if none).
   std::string slave_path(uint8_t usart) const;
-  void set_bus_handler(BusHandler handler) { handler_ = std::move(handler); }
-  const std::string& stderr_text();  // what the firmware wrote to stderr (last 4 KiB)
+  void set_bus_handler(BusHandler handler) override { handler_ = std::move(handler); }
+  const std::string& stderr_text() override;  // what the firmware wrote to stderr (last 4 KiB)
 
   // What is due in the next quantum. Bytes: byte i complete at
   // first_us + i * spacing_ns / 1000 (protocols::lockstep::byte_time_us).
@@ -117,9 +93,9 @@ class FirmwareProcess {
   // under the PTY's buffer (4 KiB); at most kMaxByteRuns runs, kMaxFrameEvents
   // frames and kMaxPinEvents edges per grant.
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
-                     uint32_t spacing_ns, std::string& error);
+                     uint32_t spacing_ns, std::string& error) override;
   bool deliver_can(uint8_t bus, const protocols::CanFrame& frame, std::string& error);
-  void deliver_frame(const protocols::lockstep::FrameEvent& frame) { frames_.push_back(frame); }
+  void deliver_frame(const protocols::lockstep::FrameEvent& frame) override { frames_.push_back(frame); }
   void deliver_pin(const protocols::lockstep::PinEvent& edge) { pins_.push_back(edge); }
   // Bytes on that USART's PTY master beyond what Dones have named (should
   // be 0: anything else is an echo or a stray write).
@@ -134,34 +110,35 @@ class FirmwareProcess {
   // returns at once: the next run_until(end_us), or a Lockstep's, collects
   // its Done instead of granting again. For a process that needs nothing
   // more for that quantum, so that it runs while the rig does other work.
-  bool grant_ahead(TimeUs end_us, QuantumResult& failure);
-  bool granted_ahead() const { return ahead_; }
+  bool grant_ahead(TimeUs end_us, QuantumResult& failure) override;
+  bool granted_ahead() const override { return ledger_.state() == rig::lockstep::GrantLedger::State::granted_ahead; }
   // Sends Shutdown and waits (bounded) for the process to exit; outcome
   // exited with its status, or crashed/hung.
-  QuantumResult shutdown();
-  TimeUs granted_us() const { return end_us_; }
+  QuantumResult shutdown() override;
+  TimeUs granted_us() const { return ledger_.granted_to_us(); }
 
   // The two halves of run_until, for Lockstep (several processes at once).
-  bool begin_quantum(TimeUs end_us, QuantumResult& failure);
+  bool begin_quantum(TimeUs end_us, QuantumResult& failure) override;
   // For a quantum granted ahead: false (failure says why) unless it is end_us.
-  bool collect_ahead(TimeUs end_us, QuantumResult& failure);
-  void poll_fds(std::vector<pollfd>& out) const;
+  bool collect_ahead(TimeUs end_us, QuantumResult& failure) override;
+  void poll_fds(std::vector<pollfd>& out) const override;
   // Handles what poll() reported on this process's fds (starting at fds),
   // and what is waiting in its rings (fds == nullptr: only that).
-  void service(const pollfd* fds);
+  void service(const pollfd* fds) override;
   // Rings (hal/host/channel.hpp): a message is waiting in one (no system
   // call); all channels ringed; the waiting flags around a blocking poll().
-  bool ring_ready() const;
-  bool ringed() const;
-  void arm_rings(bool on);
-  bool waiting() const { return waiting_; }
-  void on_deadline();
-  QuantumResult take_result() { return std::move(result_); }
-  uint32_t reply_timeout_ms() const { return spec_.reply_timeout_ms; }
+  bool ring_ready() const override;
+  bool ringed() const override;
+  void arm_rings(bool on) override;
+  bool waiting() const override { return waiting_; }
+  void on_deadline() override;
+  QuantumResult take_result() override { return std::move(result_); }
+  uint32_t reply_timeout_ms() const override { return spec_.reply_timeout_ms; }
 
  private:
   explicit FirmwareProcess(FirmwareSpec spec);
   bool start(std::string& error);
+  bool grant(TimeUs end_us, bool ahead, QuantumResult& failure);
   bool handle_lockstep_packet();
   void serve_bus(size_t index);
   struct Bus;
@@ -192,29 +169,15 @@ class FirmwareProcess {
   std::vector<protocols::lockstep::ByteRun> runs_;
   std::vector<protocols::lockstep::FrameEvent> frames_;
   std::vector<protocols::lockstep::PinEvent> pins_;
-  uint32_t sequence_ = 0;
-  TimeUs end_us_ = 0;
+  rig::lockstep::GrantLedger ledger_;  // sequences, grant-ahead and Done checks
   TimeUs bus_now_us_ = 0;
   bool waiting_ = false;
   bool have_done_ = false;
-  bool ahead_ = false;  // granted by grant_ahead(), not yet collected
   QuantumResult result_;
   std::vector<uint8_t> packet_;
 };
 
-// Grants several processes the same quantum concurrently (each runs on its
-// own core while the rig serves all their buses) and waits for all Dones.
-class Lockstep {
- public:
-  void add(FirmwareProcess& p) { processes_.push_back(&p); }
-  // One result per process, in the order added.
-  std::vector<QuantumResult> run_until(TimeUs end_us);
-
- private:
-  std::vector<FirmwareProcess*> processes_;
-  hal::host::SpinPolicy spin_;  // the waits for the firmwares' next message
-  std::vector<pollfd> fds_;     // kept between quanta: no allocation per wait
-  std::vector<size_t> first_;
-};
+// Lockstep over endpoints of any kind (rig/endpoint/lockstep.hpp).
+using rig::endpoint::Lockstep;
 
 }  // namespace rig::process

@@ -50,7 +50,7 @@ class DetectorPeripherals {
   uint64_t next_frame_us() const { return injector_.next_due_us(); }
   // Renders the frame due at next_frame_us() from `state` and hands it to the
   // firmware's camera port. False when the sensor delivered nothing (a fault).
-  bool deliver_frame(const world::TrueState& state, rig::process::FirmwareProcess& detector);
+  bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector);
 
   uint32_t frames_delivered() const { return frames_; }
   const rig::sensor_bus::SensorBusServer& server() const { return server_; }

@@ -2,7 +2,8 @@
 // One whole-system trial: the Bullet world, both firmware processes in
 // lockstep, every emulated peripheral and link, the logs and the verdict.
 //
-// Per quantum (t, t + q] (q = 1 ms by default, the physics step):
+// Per quantum (t, t + q] (q = 2 ms by default, two physics steps;
+// quantum_loop.hpp names the phases):
 //   1. the emulators' physical faces are set from the true state at t;
 //   2. a camera frame whose VSYNC falls in the quantum is rendered from the
 //      state at t and named in the detector's grant;

@@ -1,0 +1,40 @@
+#pragma once
+// The flight-controller board as the rig wires it: its peripherals
+// (fc_peripherals.hpp) and how its firmware is started, both from the FC's
+// own pin-out (fc/board_pinout.hpp): USART2 the detector link, USART3 the
+// console, I2C1/SPI1/GPIO on sensor bus CAN1 (rig-internal, or SocketCAN).
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "fc/board_pinout.hpp"
+#include "rig/endpoint/firmware_endpoint.hpp"
+#include "rig/process/firmware_process.hpp"
+#include "rig/scenario/scenario.hpp"
+#include "rig/trial/fc_peripherals.hpp"
+
+namespace rig::trial {
+
+class FcBench {
+ public:
+  static constexpr uint8_t kDetectorUsart = fc::pinout::kDetectorUsart;
+  static constexpr uint8_t kConsoleUsart = fc::pinout::kDebugUsart;
+  static constexpr uint32_t kConsoleBaud = fc::pinout::kDebugBaud;
+  static constexpr uint16_t kNodeId = 1;  // on the sensor bus
+
+  FcBench(const scenario::Scenario& sc, std::ostream& candump, std::ostream& ground_station);
+
+  FcPeripherals& io() { return io_; }
+  // The host build's process: its USARTs at the scenario's bauds, its sensor
+  // devices reached over CAN1.
+  rig::process::FirmwareSpec firmware_spec(const std::string& executable, uint32_t reply_timeout_ms) const;
+  // The scenario's mission, typed on the console at start as an operator
+  // would (mission_console.hpp), at the console's baud.
+  bool deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error) const;
+
+ private:
+  const scenario::Scenario& sc_;
+  FcPeripherals io_;
+};
+
+}  // namespace rig::trial

@@ -1,0 +1,185 @@
+#include "rig/trial/quantum_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "rig/links/byte_runs.hpp"
+
+namespace rig::trial {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Hands the link's deliveries to a firmware as lockstep byte runs (exact to
+// the microsecond, never early: rig/links/byte_runs.hpp).
+bool deliver_bytes(endpoint::FirmwareEndpoint& fw, uint8_t usart, const std::vector<links::Delivery>& d,
+                   const links::LineConfig& line, std::string& error) {
+  std::vector<uint8_t> bytes;
+  size_t at = 0;
+  for (const auto& run : links::to_byte_runs(d, usart, links::char_spacing_ns(line))) {
+    bytes.resize(run.count);
+    for (uint16_t k = 0; k < run.count; ++k) bytes[k] = d[at + k].value;
+    if (!fw.deliver_usart(usart, bytes.data(), run.count, run.first_us, run.spacing_ns, error)) return false;
+    at += run.count;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string describe_failure(endpoint::FirmwareEndpoint& fw, const endpoint::QuantumResult& q) {
+  std::string m = q.message;
+  const std::string& err = fw.stderr_text();
+  if (!err.empty()) m += " (its stderr ends: " + err.substr(err.size() > 300 ? err.size() - 300 : 0) + ")";
+  return m;
+}
+
+QuantumLoop::QuantumLoop(TrialParts parts, lockstep::QuantumClock clock, double stop_after_collision_s,
+                         TimeUs timeline_period_us)
+    : p_(parts),
+      clock_(clock),
+      stop_after_collision_s_(stop_after_collision_s),
+      console_(parts.outputs.console()),
+      timeline_(parts.outputs.timeline(), timeline_period_us) {
+  lockstep_.add(p_.fc);
+  lockstep_.add(p_.detector);
+}
+
+bool QuantumLoop::run(TrialOutcome& o) {
+  std::string error;
+  std::vector<endpoint::QuantumResult> results;
+  while (clock_.running()) {
+    const auto phase0 = Clock::now();
+    if (!sense_and_camera(p_.world.true_state(), error) || !link_to_fc(error)) {
+      o.firmware_failure = error;
+      return false;
+    }
+    timing_.other_s += seconds_since(phase0);
+
+    const auto fw0 = Clock::now();
+    const bool ran = run_firmware(results, error);
+    timing_.firmware_s += seconds_since(fw0);
+    if (!ran) {
+      o.firmware_failure = error;
+      return false;
+    }
+
+    const auto io0 = Clock::now();
+    take_outputs(results, o);
+    const bool ahead = grant_ahead(error);
+    timing_.other_s += seconds_since(io0);
+    if (!ahead) {
+      o.firmware_failure = error;
+      return false;
+    }
+
+    const auto ph0 = Clock::now();
+    step_world(results[0].done);
+    timing_.physics_s += seconds_since(ph0);
+    clock_.advance();
+    observe(o);
+  }
+  return true;
+}
+
+bool QuantumLoop::sense_and_camera(const world::TrueState& state, std::string& error) {
+  const TimeUs t = clock_.now_us();
+  p_.fc_bench.io().update(p_.world, state, t);
+  DetectorPeripherals& cam = p_.detector_bench.io();
+  if (!cam.poll_configuration(t, error)) return false;
+  if (!cam.streaming() || cam.next_frame_us() > clock_.next_us()) return true;
+  const auto render0 = Clock::now();
+  const TimeUs vsync_us = cam.next_frame_us();
+  cam.deliver_frame(state, p_.detector);
+  if (const uint32_t n = cam.frames_delivered(); n > 0)
+    p_.outputs.camera_frame(n - 1, static_cast<double>(vsync_us) * 1e-6, cam.last_image());
+  const double render_s = seconds_since(render0);
+  timing_.render_s += render_s;
+  timing_.other_s -= render_s;  // the caller counts the whole phase as other
+  if (cam.next_frame_us() <= vsync_us) {  // the injector must move on
+    error = "camera: the frame schedule did not advance";
+    return false;
+  }
+  return true;
+}
+
+bool QuantumLoop::link_to_fc(std::string& error) {
+  const auto due = p_.link.take_due(links::Direction::a_to_b, links::ns_from_us(clock_.next_us()));
+  if (deliver_bytes(p_.fc, FcBench::kDetectorUsart, due, p_.line, error)) return true;
+  error = p_.fc.name() + " USART" + std::to_string(FcBench::kDetectorUsart) + ": " + error;
+  return false;
+}
+
+bool QuantumLoop::run_firmware(std::vector<endpoint::QuantumResult>& results, std::string& error) {
+  results = lockstep_.run_until(clock_.next_us());
+  endpoint::FirmwareEndpoint* endpoints[2] = {&p_.fc, &p_.detector};
+  bool ok = true;
+  for (size_t k = 0; k < results.size(); ++k) {
+    if (!results[k].ok()) {
+      error = describe_failure(*endpoints[k], results[k]);  // the last one named, as before
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+void QuantumLoop::take_outputs(const std::vector<endpoint::QuantumResult>& results, TrialOutcome& o) {
+  const TimeUs t_next = clock_.next_us();
+  // The detector's output: into the link model, and the rig's own decode.
+  const auto& d = results[1].done;
+  const auto& bytes = results[1].tx[DetectorBench::kLinkUsart - 1];
+  size_t at = 0;
+  for (uint8_t r = 0; r < d.n_tx_runs; ++r) {
+    const auto& run = d.tx_runs[r];
+    if (run.usart != DetectorBench::kLinkUsart) continue;
+    p_.link.send(links::Direction::a_to_b, links::sent_ns_of_run(run, p_.line),
+                 std::span<const uint8_t>(bytes.data() + at, run.count));
+    tap_.push(bytes.data() + at, run, o.escapes);
+    at += run.count;
+  }
+  console_.push(results[0].tx[FcBench::kConsoleUsart - 1], t_next);
+  p_.fc_bench.io().collect_telemetry(t_next);
+  escapes_.update(p_.fc_bench.io().estimate(), t_next, o.escapes);
+}
+
+bool QuantumLoop::grant_ahead(std::string& error) {
+  // The detector needs nothing of the next quantum's world unless a camera
+  // frame is due in it: grant it that quantum now, so that it runs while
+  // the world steps (the same grant as it would get next, only sooner).
+  const DetectorPeripherals& cam = p_.detector_bench.io();
+  if (!lockstep::may_grant_ahead(clock_, cam.streaming(), cam.streaming() ? cam.next_frame_us() : 0)) return true;
+  endpoint::QuantumResult ahead;
+  if (p_.detector.grant_ahead(clock_.next_us() + clock_.quantum_us(), ahead)) return true;
+  error = describe_failure(p_.detector, ahead);
+  return false;
+}
+
+void QuantumLoop::step_world(const protocols::lockstep::Done& d) {
+  // Each ESC pulse change takes effect at the first step that starts at or
+  // after its time; those in the last step's span, at the end.
+  auto time_of = [&](size_t i) { return d.pwm_events[i].time_us; };
+  auto apply = [&](size_t i) { p_.motors.set_pulse_us(d.pwm_events[i].channel, d.pwm_events[i].pulse_us); };
+  size_t next_pwm = 0;
+  const double step_s = static_cast<double>(clock_.physics_step_us()) * 1e-6;
+  for (TimeUs k = 0; k < clock_.steps_per_quantum(); ++k) {
+    next_pwm = lockstep::apply_due(next_pwm, d.n_pwm_events, clock_.step_start_us(k), time_of, apply);
+    p_.world.set_rotor_loads(p_.motors.step(step_s));
+    p_.world.step();
+  }
+  for (; next_pwm < d.n_pwm_events; ++next_pwm) apply(next_pwm);
+}
+
+void QuantumLoop::observe(TrialOutcome& o) {
+  const TimeUs t = clock_.now_us();
+  const auto& col = p_.world.collisions();
+  for (; collisions_seen_ < col.size(); ++collisions_seen_) {
+    o.collisions.push_back({col[collisions_seen_].time_s, col[collisions_seen_].object});
+    clock_.stop_no_later_than(t + static_cast<TimeUs>(stop_after_collision_s_ * 1e6));
+  }
+  timeline_.update(t, p_.world, p_.fc_bench.io().estimate(), p_.motors, tap_);
+}
+
+}  // namespace rig::trial
