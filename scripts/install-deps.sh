@@ -11,7 +11,7 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   clang libclang-rt-14-dev
   can-utils iproute2 user-mode-linux kmod
-  qemu-system-arm
+  qemu-system-arm libunicorn-dev
 )
 
 missing=()

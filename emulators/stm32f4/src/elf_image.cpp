@@ -1,0 +1,60 @@
+#include "emulators/stm32f4/elf_image.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace emulators::stm32f4 {
+
+namespace {
+constexpr uint16_t kEtExec = 2;
+constexpr uint16_t kEmArm = 40;
+constexpr uint32_t kPtLoad = 1;
+
+uint16_t u16(const std::vector<uint8_t>& f, size_t at) { return static_cast<uint16_t>(f[at] | (f[at + 1] << 8)); }
+uint32_t u32(const std::vector<uint8_t>& f, size_t at) {
+  return uint32_t{f[at]} | (uint32_t{f[at + 1]} << 8) | (uint32_t{f[at + 2]} << 16) | (uint32_t{f[at + 3]} << 24);
+}
+}  // namespace
+
+ElfImage parse_elf(const std::vector<uint8_t>& f, const std::string& path) {
+  auto bad = [&](const std::string& why) { return std::runtime_error(path + ": " + why); };
+  if (f.size() < 52 || std::memcmp(f.data(), "\x7f" "ELF", 4) != 0) throw bad("not an ELF file");
+  if (f[4] != 1 || f[5] != 1) throw bad("not a 32-bit little-endian ELF file");
+  if (u16(f, 16) != kEtExec) throw bad("not an executable (e_type " + std::to_string(u16(f, 16)) + ")");
+  if (u16(f, 18) != kEmArm) throw bad("not an ARM image (e_machine " + std::to_string(u16(f, 18)) + ")");
+  ElfImage img;
+  img.path = path;
+  img.entry = u32(f, 24);
+  const uint32_t phoff = u32(f, 28);
+  const uint16_t phentsize = u16(f, 42);
+  const uint16_t phnum = u16(f, 44);
+  if (phentsize < 32 || uint64_t{phoff} + uint64_t{phentsize} * phnum > f.size()) throw bad("program headers past the end of the file");
+  for (uint16_t i = 0; i < phnum; ++i) {
+    const size_t ph = phoff + size_t{phentsize} * i;
+    if (u32(f, ph) != kPtLoad) continue;
+    const uint32_t offset = u32(f, ph + 4);
+    const uint32_t paddr = u32(f, ph + 12);
+    const uint32_t filesz = u32(f, ph + 16);
+    const uint32_t memsz = u32(f, ph + 20);
+    if (filesz == 0 && memsz == 0) continue;
+    if (uint64_t{offset} + filesz > f.size()) throw bad("segment " + std::to_string(i) + " past the end of the file");
+    LoadSegment s;
+    s.load_address = paddr;
+    s.memory_bytes = memsz;
+    s.bytes.assign(f.begin() + offset, f.begin() + offset + filesz);
+    img.segments.push_back(std::move(s));
+  }
+  if (img.segments.empty()) throw bad("no PT_LOAD segment");
+  return img;
+}
+
+ElfImage read_elf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_elf(file, path);
+}
+
+}  // namespace emulators::stm32f4

@@ -1,0 +1,128 @@
+// stm32f4-run: runs an STM32F407 board image in the emulator.
+//
+//   stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]...
+//
+// Semihosting output goes to stdout/stderr as the image writes it; a USART
+// named with --usart N=stdout has its TX bytes written to stdout. At the end
+// the instructions executed, cycles and simulated time go to stderr. The exit
+// status is the image's semihosting exit status; 2 for bad arguments or an
+// image that cannot be loaded, 3 when the emulation stopped on an
+// unmodelled access or fault, 4 on a system reset request, 124 when
+// --max-sim-s (default 10 s) passed without an exit.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "emulators/stm32f4/elf_image.hpp"
+#include "emulators/stm32f4/machine.hpp"
+
+namespace {
+
+int usage(const char* why) {
+  std::fprintf(stderr,
+               "stm32f4-run: %s\n"
+               "usage: stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]...\n"
+               "  --max-sim-s S     stop after S simulated seconds (default 10), exit status 124\n"
+               "  --usart N=stdout  write USART N's (1..6) transmitted bytes to stdout\n"
+               "  --absent NAME     treat the RM0090 block NAME (I2C1, CAN1, TIM1, DCMI, DMA2, ...) as\n"
+               "                    not bonded out: reads 0, writes dropped, accesses counted\n",
+               why);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace emulators::stm32f4;
+  std::string image_path;
+  double max_sim_s = 10.0;
+  std::vector<int> usarts_to_stdout;
+  MachineConfig config;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--max-sim-s") {
+      const char* v = value();
+      char* end = nullptr;
+      if (v == nullptr || (max_sim_s = std::strtod(v, &end), *end != '\0') || !(max_sim_s > 0)) {
+        return usage("--max-sim-s needs a positive number of seconds");
+      }
+    } else if (a == "--usart") {
+      const char* v = value();
+      const std::string s = v == nullptr ? "" : v;
+      if (s.size() != 8 || s.substr(1) != "=stdout" || s[0] < '1' || s[0] > '6') {
+        return usage("--usart takes N=stdout with N in 1..6");
+      }
+      usarts_to_stdout.push_back(s[0] - '0');
+    } else if (a == "--absent") {
+      const char* v = value();
+      if (v == nullptr) return usage("--absent needs a block name");
+      config.absent.emplace_back(v);
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (image_path.empty()) {
+      image_path = a;
+    } else {
+      return usage("more than one image given");
+    }
+  }
+  if (image_path.empty()) return usage("no image given");
+
+  try {
+    Machine board(config);
+    board.load(read_elf(image_path));
+    board.on_semihost_output([](semihost::Stream s, std::string_view text) {
+      std::FILE* f = s == semihost::Stream::err ? stderr : stdout;
+      std::fwrite(text.data(), 1, text.size(), f);
+      std::fflush(f);
+    });
+    for (int n : usarts_to_stdout) {
+      board.usart(n).on_tx([](const TxByte& b) {
+        std::fputc(b.byte, stdout);
+        if (b.byte == '\n') std::fflush(stdout);
+      });
+    }
+    const auto wall0 = std::chrono::steady_clock::now();
+    const auto limit_ps = static_cast<uint64_t>(max_sim_s * 1e12);
+    const RunState st = board.run_until_ps(limit_ps);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::fflush(stdout);
+    const double sim_s = static_cast<double>(board.now_ps()) * 1e-12;
+    std::fprintf(stderr,
+                 "stm32f4-run: %llu instructions, %llu cycles (%llu asleep), %.6f s simulated at %lu Hz, "
+                 "%llu exceptions; %.3f s wall, %.1f MIPS, %.3fx real time\n",
+                 static_cast<unsigned long long>(board.instructions()),
+                 static_cast<unsigned long long>(board.cycles()),
+                 static_cast<unsigned long long>(board.sleep_cycles()), sim_s,
+                 static_cast<unsigned long>(board.core_hz()),
+                 static_cast<unsigned long long>(board.exceptions_taken()), wall_s,
+                 wall_s > 0 ? static_cast<double>(board.instructions()) / wall_s * 1e-6 : 0.0,
+                 wall_s > 0 ? sim_s / wall_s : 0.0);
+    for (const auto& a : board.absent_peripherals()) {
+      std::fprintf(stderr, "stm32f4-run: absent %s: %llu read(s), %llu write(s)\n", std::string(a->name()).c_str(),
+                   static_cast<unsigned long long>(a->reads()), static_cast<unsigned long long>(a->writes()));
+    }
+    for (const AccessNote& n : board.access_notes()) {
+      std::fprintf(stderr, "stm32f4-run: note: %s (%llu time(s), first at 0x%08x in the block from 0x%08x)\n",
+                   n.text.c_str(), static_cast<unsigned long long>(n.count), n.first_address, n.first_block_pc);
+    }
+    switch (st) {
+      case RunState::exited: return board.exit_status();
+      case RunState::error:
+        std::fprintf(stderr, "stm32f4-run: emulation stopped: %s\n", board.error().c_str());
+        return 3;
+      case RunState::reset_requested:
+        std::fprintf(stderr, "stm32f4-run: the image requested a system reset (AIRCR.SYSRESETREQ)\n");
+        return 4;
+      case RunState::running:
+        std::fprintf(stderr, "stm32f4-run: no exit within %g simulated seconds\n", max_sim_s);
+        return 124;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stm32f4-run: %s\n", e.what());
+    return 2;
+  }
+  return 2;
+}
