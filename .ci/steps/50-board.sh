@@ -3,7 +3,8 @@
 # port (arm-none-eabi), their flash and RAM use is printed against the chip's
 # 1 MiB / 192 KiB, the smoke firmware runs under QEMU (netduinoplus2) twice
 # with identical output and exit status 0 and once echoing a line through
-# USART1, and each firmware image must boot there and write to a USART.
+# USART1, and each firmware image must boot there and write to a USART; the
+# smoke and fault images also run in the STM32F407 emulator (emulators/stm32f4).
 # Fails on any build error, non-zero status or wrong output.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -15,6 +16,14 @@ scripts/board-size.sh
 
 echo "-- QEMU smoke test (tests/board/run-qemu-smoke.sh)"
 tests/board/run-qemu-smoke.sh "$build/bin/board-smoke.elf"
+
+echo "-- board images in the STM32F407 emulator (CTest label board, emulators/stm32f4)"
+host_build=${RIG_BUILD_DIR:-build}
+[ -f "$host_build/CTestTestfile.cmake" ] || { echo "50-board: no host build in '$host_build' (scripts/test.sh builds it)" >&2; exit 1; }
+cmake --build "$host_build" --target emulator_stm32f4_image_tests stm32f4-run -j "${RIG_JOBS:-2}"
+RIG_BOARD_IMAGES_DIR="$(cd "$build/bin" && pwd)" ctest --test-dir "$host_build" --output-on-failure --no-tests=error -L board
+"$host_build/bin/stm32f4-run" "$build/bin/board-smoke.elf" --absent I2C1 --absent CAN1 --absent TIM1 \
+  --absent DCMI --absent DMA2 --max-sim-s 10 >/dev/null
 
 echo "-- firmware images boot under QEMU (tests/board/run-qemu-boot.sh)"
 firmware=()

@@ -77,6 +77,10 @@ void Spi::advance() {
 }
 
 bool Spi::read(uint32_t offset, unsigned size, uint32_t& value, std::string& why) {
+  if (offset > I2SPR || (offset & 3u) != 0) {
+    why = unmodelled_offset(offset);
+    return false;
+  }
   if (!rcc_.clock_enabled(where_.bus, where_.enable_bit)) { why = name_ + " read with its RCC clock enable off: reads 0";
     value = 0;
     return true; }
@@ -100,6 +104,10 @@ bool Spi::read(uint32_t offset, unsigned size, uint32_t& value, std::string& why
 }
 
 bool Spi::write(uint32_t offset, unsigned size, uint32_t value, std::string& why) {
+  if (offset > I2SPR || (offset & 3u) != 0) {
+    why = unmodelled_offset(offset);
+    return false;
+  }
   if (!rcc_.clock_enabled(where_.bus, where_.enable_bit)) { why = name_ + " written with its RCC clock enable off: write dropped";
     return true; }
   if (size != 4 && size != 2) { why = bad_size(name_.c_str(), size); return false; }

@@ -136,6 +136,10 @@ void Usart::receive(const uint8_t* bytes, size_t n) {
 }
 
 bool Usart::read(uint32_t offset, unsigned size, uint32_t& value, std::string& why) {
+  if (offset > GTPR || (offset & 3u) != 0) {
+    why = unmodelled_offset(offset);
+    return false;
+  }
   if (!rcc_.clock_enabled(where_.bus, where_.enable_bit)) {
     why = name_ + " read with its RCC clock enable off: reads 0";
     value = 0;
@@ -167,6 +171,10 @@ bool Usart::read(uint32_t offset, unsigned size, uint32_t& value, std::string& w
 }
 
 bool Usart::write(uint32_t offset, unsigned size, uint32_t value, std::string& why) {
+  if (offset > GTPR || (offset & 3u) != 0) {
+    why = unmodelled_offset(offset);
+    return false;
+  }
   if (!rcc_.clock_enabled(where_.bus, where_.enable_bit)) {
     why = name_ + " written with its RCC clock enable off: write dropped";
     return true;

@@ -31,7 +31,7 @@ class Nvic {
   // STM32F4): a high line sets pending; a line still high when its handler
   // returns pends the interrupt again.
   void set_irq_line(int irq, bool level);
-  bool irq_line(int irq) const { return lines_[static_cast<std::size_t>(irq)]; }
+  bool irq_line(int irq) const { return lines_[static_cast<std::size_t>(exc::irq(irq))]; }
 
   void set_pending(int exception);
   void clear_pending(int exception);  // a still-high IRQ line re-pends at once

@@ -1,0 +1,95 @@
+// The board images scripts/board-size.sh builds, run in the emulator:
+// board-smoke passes every check (twice, byte-identical, with a line typed
+// into USART1 once it listens, echoed through the RXNE interrupt path) and
+// board-fault ends in the fault handler with status 70. The STM32F4 blocks
+// without a model yet (I2C1, CAN1, TIM1, DCMI, DMA2) are declared absent,
+// which is what the smoke firmware's "no peripheral model" checks expect.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "emulators/stm32f4/elf_image.hpp"
+#include "emulators/stm32f4/machine.hpp"
+
+namespace {
+
+using namespace emulators::stm32f4;
+
+std::string image(const char* name) {
+  const char* env = std::getenv("RIG_BOARD_IMAGES_DIR");
+  const std::string dir = env != nullptr && *env != '\0' ? env : RIG_BOARD_IMAGES_DIR_DEFAULT;
+  return dir + "/" + name;
+}
+
+struct ImageRun {
+  RunState state;
+  int status;
+  std::string error, out, err, usart1;
+  uint64_t instructions, now_ps;
+};
+
+ImageRun run_image(const std::string& path, bool type_ping) {
+  MachineConfig cfg;
+  cfg.absent = {"I2C1", "CAN1", "TIM1", "DCMI", "DMA2"};
+  Machine m(cfg);
+  m.load(read_elf(path));
+  ImageRun r{};
+  m.on_semihost_output([&](semihost::Stream s, std::string_view t) { (s == semihost::Stream::err ? r.err : r.out) += t; });
+  m.usart(1).on_tx([&](const TxByte& b) { r.usart1 += static_cast<char>(b.byte); });
+  bool typed = false;
+  RunState st = RunState::running;
+  // 1 ms quanta, as a lockstep scheduler would grant them; 10 s at most.
+  for (uint64_t t_us = 1000; st == RunState::running && t_us <= 10'000'000; t_us += 1000) {
+    st = m.run_until_us(t_us);
+    if (type_ping && !typed && r.out.find("uart rx: listening") != std::string::npos) {
+      static const uint8_t kLine[] = {'p', 'i', 'n', 'g', '\n'};
+      m.usart(1).receive(kLine, sizeof kLine);
+      typed = true;
+    }
+  }
+  r.state = st;
+  r.status = m.exit_status();
+  r.error = m.error();
+  r.instructions = m.instructions();
+  r.now_ps = m.now_ps();
+  return r;
+}
+
+TEST(Stm32f4BoardImages, BoardSmokePassesEveryCheckTwiceIdentically) {
+  const std::string path = image("board-smoke.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  const ImageRun a = run_image(path, true);
+  ASSERT_EQ(a.state, RunState::exited) << a.error << "\n" << a.out;
+  EXPECT_EQ(a.status, 0) << a.out;
+  EXPECT_NE(a.out.find("board-smoke: 0 failure(s)"), std::string::npos) << a.out;
+  EXPECT_EQ(a.out.find("FAIL"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("clock: source pll_from_hse, hclk 168000000 Hz, pclk1 42000000 Hz, pclk2 84000000 Hz"),
+            std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("clock faults: hse_timeouts 0, pll_timeouts 0, switch_timeouts 0"), std::string::npos);
+  EXPECT_NE(a.out.find("cycles: counter dwt"), std::string::npos);
+  EXPECT_NE(a.out.find("uart rx: 4 byte(s): 'ping'"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("i2c: read without a peripheral model -> timeout"), std::string::npos);
+  EXPECT_NE(a.out.find("can: init failures 1, send -> closed"), std::string::npos);
+  EXPECT_NE(a.usart1.find("board-smoke: hello from USART1 (interrupt-driven TX)\r\n"), std::string::npos) << a.usart1;
+  EXPECT_NE(a.usart1.find("board-smoke: echo ping\r\n"), std::string::npos) << a.usart1;
+
+  const ImageRun b = run_image(path, true);
+  EXPECT_EQ(b.out, a.out);
+  EXPECT_EQ(b.usart1, a.usart1);
+  EXPECT_EQ(b.instructions, a.instructions);
+  EXPECT_EQ(b.now_ps, a.now_ps);
+}
+
+TEST(Stm32f4BoardImages, BoardFaultEndsInTheFaultHandler) {
+  const std::string path = image("board-fault.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  const ImageRun r = run_image(path, false);
+  ASSERT_EQ(r.state, RunState::exited) << r.error;
+  EXPECT_EQ(r.status, 70);
+  EXPECT_NE(r.err.find("board: fatal: hard fault, CFSR (0x00010000)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("still running"), std::string::npos);
+}
+
+}  // namespace
