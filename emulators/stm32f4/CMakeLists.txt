@@ -9,6 +9,7 @@ add_library(emulator_stm32f4 STATIC
   src/dwt.cpp
   src/elf_image.cpp
   src/gpio.cpp
+  src/i2c.cpp
   src/machine.cpp
   src/machine_exceptions.cpp
   src/machine_run.cpp

@@ -67,12 +67,17 @@ Machine::Machine(MachineConfig config)
     spi_.push_back(std::make_unique<Spi>(spi_instance(n), clock_, rcc_, nvic_));
     map_peripheral(spi_instance(n).base, 0x400, spi_.back().get());
   }
+  for (int n = 1; n <= 3; ++n) {
+    i2c_.push_back(std::make_unique<I2c>(i2c_instance(n), clock_, rcc_, nvic_));
+    map_peripheral(i2c_instance(n).base, 0x400, i2c_.back().get());
+  }
   for (const std::string& name : config_.absent) {
     // Find the RM0090 block by name among the peripheral addresses.
     bool found = false;
     for (uint32_t a = memory::kPeripheralBase; a < 0x50070000u; a += 0x400) {
       if (block_name(a) == name) {
-        if (find_mapped(a) != nullptr) throw std::runtime_error("--absent " + name + ": that block has a model");
+        mapped_.erase(std::remove_if(mapped_.begin(), mapped_.end(), [&](const Mapped& m) { return m.base == a; }),
+                      mapped_.end());
         absent_.push_back(std::make_unique<AbsentPeripheral>(name));
         uint32_t size = 0x400;
         while (block_name(a + size) == name) size += 0x400;
@@ -104,6 +109,7 @@ const Machine::Mapped* Machine::find_mapped(uint32_t address) const {
 
 Usart& Machine::usart(int number) { return *usart_.at(static_cast<size_t>(number - 1)); }
 Spi& Machine::spi(int number) { return *spi_.at(static_cast<size_t>(number - 1)); }
+I2c& Machine::i2c(int number) { return *i2c_.at(static_cast<size_t>(number - 1)); }
 GpioPort& Machine::gpio(int port) { return *gpio_.at(static_cast<size_t>(port)); }
 
 void Machine::on_semihost_output(std::function<void(semihost::Stream, std::string_view)> cb) {
@@ -211,6 +217,7 @@ void Machine::advance_models() {
   systick_.advance();
   for (auto& u : usart_) u->advance();
   for (auto& s : spi_) s->advance();
+  for (auto& i : i2c_) i->advance();
 }
 
 uint64_t Machine::next_event_ps() const {
@@ -219,6 +226,7 @@ uint64_t Machine::next_event_ps() const {
   if (st != kNever) next = clock_.ps_at(st);
   for (const auto& u : usart_) next = std::min(next, u->next_event_ps());
   for (const auto& s : spi_) next = std::min(next, s->next_event_ps());
+  for (const auto& i : i2c_) next = std::min(next, i->next_event_ps());
   return next;
 }
 

@@ -8,6 +8,7 @@ add_executable(emulator_stm32f4_tests
   dwt_test.cpp
   elf_image_test.cpp
   gpio_test.cpp
+  i2c_test.cpp
   machine_test.cpp
   nvic_test.cpp
   rcc_test.cpp

@@ -29,13 +29,14 @@ TEST(Stm32f4Machine, CountsEveryThumbInstructionIncludingThoseAnItBlockSkips) {
   p.cmp(2, 0);
   p.it_eq();
   p.adds(3, 1);  // skipped on 99 of 100 iterations, still one instruction each time
+  p.vmov_s_r(1, 2);  // a 32-bit instruction counts once
   p.cmp(2, 0);
   p.bne("loop");
   p.exit_ok();
   Machine m;
   ASSERT_EQ(run(m, p), RunState::exited) << m.error();
   EXPECT_EQ(m.exit_status(), 0);
-  EXPECT_EQ(m.instructions(), 1u + 100u * 6u + 3u);
+  EXPECT_EQ(m.instructions(), 1u + 100u * 7u + 3u);
   EXPECT_EQ(m.cycles(), m.instructions());  // one cycle per instruction
   EXPECT_EQ(m.core_hz(), 16'000'000u);      // reset clock: HSI
 }
@@ -248,12 +249,13 @@ std::string error_of(uint32_t address, bool write) {
 }
 
 TEST(Stm32f4Machine, AnUnmodelledPeripheralStopsTheRunNamingIt) {
-  const std::string e = error_of(0x40005400u, false);
-  EXPECT_NE(e.find("read of 0x40005400"), std::string::npos) << e;
-  EXPECT_NE(e.find("I2C1"), std::string::npos) << e;
+  const std::string e = error_of(0x40006400u, false);
+  EXPECT_NE(e.find("read of 0x40006400"), std::string::npos) << e;
+  EXPECT_NE(e.find("CAN1"), std::string::npos) << e;
+  EXPECT_NE(e.find("not modelled"), std::string::npos) << e;
   EXPECT_NE(e.find("0x08000200"), std::string::npos) << e;  // the block holding the access
-  const std::string w = error_of(0x40005400u, true);
-  EXPECT_NE(w.find("write to 0x40005400"), std::string::npos) << w;
+  const std::string w = error_of(0x40006400u, true);
+  EXPECT_NE(w.find("write to 0x40006400"), std::string::npos) << w;
 }
 
 TEST(Stm32f4Machine, AReservedAddressIsNoPeripheral) {
@@ -294,7 +296,6 @@ TEST(Stm32f4Machine, AbsentBlocksReadZeroAndCountAccesses) {
   ASSERT_EQ(m.absent_peripherals().size(), 1u);
   EXPECT_EQ(m.absent_peripherals()[0]->reads(), 1u);
   EXPECT_EQ(m.absent_peripherals()[0]->writes(), 1u);
-  EXPECT_THROW(Machine(emulators::stm32f4::MachineConfig{8'000'000, {"USART1"}}), std::runtime_error);
   EXPECT_THROW(Machine(emulators::stm32f4::MachineConfig{8'000'000, {"I2C9"}}), std::runtime_error);
 }
 

@@ -23,6 +23,7 @@
 #include "emulators/stm32f4/absent_peripheral.hpp"
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/gpio.hpp"
+#include "emulators/stm32f4/i2c.hpp"
 #include "emulators/stm32f4/nvic.hpp"
 #include "emulators/stm32f4/rcc.hpp"
 #include "emulators/stm32f4/semihosting.hpp"
@@ -36,7 +37,8 @@ namespace emulators::stm32f4 {
 struct MachineConfig {
   uint32_t hse_hz = 8'000'000;  // the STM32F4 Discovery's crystal
   // RM0090 block names ("I2C1", "CAN1", ...) to treat as absent: reads 0,
-  // writes dropped, accesses counted (absent_peripherals()).
+  // writes dropped, accesses counted (absent_peripherals()). A block with a
+  // model loses it for the run.
   std::vector<std::string> absent;
 };
 
@@ -80,6 +82,7 @@ class Machine {
 
   Usart& usart(int number);     // 1..6
   Spi& spi(int number);         // 1..3
+  I2c& i2c(int number);         // 1..3
   GpioPort& gpio(int port);     // 0 = A .. 8 = I
   Rcc& rcc() { return rcc_; }
   Nvic& nvic() { return nvic_; }
@@ -133,6 +136,7 @@ class Machine {
   std::vector<std::unique_ptr<GpioPort>> gpio_;
   std::vector<std::unique_ptr<Usart>> usart_;
   std::vector<std::unique_ptr<Spi>> spi_;
+  std::vector<std::unique_ptr<I2c>> i2c_;
   std::vector<std::unique_ptr<AbsentPeripheral>> absent_;
   std::vector<Mapped> mapped_;  // sorted by base
   Semihosting semihosting_;
