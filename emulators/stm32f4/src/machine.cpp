@@ -205,7 +205,7 @@ void Machine::load(const ElfImage& image) {
   std::memcpy(&sp, c.flash.data(), 4);
   std::memcpy(&reset, c.flash.data() + 4, 4);
   if ((reset & 1u) == 0) throw std::runtime_error(image.path + ": reset vector " + hex(reset) + " is not a Thumb address");
-  c.block_counts.clear();
+  c.clear_block_counts();
   uc_ctl_remove_cache(c.uc, 0, 0xFFFFFFFFull);
   c.set_reg(UC_ARM_REG_CONTROL, 0);
   c.set_reg(UC_ARM_REG_MSP, sp);

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "emulators/stm32f4/address_map.hpp"
@@ -49,22 +48,26 @@ struct Machine::Core : GuestMemory {
   }
   void set_reg(int id, uint32_t v) { uc_reg_write(uc, id, &v); }
 
-  // Thumb instructions in the block at [address, address + size).
+  // Thumb instructions in the block at [address, address + size), decoded
+  // once per block and kept in a direct-mapped cache (loops hit one entry).
   uint32_t instructions_in(uint32_t address, uint32_t size) {
     const uint64_t key = (uint64_t{address} << 32) | size;
-    auto it = block_counts.find(key);
-    if (it != block_counts.end()) return it->second;
-    std::vector<uint8_t> code(size);
+    BlockCount& slot = block_counts[(address >> 1) & (kBlockCacheSize - 1)];
+    if (slot.key == key) return slot.count;
     uint32_t n = 0;
-    if (uc_mem_read(uc, address, code.data(), size) == UC_ERR_OK) {
+    code_buffer.resize(size);
+    if (uc_mem_read(uc, address, code_buffer.data(), size) == UC_ERR_OK) {
       for (uint32_t off = 0; off + 1 < size;) {
-        const auto hw = static_cast<uint16_t>(code[off] | (code[off + 1] << 8));
+        const auto hw = static_cast<uint16_t>(code_buffer[off] | (code_buffer[off + 1] << 8));
         off += is_32bit_thumb(hw) ? 4 : 2;
         ++n;
       }
     }
-    block_counts.emplace(key, n);
+    slot = {key, n};
     return n;
+  }
+  void clear_block_counts() {
+    for (BlockCount& b : block_counts) b = {};
   }
 
   static void on_block(uc_engine*, uint64_t address, uint32_t size, void* user) {
@@ -135,7 +138,13 @@ struct Machine::Core : GuestMemory {
   std::vector<uint8_t> ccm = std::vector<uint8_t>(memory::kCcmBytes, 0);
   Region peripheral_region{this, memory::kPeripheralBase};
   Region ppb_region{this, memory::kPpbBase};
-  std::unordered_map<uint64_t, uint32_t> block_counts;
+  static constexpr size_t kBlockCacheSize = 8192;
+  struct BlockCount {
+    uint64_t key = 0;  // address << 32 | size; 0 never matches a block
+    uint32_t count = 0;
+  };
+  std::vector<BlockCount> block_counts = std::vector<BlockCount>(kBlockCacheSize);
+  std::vector<uint8_t> code_buffer;
   uint32_t block_pending = 0;
   uint64_t stop_cycle = kNever;         // stop before the block at or past this cycle
   uint64_t stop_cycle_target = kNever;  // the run's end

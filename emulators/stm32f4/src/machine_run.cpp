@@ -55,6 +55,7 @@ void Machine::execute_slice() {
   c.stopped_by_block_hook = false;
   c.block_pending = 0;
   const uint32_t start = pc();
+  ++core_starts_;
   const uc_err err = uc_emu_start(c.uc, start | 1u, 0xFFFFFFFFull, 0, 0);
   // The last block ran (a block hook stop discards the block before it runs).
   instructions_ += c.block_pending;

@@ -92,12 +92,13 @@ int main(int argc, char** argv) {
     const double sim_s = static_cast<double>(board.now_ps()) * 1e-12;
     std::fprintf(stderr,
                  "stm32f4-run: %llu instructions, %llu cycles (%llu asleep), %.6f s simulated at %lu Hz, "
-                 "%llu exceptions; %.3f s wall, %.1f MIPS, %.3fx real time\n",
+                 "%llu exceptions, %llu core starts; %.3f s wall, %.1f MIPS, %.3fx real time\n",
                  static_cast<unsigned long long>(board.instructions()),
                  static_cast<unsigned long long>(board.cycles()),
                  static_cast<unsigned long long>(board.sleep_cycles()), sim_s,
                  static_cast<unsigned long>(board.core_hz()),
-                 static_cast<unsigned long long>(board.exceptions_taken()), wall_s,
+                 static_cast<unsigned long long>(board.exceptions_taken()),
+                 static_cast<unsigned long long>(board.core_starts()), wall_s,
                  wall_s > 0 ? static_cast<double>(board.instructions()) / wall_s * 1e-6 : 0.0,
                  wall_s > 0 ? sim_s / wall_s : 0.0);
     for (const auto& a : board.absent_peripherals()) {

@@ -79,6 +79,8 @@ class Machine {
   uint64_t sleep_cycles() const { return sleep_cycles_; }
   uint32_t core_hz() const { return clock_.hz(); }
   uint64_t exceptions_taken() const { return exceptions_taken_; }
+  // Times the core was started (each return to the host costs a restart).
+  uint64_t core_starts() const { return core_starts_; }
 
   Usart& usart(int number);     // 1..6
   Spi& spi(int number);         // 1..3
@@ -148,6 +150,7 @@ class Machine {
   uint64_t instructions_ = 0;
   uint64_t sleep_cycles_ = 0;
   uint64_t exceptions_taken_ = 0;
+  uint64_t core_starts_ = 0;
   bool sleeping_ = false;
   bool event_register_ = false;
   bool loaded_ = false;
