@@ -5,6 +5,7 @@
 # after it). The image folder is RIG_BOARD_IMAGES_DIR (a CMake cache
 # variable, overridden by the environment variable of the same name).
 add_executable(emulator_stm32f4_tests
+  advanced_timer_test.cpp
   dwt_test.cpp
   elf_image_test.cpp
   gpio_test.cpp

@@ -2,7 +2,8 @@
 // board-smoke passes every check (twice, byte-identical, with a line typed
 // into USART1 once it listens, echoed through the RXNE interrupt path) and
 // board-fault ends in the fault handler with status 70. The STM32F4 blocks
-// without a model yet (I2C1, CAN1, TIM1, DCMI, DMA2) are declared absent,
+// without a model yet (CAN1, DCMI, DMA2) and I2C1 (whose check expects no
+// bus at all: a modelled bus without a device NACKs) are declared absent,
 // which is what the smoke firmware's "no peripheral model" checks expect.
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ struct ImageRun {
 
 ImageRun run_image(const std::string& path, bool type_ping) {
   MachineConfig cfg;
-  cfg.absent = {"I2C1", "CAN1", "TIM1", "DCMI", "DMA2"};
+  cfg.absent = {"I2C1", "CAN1", "DCMI", "DMA2"};
   Machine m(cfg);
   m.load(read_elf(path));
   ImageRun r{};

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "emulators/stm32f4/absent_peripheral.hpp"
+#include "emulators/stm32f4/advanced_timer.hpp"
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/gpio.hpp"
 #include "emulators/stm32f4/i2c.hpp"
@@ -85,6 +86,7 @@ class Machine {
   Usart& usart(int number);     // 1..6
   Spi& spi(int number);         // 1..3
   I2c& i2c(int number);         // 1..3
+  AdvancedTimer& tim1() { return tim1_; }
   GpioPort& gpio(int port);     // 0 = A .. 8 = I
   Rcc& rcc() { return rcc_; }
   Nvic& nvic() { return nvic_; }
@@ -135,6 +137,7 @@ class Machine {
   SysTick systick_;
   Dwt dwt_;
   SystemControl scs_;
+  AdvancedTimer tim1_;
   std::vector<std::unique_ptr<GpioPort>> gpio_;
   std::vector<std::unique_ptr<Usart>> usart_;
   std::vector<std::unique_ptr<Spi>> spi_;
