@@ -19,6 +19,7 @@ Machine::Machine(MachineConfig config)
       dwt_(clock_),
       scs_(nvic_, systick_, dwt_),
       tim1_(clock_, rcc_),
+      can1_(clock_, rcc_, nvic_),
       core_(std::make_unique<Core>(*this)) {
   Core& c = *core_;
   if (uc_open(UC_ARCH_ARM, UC_MODE_THUMB, &c.uc) != UC_ERR_OK) throw std::runtime_error("uc_open failed");
@@ -57,6 +58,7 @@ Machine::Machine(MachineConfig config)
   map_peripheral(scs::kBase, scs::kSize, &scs_);
   map_peripheral(dwt::kBase, 0x1000, &dwt_);
   map_peripheral(tim::kTim1Base, 0x400, &tim1_);
+  map_peripheral(bxcan::kCan1Base, 0x400, &can1_);
   for (int p = 0; p < gpio::kPorts; ++p) {
     gpio_.push_back(std::make_unique<GpioPort>(p, clock_, rcc_));
     map_peripheral(gpio::kPortABase + gpio::kStride * static_cast<uint32_t>(p), gpio::kStride, gpio_.back().get());
@@ -221,6 +223,7 @@ void Machine::advance_models() {
   for (auto& s : spi_) s->advance();
   for (auto& i : i2c_) i->advance();
   tim1_.advance();
+  can1_.advance();
 }
 
 uint64_t Machine::next_event_ps() const {
@@ -231,6 +234,7 @@ uint64_t Machine::next_event_ps() const {
   for (const auto& s : spi_) next = std::min(next, s->next_event_ps());
   for (const auto& i : i2c_) next = std::min(next, i->next_event_ps());
   next = std::min(next, tim1_.next_event_ps());
+  next = std::min(next, can1_.next_event_ps());
   return next;
 }
 

@@ -6,6 +6,7 @@
 # variable, overridden by the environment variable of the same name).
 add_executable(emulator_stm32f4_tests
   advanced_timer_test.cpp
+  bxcan_test.cpp
   dwt_test.cpp
   elf_image_test.cpp
   gpio_test.cpp

@@ -22,6 +22,7 @@
 
 #include "emulators/stm32f4/absent_peripheral.hpp"
 #include "emulators/stm32f4/advanced_timer.hpp"
+#include "emulators/stm32f4/bxcan.hpp"
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/gpio.hpp"
 #include "emulators/stm32f4/i2c.hpp"
@@ -87,6 +88,7 @@ class Machine {
   Spi& spi(int number);         // 1..3
   I2c& i2c(int number);         // 1..3
   AdvancedTimer& tim1() { return tim1_; }
+  BxCan& can1() { return can1_; }
   GpioPort& gpio(int port);     // 0 = A .. 8 = I
   Rcc& rcc() { return rcc_; }
   Nvic& nvic() { return nvic_; }
@@ -138,6 +140,7 @@ class Machine {
   Dwt dwt_;
   SystemControl scs_;
   AdvancedTimer tim1_;
+  BxCan can1_;
   std::vector<std::unique_ptr<GpioPort>> gpio_;
   std::vector<std::unique_ptr<Usart>> usart_;
   std::vector<std::unique_ptr<Spi>> spi_;
