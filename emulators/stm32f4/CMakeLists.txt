@@ -6,6 +6,8 @@ find_path(UNICORN_INCLUDE_DIR unicorn/unicorn.h REQUIRED)
 
 add_library(emulator_stm32f4 STATIC
   src/address_map.cpp
+  src/dcmi.cpp
+  src/dma.cpp
   src/bxcan.cpp
   src/advanced_timer.cpp
   src/dwt.cpp

@@ -59,6 +59,10 @@ Machine::Machine(MachineConfig config)
   map_peripheral(dwt::kBase, 0x1000, &dwt_);
   map_peripheral(tim::kTim1Base, 0x400, &tim1_);
   map_peripheral(bxcan::kCan1Base, 0x400, &can1_);
+  dma2_ = std::make_unique<Dma2>(rcc_, nvic_, *core_);
+  dcmi_ = std::make_unique<Dcmi>(clock_, rcc_, nvic_, *dma2_);
+  map_peripheral(dma::kDma2Base, 0x400, dma2_.get());
+  map_peripheral(dcmi::kBase, 0x400, dcmi_.get());
   for (int p = 0; p < gpio::kPorts; ++p) {
     gpio_.push_back(std::make_unique<GpioPort>(p, clock_, rcc_));
     map_peripheral(gpio::kPortABase + gpio::kStride * static_cast<uint32_t>(p), gpio::kStride, gpio_.back().get());
@@ -224,6 +228,7 @@ void Machine::advance_models() {
   for (auto& i : i2c_) i->advance();
   tim1_.advance();
   can1_.advance();
+  dcmi_->advance();
 }
 
 uint64_t Machine::next_event_ps() const {
@@ -235,6 +240,7 @@ uint64_t Machine::next_event_ps() const {
   for (const auto& i : i2c_) next = std::min(next, i->next_event_ps());
   next = std::min(next, tim1_.next_event_ps());
   next = std::min(next, can1_.next_event_ps());
+  next = std::min(next, dcmi_->next_event_ps());
   return next;
 }
 

@@ -7,6 +7,7 @@
 add_executable(emulator_stm32f4_tests
   advanced_timer_test.cpp
   bxcan_test.cpp
+  dcmi_dma_test.cpp
   dwt_test.cpp
   elf_image_test.cpp
   gpio_test.cpp

@@ -1,10 +1,9 @@
 // The board images scripts/board-size.sh builds, run in the emulator:
 // board-smoke passes every check (twice, byte-identical, with a line typed
 // into USART1 once it listens, echoed through the RXNE interrupt path) and
-// board-fault ends in the fault handler with status 70. The STM32F4 blocks
-// without a model yet (DCMI, DMA2) and I2C1 (whose check expects no
-// bus at all: a modelled bus without a device NACKs) are declared absent,
-// which is what the smoke firmware's "no peripheral model" checks expect.
+// board-fault ends in the fault handler with status 70. I2C1 is declared
+// absent: the smoke firmware's I2C check expects no bus at all (a timeout, as
+// under QEMU), while the I2C model without a device NACKs the address.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -33,7 +32,7 @@ struct ImageRun {
 
 ImageRun run_image(const std::string& path, bool type_ping) {
   MachineConfig cfg;
-  cfg.absent = {"I2C1", "DCMI", "DMA2"};
+  cfg.absent = {"I2C1"};
   Machine m(cfg);
   m.load(read_elf(path));
   ImageRun r{};
@@ -73,6 +72,7 @@ TEST(Stm32f4BoardImages, BoardSmokePassesEveryCheckTwiceIdentically) {
   EXPECT_NE(a.out.find("uart rx: 4 byte(s): 'ping'"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find("i2c: read without a peripheral model -> timeout"), std::string::npos);
   EXPECT_NE(a.out.find("can: init failures 0, send -> ok"), std::string::npos) << a.out;  // the bxCAN model
+  EXPECT_NE(a.out.find("PASS: camera: 32x24 frames fit the pool"), std::string::npos);      // DCMI + DMA2 armed
   EXPECT_NE(a.usart1.find("board-smoke: hello from USART1 (interrupt-driven TX)\r\n"), std::string::npos) << a.usart1;
   EXPECT_NE(a.usart1.find("board-smoke: echo ping\r\n"), std::string::npos) << a.usart1;
 

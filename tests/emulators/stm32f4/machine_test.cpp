@@ -249,13 +249,13 @@ std::string error_of(uint32_t address, bool write) {
 }
 
 TEST(Stm32f4Machine, AnUnmodelledPeripheralStopsTheRunNamingIt) {
-  const std::string e = error_of(0x50050000u, false);
-  EXPECT_NE(e.find("read of 0x50050000"), std::string::npos) << e;
-  EXPECT_NE(e.find("DCMI"), std::string::npos) << e;
+  const std::string e = error_of(0x40000000u, false);
+  EXPECT_NE(e.find("read of 0x40000000"), std::string::npos) << e;
+  EXPECT_NE(e.find("TIM2"), std::string::npos) << e;
   EXPECT_NE(e.find("not modelled"), std::string::npos) << e;
   EXPECT_NE(e.find("0x08000200"), std::string::npos) << e;  // the block holding the access
-  const std::string w = error_of(0x50050000u, true);
-  EXPECT_NE(w.find("write to 0x50050000"), std::string::npos) << w;
+  const std::string w = error_of(0x40000000u, true);
+  EXPECT_NE(w.find("write to 0x40000000"), std::string::npos) << w;
 }
 
 TEST(Stm32f4Machine, AReservedAddressIsNoPeripheral) {

@@ -23,6 +23,8 @@
 #include "emulators/stm32f4/absent_peripheral.hpp"
 #include "emulators/stm32f4/advanced_timer.hpp"
 #include "emulators/stm32f4/bxcan.hpp"
+#include "emulators/stm32f4/dcmi.hpp"
+#include "emulators/stm32f4/dma.hpp"
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/gpio.hpp"
 #include "emulators/stm32f4/i2c.hpp"
@@ -89,6 +91,8 @@ class Machine {
   I2c& i2c(int number);         // 1..3
   AdvancedTimer& tim1() { return tim1_; }
   BxCan& can1() { return can1_; }
+  Dma2& dma2() { return *dma2_; }
+  Dcmi& dcmi() { return *dcmi_; }
   GpioPort& gpio(int port);     // 0 = A .. 8 = I
   Rcc& rcc() { return rcc_; }
   Nvic& nvic() { return nvic_; }
@@ -149,6 +153,8 @@ class Machine {
   std::vector<Mapped> mapped_;  // sorted by base
   Semihosting semihosting_;
   std::unique_ptr<Core> core_;
+  std::unique_ptr<Dma2> dma2_;  // writes guest memory through the core
+  std::unique_ptr<Dcmi> dcmi_;
 
   RunState state_ = RunState::running;
   int exit_status_ = 0;
