@@ -44,7 +44,7 @@ TEST(Stm32f4Machine, CountsEveryThumbInstructionIncludingThoseAnItBlockSkips) {
 // SysTick every 1 ms at 16 MHz; the main loop sleeps in WFI until the
 // handler has counted ten ticks; r2 (stacked on entry) must survive the
 // handler's clobbering.
-Program systick_program() {
+Program systick_program(bool use_wfe = false) {
   Program p;
   p.label("reset");
   p.ldr_const(0, 0xE000E010u);
@@ -57,7 +57,8 @@ Program systick_program() {
   p.ldr_const(5, 0x20000000u);
   p.movs(2, 0x55);
   p.label("loop");
-  p.wfi();
+  if (use_wfe) p.wfe();
+  else p.wfi();
   p.ldr(3, 5, 0);
   p.cmp(3, 10);
   p.bne("loop");
@@ -91,6 +92,20 @@ TEST(Stm32f4Machine, SysTickInterruptsWakeWfiAndReturnRestoresTheFrame) {
   // Sleeping skipped the time: nearly all cycles were asleep.
   EXPECT_GT(m.sleep_cycles(), 159'000u);
   EXPECT_LT(m.instructions(), 1000u);
+}
+
+// WFE comes back from Unicorn as an invalid instruction with PC past it; it
+// sleeps the same way, except that the event register set by each exception
+// return lets one WFE fall through.
+TEST(Stm32f4Machine, WfeSleepsUntilTheNextInterruptToo) {
+  Program p = systick_program(true);
+  Machine m;
+  ASSERT_EQ(run(m, p), RunState::exited) << m.error();
+  EXPECT_EQ(m.exit_status(), 0);
+  EXPECT_EQ(m.exceptions_taken(), 10u);
+  EXPECT_GE(m.now_ps(), 10'000'000'000ull);
+  EXPECT_LE(m.now_ps(), 10'010'000'000ull);
+  EXPECT_GT(m.sleep_cycles(), 159'000u);
 }
 
 TEST(Stm32f4Machine, RunningInQuantaGivesTheSameRunAsOneGo) {

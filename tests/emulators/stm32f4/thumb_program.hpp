@@ -31,6 +31,7 @@ class Program {
   void lsls(int rd, int rm, int imm5) { h(imm5 << 6 | rm << 3 | rd); }
   void bx_lr() { h(0x4770); }
   void wfi() { h(0xBF30); }
+  void wfe() { h(0xBF20); }
   void isb() { w(0xF3BF8F6Fu); }  // ends the translated block: pending interrupts are taken
   void nop() { h(0xBF00); }
   void it_eq() { h(0xBF08); }  // IT EQ: one conditional instruction follows
