@@ -47,6 +47,28 @@ ElfImage parse_elf(const std::vector<uint8_t>& f, const std::string& path) {
     img.segments.push_back(std::move(s));
   }
   if (img.segments.empty()) throw bad("no PT_LOAD segment");
+  // Symbols (optional): SHT_SYMTAB and the string table it links to.
+  const uint32_t shoff = u32(f, 32);
+  const uint16_t shentsize = u16(f, 46);
+  const uint16_t shnum = u16(f, 48);
+  if (shoff != 0 && shentsize >= 40 && uint64_t{shoff} + uint64_t{shentsize} * shnum <= f.size()) {
+    for (uint16_t i = 0; i < shnum; ++i) {
+      const size_t sh = shoff + size_t{shentsize} * i;
+      if (u32(f, sh + 4) != 2) continue;  // SHT_SYMTAB
+      const uint32_t off = u32(f, sh + 16), size = u32(f, sh + 20), link = u32(f, sh + 24);
+      if (link >= shnum || uint64_t{off} + size > f.size()) throw bad("symbol table past the end of the file");
+      const size_t strsh = shoff + size_t{shentsize} * link;
+      const uint32_t stroff = u32(f, strsh + 16), strsize = u32(f, strsh + 20);
+      if (uint64_t{stroff} + strsize > f.size()) throw bad("string table past the end of the file");
+      for (uint32_t e = off; e + 16 <= off + size; e += 16) {
+        const uint32_t name = u32(f, e);
+        if (name == 0 || name >= strsize) continue;
+        const char* str = reinterpret_cast<const char*>(f.data() + stroff + name);
+        const size_t len = strnlen(str, strsize - name);
+        img.symbols.emplace(std::string(str, len), u32(f, e + 4));
+      }
+    }
+  }
   return img;
 }
 

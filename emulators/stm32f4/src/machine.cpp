@@ -209,6 +209,25 @@ void Machine::load(const ElfImage& image) {
     std::fill(mem->begin() + static_cast<long>(off + s.bytes.size()),
               mem->begin() + static_cast<long>(off + s.memory_bytes), uint8_t{0});
   }
+  const auto bottom = image.symbols.find("__stack_bottom");
+  const auto top = image.symbols.find("__stack_top");
+  stack_bottom_ = stack_top_ = 0;
+  if (bottom != image.symbols.end() && top != image.symbols.end() && bottom->second < top->second) {
+    std::vector<uint8_t>* mem = nullptr;
+    uint32_t base = 0;
+    if (bottom->second >= memory::kSramBase && top->second <= memory::kSramBase + memory::kSramBytes) {
+      mem = &c.sram;
+      base = memory::kSramBase;
+    } else if (bottom->second >= memory::kCcmBase && top->second <= memory::kCcmBase + memory::kCcmBytes) {
+      mem = &c.ccm;
+      base = memory::kCcmBase;
+    }
+    if (mem != nullptr) {
+      stack_bottom_ = bottom->second & ~3u;
+      stack_top_ = top->second & ~3u;
+      for (uint32_t a = stack_bottom_; a < stack_top_; a += 4) std::memcpy(mem->data() + (a - base), &kStackPaint, 4);
+    }
+  }
   uint32_t sp, reset;
   std::memcpy(&sp, c.flash.data(), 4);
   std::memcpy(&reset, c.flash.data() + 4, 4);
@@ -219,6 +238,14 @@ void Machine::load(const ElfImage& image) {
   c.set_reg(UC_ARM_REG_MSP, sp);
   c.set_reg(UC_ARM_REG_PC, reset);
   loaded_ = true;
+}
+
+uint32_t Machine::stack_high_water_bytes() const {
+  for (uint32_t a = stack_bottom_; a < stack_top_; a += 4) {
+    uint32_t w = 0;
+    if (!core_->read(a, &w, 4) || w != kStackPaint) return stack_top_ - a;
+  }
+  return 0;
 }
 
 void Machine::advance_models() {

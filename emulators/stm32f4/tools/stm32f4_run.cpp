@@ -101,6 +101,11 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(board.core_starts()), wall_s,
                  wall_s > 0 ? static_cast<double>(board.instructions()) / wall_s * 1e-6 : 0.0,
                  wall_s > 0 ? sim_s / wall_s : 0.0);
+    if (board.stack_bytes() > 0) {
+      std::fprintf(stderr, "stm32f4-run: stack high-water mark %lu of %lu bytes\n",
+                   static_cast<unsigned long>(board.stack_high_water_bytes()),
+                   static_cast<unsigned long>(board.stack_bytes()));
+    }
     for (const auto& a : board.absent_peripherals()) {
       std::fprintf(stderr, "stm32f4-run: absent %s: %llu read(s), %llu write(s)\n", std::string(a->name()).c_str(),
                    static_cast<unsigned long long>(a->reads()), static_cast<unsigned long long>(a->writes()));

@@ -28,6 +28,7 @@ struct ImageRun {
   int status;
   std::string error, out, err, usart1;
   uint64_t instructions, now_ps;
+  uint32_t stack_used, stack_size;
 };
 
 ImageRun run_image(const std::string& path, bool type_ping) {
@@ -54,6 +55,8 @@ ImageRun run_image(const std::string& path, bool type_ping) {
   r.error = m.error();
   r.instructions = m.instructions();
   r.now_ps = m.now_ps();
+  r.stack_used = m.stack_high_water_bytes();
+  r.stack_size = m.stack_bytes();
   return r;
 }
 
@@ -76,11 +79,17 @@ TEST(Stm32f4BoardImages, BoardSmokePassesEveryCheckTwiceIdentically) {
   EXPECT_NE(a.usart1.find("board-smoke: hello from USART1 (interrupt-driven TX)\r\n"), std::string::npos) << a.usart1;
   EXPECT_NE(a.usart1.find("board-smoke: echo ping\r\n"), std::string::npos) << a.usart1;
 
+  // The linker script's stack symbols were found and the stack was used, not overrun.
+  EXPECT_GT(a.stack_size, 0u);
+  EXPECT_GT(a.stack_used, 64u);
+  EXPECT_LT(a.stack_used, a.stack_size);
+
   const ImageRun b = run_image(path, true);
   EXPECT_EQ(b.out, a.out);
   EXPECT_EQ(b.usart1, a.usart1);
   EXPECT_EQ(b.instructions, a.instructions);
   EXPECT_EQ(b.now_ps, a.now_ps);
+  EXPECT_EQ(b.stack_used, a.stack_used);
 }
 
 TEST(Stm32f4BoardImages, BoardFaultEndsInTheFaultHandler) {

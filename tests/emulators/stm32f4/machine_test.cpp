@@ -83,7 +83,13 @@ Program systick_program(bool use_wfe = false) {
 TEST(Stm32f4Machine, SysTickInterruptsWakeWfiAndReturnRestoresTheFrame) {
   Program p = systick_program();
   Machine m;
-  ASSERT_EQ(run(m, p), RunState::exited) << m.error();
+  auto image = p.image();
+  image.symbols = {{"__stack_bottom", 0x2001F000u}, {"__stack_top", 0x20020000u}};
+  m.load(image);
+  ASSERT_EQ(m.run_until_us(kOneSecondUs), RunState::exited) << m.error();
+  // The main loop uses no stack; each SysTick entry pushes one 8-word frame.
+  EXPECT_EQ(m.stack_bytes(), 4096u);
+  EXPECT_EQ(m.stack_high_water_bytes(), 32u);
   EXPECT_EQ(m.exit_status(), 0);
   EXPECT_EQ(m.exceptions_taken(), 10u);
   // The tenth tick is at 10 ms (16000 cycles each); exit follows within a few instructions.

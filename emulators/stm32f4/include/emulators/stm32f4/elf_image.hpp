@@ -2,6 +2,7 @@
 // A 32-bit little-endian ARM ELF executable as a list of PT_LOAD segments
 // at their load (physical) addresses: what a flash programmer writes.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ElfImage {
   std::string path;
   uint32_t entry = 0;
   std::vector<LoadSegment> segments;
+  std::map<std::string, uint32_t> symbols;  // from .symtab, when the file has one
 };
 
 // Throws std::runtime_error naming the file and what is wrong with it.

@@ -66,7 +66,9 @@ class Machine {
 
   // Loads the image and resets the core: SP and PC from the vector table at
   // 0 (the flash alias). Throws std::runtime_error on a segment outside
-  // flash, SRAM and CCM.
+  // flash, SRAM and CCM. When the image has __stack_bottom and __stack_top
+  // (hal/stm32f4/stm32f407vg.ld), the stack is painted with kStackPaint so
+  // that stack_high_water_bytes() can measure it.
   void load(const ElfImage& image);
 
   // Runs until simulated time reaches t_ps (or the image exits or errs).
@@ -83,6 +85,11 @@ class Machine {
   uint64_t sleep_cycles() const { return sleep_cycles_; }
   uint32_t core_hz() const { return clock_.hz(); }
   uint64_t exceptions_taken() const { return exceptions_taken_; }
+  static constexpr uint32_t kStackPaint = 0xA5A5A5A5u;
+  // Bytes of the painted stack ever written (0 when the image has no stack
+  // symbols), and the stack's size.
+  uint32_t stack_high_water_bytes() const;
+  uint32_t stack_bytes() const { return stack_top_ - stack_bottom_; }
   // Times the core was started (each return to the host costs a restart).
   uint64_t core_starts() const { return core_starts_; }
 
@@ -166,6 +173,7 @@ class Machine {
   bool sleeping_ = false;
   bool event_register_ = false;
   bool loaded_ = false;
+  uint32_t stack_bottom_ = 0, stack_top_ = 0;
   std::vector<int> active_stack_;
   std::vector<AccessNote> notes_;
   void note(uint32_t address, const std::string& peripheral, const std::string& text);  // nesting order of the active exceptions
