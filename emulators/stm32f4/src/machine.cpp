@@ -45,6 +45,7 @@ Machine::Machine(MachineConfig config)
   uc_hook h;
   uc_hook_add(c.uc, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(Core::on_block), &c, 1, 0);
   uc_hook_add(c.uc, &h, UC_HOOK_INTR, reinterpret_cast<void*>(Core::on_interrupt), &c, 1, 0);
+  if (config_.exact_pc) uc_hook_add(c.uc, &h, UC_HOOK_CODE, reinterpret_cast<void*>(Core::on_instruction), &c, 1, 0);
   uc_hook_add(c.uc, &h, UC_HOOK_MEM_INVALID, reinterpret_cast<void*>(Core::on_invalid_memory), &c, 1, 0);
 
   rcc_.on_clock_change([this](const ClockTreeHz& t) {
@@ -135,11 +136,11 @@ void Machine::fail(const std::string& message) {
 }
 
 void Machine::access_error(uint32_t address, bool write, const std::string& peripheral, const std::string& why) {
-  // PC is not kept up to date inside memory callbacks (Unicorn 2.0.1): the
-  // block's first instruction and its end bound the access.
-  const uint32_t start = core_->last_block;
+  // PC is not kept up to date inside memory callbacks (Unicorn 2.0.1): without
+  // the code hook (exact_pc) the access is named by the block holding it.
   char buf[96];
-  std::snprintf(buf, sizeof buf, " at PC in the block from 0x%08x", start);
+  if (config_.exact_pc) std::snprintf(buf, sizeof buf, " at PC 0x%08x", core_->last_pc);
+  else std::snprintf(buf, sizeof buf, " at PC in the block from 0x%08x", core_->last_block);
   fail(std::string(write ? "write to " : "read of ") + hex(address) + buf + ": " + peripheral + ": " + why);
 }
 
@@ -151,7 +152,7 @@ void Machine::note(uint32_t address, const std::string& peripheral, const std::s
       return;
     }
   }
-  notes_.push_back({full, address, core_->last_block, 1});
+  notes_.push_back({full, address, config_.exact_pc ? core_->last_pc : core_->last_block, 1});
 }
 
 uint64_t Machine::mmio_read(uint32_t address, unsigned size) {

@@ -92,6 +92,10 @@ struct Machine::Core : GuestMemory {
     c.block_pending = c.instructions_in(static_cast<uint32_t>(address), size);
   }
 
+  static void on_instruction(uc_engine*, uint64_t address, uint32_t, void* user) {
+    static_cast<Core*>(user)->last_pc = static_cast<uint32_t>(address);
+  }
+
   static void on_interrupt(uc_engine* uc_, uint32_t intno, void* user) {
     Core& c = *static_cast<Core*>(user);
     c.interrupt = intno;
@@ -154,6 +158,7 @@ struct Machine::Core : GuestMemory {
   bool stopped_by_block_hook = false;
   int64_t interrupt = -1;
   uint32_t last_block = 0;
+  uint32_t last_pc = 0;  // with MachineConfig::exact_pc
 };
 
 }  // namespace emulators::stm32f4

@@ -1,6 +1,6 @@
 // stm32f4-run: runs an STM32F407 board image in the emulator.
 //
-//   stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]...
+//   stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]
 //
 // Semihosting output goes to stdout/stderr as the image writes it; a USART
 // named with --usart N=stdout has its TX bytes written to stdout. At the end
@@ -23,11 +23,12 @@ namespace {
 int usage(const char* why) {
   std::fprintf(stderr,
                "stm32f4-run: %s\n"
-               "usage: stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]...\n"
+               "usage: stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]\n"
                "  --max-sim-s S     stop after S simulated seconds (default 10), exit status 124\n"
                "  --usart N=stdout  write USART N's (1..6) transmitted bytes to stdout\n"
                "  --absent NAME     treat the RM0090 block NAME (I2C1, CAN1, TIM1, DCMI, DMA2, ...) as\n"
-               "                    not bonded out: reads 0, writes dropped, accesses counted\n",
+               "                    not bonded out: reads 0, writes dropped, accesses counted\n"
+               "  --exact-pc        name the exact instruction of an access error (slower)\n",
                why);
   return 2;
 }
@@ -60,6 +61,8 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (v == nullptr) return usage("--absent needs a block name");
       config.absent.emplace_back(v);
+    } else if (a == "--exact-pc") {
+      config.exact_pc = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (image_path.empty()) {
@@ -111,8 +114,9 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(a->reads()), static_cast<unsigned long long>(a->writes()));
     }
     for (const AccessNote& n : board.access_notes()) {
-      std::fprintf(stderr, "stm32f4-run: note: %s (%llu time(s), first at 0x%08x in the block from 0x%08x)\n",
-                   n.text.c_str(), static_cast<unsigned long long>(n.count), n.first_address, n.first_block_pc);
+      std::fprintf(stderr, "stm32f4-run: note: %s (%llu time(s), first at 0x%08x %s 0x%08x)\n", n.text.c_str(),
+                   static_cast<unsigned long long>(n.count), n.first_address,
+                   config.exact_pc ? "by the instruction at" : "in the block from", n.first_block_pc);
     }
     switch (st) {
       case RunState::exited: return board.exit_status();

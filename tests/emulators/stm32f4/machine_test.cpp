@@ -257,14 +257,16 @@ TEST(Stm32f4Machine, UndefinedInstructionEscalatesToHardFaultWithUndefInstr) {
   EXPECT_EQ(m.exit_status(), 0);
 }
 
-std::string error_of(uint32_t address, bool write) {
+std::string error_of(uint32_t address, bool write, bool exact_pc = false) {
   Program p;
   p.label("reset");
   p.ldr_const(0, address);
   if (write) p.str(1, 0, 0);
   else p.ldr(1, 0, 0);
   p.exit_ok();
-  Machine m;
+  emulators::stm32f4::MachineConfig cfg;
+  cfg.exact_pc = exact_pc;
+  Machine m(cfg);
   EXPECT_EQ(run(m, p), RunState::error);
   return m.error();
 }
@@ -277,6 +279,11 @@ TEST(Stm32f4Machine, AnUnmodelledPeripheralStopsTheRunNamingIt) {
   EXPECT_NE(e.find("0x08000200"), std::string::npos) << e;  // the block holding the access
   const std::string w = error_of(0x40000000u, true);
   EXPECT_NE(w.find("write to 0x40000000"), std::string::npos) << w;
+}
+
+TEST(Stm32f4Machine, ExactPcNamesTheInstruction) {
+  const std::string e = error_of(0x40000000u, false, true);
+  EXPECT_NE(e.find("at PC 0x08000202"), std::string::npos) << e;  // the LDR after the literal load
 }
 
 TEST(Stm32f4Machine, AReservedAddressIsNoPeripheral) {

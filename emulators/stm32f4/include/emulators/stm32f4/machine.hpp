@@ -44,10 +44,14 @@ struct MachineConfig {
   // writes dropped, accesses counted (absent_peripherals()). A block with a
   // model loses it for the run.
   std::vector<std::string> absent;
+  // Track the PC of every instruction (a code hook, 10-25 % slower) so that
+  // an access error names the exact instruction instead of its block.
+  bool exact_pc = false;
 };
 
 // A note a model left on an access it served (see Peripheral): counted per
-// distinct text, with the first occurrence's address and block.
+// distinct text, with the first occurrence's address and block (or, with
+// MachineConfig::exact_pc, its instruction).
 struct AccessNote {
   std::string text;
   uint32_t first_address;
