@@ -82,7 +82,17 @@ void Machine::execute_slice() {
         }
         return;
       }
-      case kExcpSwi: nvic_.set_pending(exc::svcall); return;  // PC is past the SVC: the return address
+      case kExcpSwi:
+        // PC is past the SVC: the return address. An SVC that cannot preempt
+        // (masked, or inside a handler of equal or higher priority)
+        // escalates to HardFault (ARMv7-M B1.5.4).
+        if (nvic_.group_priority(nvic_.priority(exc::svcall)) < execution_priority()) {
+          nvic_.set_pending(exc::svcall);
+        } else {
+          scs_.record_fault(0, true);
+          enter_exception(exc::hard_fault, now_pc);
+        }
+        return;
       case kExcpUdef: raise_fault(scs::kCfsrUndefInstr, now_pc, "undefined instruction"); return;
       case kExcpInvState: raise_fault(scs::kCfsrInvState, now_pc, "invalid state"); return;
       case kExcpNoCp: raise_fault(scs::kCfsrNoCp, now_pc, "coprocessor access"); return;

@@ -230,6 +230,42 @@ TEST(Stm32f4Machine, PendingInterruptsRunInPriorityOrderOnceUnmasked) {
   EXPECT_EQ(m.exceptions_taken(), 2u);
 }
 
+// SVC enters its handler and returns after the SVC; under PRIMASK it cannot
+// preempt and escalates to HardFault.
+TEST(Stm32f4Machine, SvcRunsItsHandlerOrEscalatesWhenMasked) {
+  for (bool masked : {false, true}) {
+    Program p;
+    p.label("reset");
+    if (masked) p.cpsid_i();
+    p.movs(4, 0);
+    p.svc(0);
+    p.cmp(4, 1);  // the handler set r4 = 1 (callee-saved: not in the frame)
+    p.bne("fail");
+    p.exit_ok();
+    p.label("fail");
+    p.exit_fail();
+    p.pool();
+    p.label("svc");
+    p.movs(4, 1);
+    p.bx_lr();
+    p.label("hardfault");
+    p.movs(0, 0x18);
+    p.ldr_const(1, 0x20024);  // a third reason: exit status 1, told apart by the state below
+    p.bkpt_semihost();
+    p.pool();
+    p.set_vector(11, "svc");
+    p.set_vector(3, "hardfault");
+    Machine m;
+    ASSERT_EQ(run(m, p), RunState::exited) << m.error();
+    EXPECT_EQ(m.exit_status(), masked ? 1 : 0);
+    EXPECT_EQ(m.exceptions_taken(), 1u);
+    uint32_t hfsr = 0;
+    std::string why;
+    ASSERT_TRUE(m.system_control().read(emulators::stm32f4::scs::HFSR, 4, hfsr, why));
+    EXPECT_EQ(hfsr != 0, masked);
+  }
+}
+
 TEST(Stm32f4Machine, UndefinedInstructionEscalatesToHardFaultWithUndefInstr) {
   Program p;
   p.label("reset");

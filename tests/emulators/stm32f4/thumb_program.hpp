@@ -38,6 +38,7 @@ class Program {
   void cpsid_i() { h(0xB672); }
   void cpsie_i() { h(0xB662); }
   void udf() { h(0xDE00); }
+  void svc(int imm8) { h(0xDF00 | imm8); }
   void bkpt_semihost() { h(0xBEAB); }
   void push_lr() { h(0xB500); }
   void pop_pc() { h(0xBD00); }
