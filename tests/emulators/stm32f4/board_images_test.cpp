@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/machine.hpp"
@@ -90,6 +91,76 @@ TEST(Stm32f4BoardImages, BoardSmokePassesEveryCheckTwiceIdentically) {
   EXPECT_EQ(b.instructions, a.instructions);
   EXPECT_EQ(b.now_ps, a.now_ps);
   EXPECT_EQ(b.stack_used, a.stack_used);
+}
+
+// A register-file stand-in for the MPU6050 on I2C1 (address 0x68): the first
+// byte written sets the register pointer, later ones store and advance it,
+// reads return and advance it; DEVICE_RESET leaves PWR_MGMT_1 at 0x40; the
+// sample registers change with every transaction so the FC never sees a
+// stuck sensor. It records the length of each read transaction.
+class ImuRegisters : public I2cBusDevices {
+ public:
+  std::vector<size_t> read_lengths;
+  uint8_t regs[256] = {};
+  ImuRegisters() { regs[0x75] = 0x68; }
+  bool address(uint8_t a, bool read, uint64_t) override {
+    if (a != 0x68) return false;
+    reading_ = read;
+    first_ = !read;
+    count_ = 0;
+    ++transactions_;
+    return true;
+  }
+  bool write(uint8_t b, uint64_t) override {
+    if (first_) {
+      ptr_ = b;
+      first_ = false;
+      return true;
+    }
+    regs[ptr_] = (ptr_ == 0x6B && (b & 0x80)) ? 0x40 : b;
+    ++ptr_;
+    return true;
+  }
+  uint8_t read(uint64_t) override {
+    ++count_;
+    const uint8_t reg = ptr_++;
+    if (reg >= 0x3B && reg <= 0x48) return static_cast<uint8_t>(transactions_ * 7 + reg);
+    return regs[reg];
+  }
+  void read_acked(bool, uint64_t) override {}
+  void stop(uint64_t) override {
+    if (reading_) read_lengths.push_back(count_);
+    reading_ = false;
+  }
+
+ private:
+  uint8_t ptr_ = 0;
+  bool first_ = false, reading_ = false;
+  size_t count_ = 0;
+  uint32_t transactions_ = 0;
+};
+
+// The port's I2C master driver in the flight image against the I2C1 model:
+// the FC identifies, resets and configures the IMU and then reads its
+// 14-byte sample bursts.
+TEST(Stm32f4BoardImages, FcFirmwareFindsAndReadsItsImuOverI2c1) {
+  const std::string path = image("fc-firmware.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  Machine m;
+  m.load(read_elf(path));
+  ImuRegisters imu;
+  m.i2c(1).attach(&imu);
+  std::string usart3;
+  m.usart(3).on_tx([&](const TxByte& b) { usart3 += static_cast<char>(b.byte); });
+  const RunState st = m.run_until_us(400'000);
+  ASSERT_EQ(st, RunState::running) << m.error();
+  EXPECT_NE(usart3.find("fc: boot imu=ok"), std::string::npos) << usart3;
+  EXPECT_EQ(imu.regs[0x6B], 0x01);  // PWR_MGMT_1: PLL with the X gyro, written and read back
+  size_t bursts = 0;
+  for (size_t n : imu.read_lengths) bursts += n == 14 ? 1 : 0;
+  EXPECT_GT(bursts, 10u);
+  ASSERT_FALSE(imu.read_lengths.empty());
+  EXPECT_EQ(imu.read_lengths.front(), 1u);  // WHO_AM_I first
 }
 
 TEST(Stm32f4BoardImages, BoardFaultEndsInTheFaultHandler) {
