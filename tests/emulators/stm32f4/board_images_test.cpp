@@ -163,6 +163,69 @@ TEST(Stm32f4BoardImages, FcFirmwareFindsAndReadsItsImuOverI2c1) {
   EXPECT_EQ(imu.read_lengths.front(), 1u);  // WHO_AM_I first
 }
 
+// A register-file stand-in for the OV7670's SCCB on I2C2 (address 0x21):
+// PID 0x76, VER 0x73, every register written reads back.
+class SccbRegisters : public I2cBusDevices {
+ public:
+  uint8_t regs[256] = {};
+  uint64_t writes = 0;
+  SccbRegisters() {
+    regs[0x0A] = 0x76;
+    regs[0x0B] = 0x73;
+  }
+  bool address(uint8_t a, bool read, uint64_t) override {
+    first_ = !read;
+    return a == 0x21;
+  }
+  bool write(uint8_t b, uint64_t) override {
+    if (first_) {
+      ptr_ = b;
+      first_ = false;
+    } else {
+      regs[ptr_++] = b;
+      ++writes;
+    }
+    return true;
+  }
+  uint8_t read(uint64_t) override { return regs[ptr_++]; }
+  void read_acked(bool, uint64_t) override {}
+  void stop(uint64_t) override {}
+
+ private:
+  uint8_t ptr_ = 0;
+  bool first_ = false;
+};
+
+// The detector image sets the camera up over SCCB (I2C2), arms DCMI + DMA2
+// stream 1 for 160x120 YUV422 snapshots and keeps re-arming as it consumes
+// frames sent at 30 frames per second (30 ms of pixels, then vertical
+// blanking, in which the transfer-complete handler re-arms the next capture).
+TEST(Stm32f4BoardImages, LgmdDetectorCapturesFramesThroughDcmiAndDma) {
+  const std::string path = image("lgmd-detector.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  Machine m;
+  m.load(read_elf(path));
+  SccbRegisters sccb;
+  m.i2c(2).attach(&sccb);
+  uint64_t usart1_bytes = 0;
+  m.usart(1).on_tx([&](const TxByte&) { ++usart1_bytes; });
+  constexpr uint64_t kFramePs = 33'333'333'333ull;
+  constexpr uint64_t kActivePs = 30'000'000'000ull;
+  std::vector<uint8_t> frame(160 * 120 * 2);
+  RunState st = RunState::running;
+  for (int k = 0; k < 45 && st == RunState::running; ++k) {
+    for (size_t i = 0; i < frame.size(); ++i) frame[i] = static_cast<uint8_t>(i * 3 + static_cast<size_t>(k) * 11);
+    m.dcmi().send_frame(frame, kActivePs);
+    st = m.run_until_ps(static_cast<uint64_t>(k + 1) * kFramePs);
+  }
+  ASSERT_EQ(st, RunState::running) << m.error();
+  EXPECT_GT(sccb.writes, 10u);  // the QQVGA YUV table went out
+  // 45 frames in 1.5 s; the first ones go by while the camera is set up.
+  EXPECT_GE(m.dcmi().stats().frames_captured, 40u) << "missed " << m.dcmi().stats().frames_missed;
+  EXPECT_LE(m.dcmi().stats().frames_missed, 5u);
+  EXPECT_GT(usart1_bytes, 0u);
+}
+
 TEST(Stm32f4BoardImages, BoardFaultEndsInTheFaultHandler) {
   const std::string path = image("board-fault.elf");
   ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
