@@ -22,8 +22,7 @@
 #include "rig/process/camera_writer.hpp"
 #include "rig/process/firmware_process.hpp"
 #include "rig/trial/detector_bench.hpp"
-#include "rig/sensor_bus/frame_sink.hpp"
-#include "rig/sensor_bus/sensor_bus_server.hpp"
+#include "rig/trial/detector_camera_port.hpp"
 #include "self_path.hpp"
 
 namespace tools::openloop {
@@ -33,13 +32,10 @@ namespace {
 namespace cam = emulators::camera;
 using rig::process::TimeUs;
 
-// What the detector firmware configures (detector_firmware: QQVGA YUV422); the
-// shm is sized for it before the process starts.
 // The mode lgmd-detector configures (its OV7670 set-up) is the mode the
 // camera port carries.
 constexpr uint16_t kCameraWidth = detector::kCameraWidth;
 constexpr uint16_t kCameraHeight = detector::kCameraHeight;
-constexpr uint16_t kShmSlots = 4;
 constexpr TimeUs kQuantumUs = 10'000;          // longest quantum between events
 constexpr TimeUs kConfigQuietUs = 1'000;       // SCCB silent this long: configured
 constexpr TimeUs kConfigDeadlineUs = 5'000'000;  // no configured camera by then: fail
@@ -116,48 +112,37 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   }
   const float fps = video->fps() > 0.0 ? static_cast<float>(video->fps()) : params.frame_rate_hz;
 
-  cam::Ov7670 sensor;
-  if (o.no_camera) sensor.set_fault(cam::Ov7670Fault::absent);
-  if (o.stop_after_frames > 0) sensor.stop_streaming_after(o.stop_after_frames);
+  // The detector's camera connector as a trial wires it (rig/trial), fed
+  // from the video instead of the rendered world.
   cam::InjectorOptions inject;
   inject.loops = o.loops;
   inject.optics = cam::Optics::replicate;
-  cam::StimulusInjector injector(*video, sensor, inject);
-
-  // The rig's side of the sensor bus: I2C2 (SCCB) with the OV7670 on it.
-  rig::sensor_bus::FrameQueue responses;
-  rig::sensor_bus::SensorBusServer server(responses);
-  server.i2c_bus(protocols::SensorBusId::i2c2).attach(sensor);
-
-  protocols::camera_shm::Layout layout;
-  protocols::camera_shm::make_layout(0 /* yuv422 */, kCameraWidth, kCameraHeight, kShmSlots, layout);
-  const std::string shm_name = "/lgmd-openloop-" + std::to_string(::getpid());
-  auto camera = rig::process::CameraWriter::create(shm_name, layout, error);
-  if (!camera) return fail("camera shared memory: " + error);
+  std::unique_ptr<rig::trial::DetectorCameraPort> port;
+  try {
+    port = std::make_unique<rig::trial::DetectorCameraPort>(*video, inject,
+                                                            "/lgmd-openloop-" + std::to_string(::getpid()), nullptr);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  cam::Ov7670& sensor = port->sensor();
+  cam::StimulusInjector& injector = port->injector();
+  if (o.no_camera) sensor.set_fault(cam::Ov7670Fault::absent);
+  if (o.stop_after_frames > 0) sensor.stop_streaming_after(o.stop_after_frames);
 
   // The same wiring as a trial's detector bench (its pin-out).
   const std::string executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
   if (::access(executable.c_str(), X_OK) != 0)
     return fail("firmware '" + executable + "' is not an executable (use --firmware PATH)");
   const rig::process::FirmwareSpec spec = rig::trial::DetectorBench::host_firmware_spec(
-      executable, camera->name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
+      executable, port->shm_name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
   auto fw = rig::process::FirmwareProcess::launch(spec, error);
   if (!fw) return fail(error);
-  fw->set_bus_handler([&](uint8_t, TimeUs now_us, const protocols::CanFrame& in,
-                          rig::process::BusReplies& replies) {
-    server.receive(in, now_us);
-    for (const auto& f : responses.frames) {
-      replies.frames.push_back(f.frame);
-      if (f.at_us > now_us && f.at_us > replies.due_us) replies.due_us = f.at_us;
-    }
-    responses.frames.clear();
-  });
+  fw->set_bus_handler(port->bus_handler());
 
   Collector collect{protocols::DetectorLinkDecoder{}, s};
   TimeUs now = 0;
   TimeUs stop_at = 0;  // 0: not yet known
   bool ended = false;
-  std::vector<uint8_t> pixels;
   for (;;) {
     // When the next quantum ends: the next VSYNC, or kQuantumUs on.
     TimeUs end = now + kQuantumUs;
@@ -182,9 +167,8 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
 
     if (injector.started() && !ended && injector.next_due_us() == end) {
       cam::SensorMode mode;
-      const cam::InjectOutcome got = injector.render(pixels, mode);
+      const cam::InjectOutcome got = port->deliver_next(*fw, mode);
       if (got == cam::InjectOutcome::frame) {
-        fw->deliver_frame(camera->write(pixels.data(), pixels.size(), end));
         s.frame_vsync_us.push_back(end);
         ++s.frames_sent;
       } else if (got == cam::InjectOutcome::end_of_stimulus ||

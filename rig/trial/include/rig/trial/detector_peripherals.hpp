@@ -24,7 +24,7 @@
 #include "rig/sensor_bus/sensor_bus_server.hpp"
 #include "rig/world/world.hpp"
 #include "rig/scenario/scenario.hpp"
-#include "rig/trial/bus_bridge.hpp"
+#include "rig/trial/detector_camera_port.hpp"
 
 namespace rig::trial {
 
@@ -39,35 +39,29 @@ class DetectorPeripherals {
   DetectorPeripherals(const scenario::CameraSpec& camera, const world::World& world,
                       std::ostream& candump, const std::string& shm_name);
 
-  rig::process::BusHandler bus_handler() { return bridge_.handler(); }
-  const std::string& shm_name() const { return shm_->name(); }
+  rig::endpoint::BusHandler bus_handler() { return port_.bus_handler(); }
+  const std::string& shm_name() const { return port_.shm_name(); }
 
   // Starts the frame schedule once the sensor is configured; false with
   // `error` if the firmware chose a mode the camera port does not carry.
   bool poll_configuration(uint64_t now_us, std::string& error);
-  bool streaming() const { return injector_.started(); }
+  bool streaming() const { return port_.injector().started(); }
   // VSYNC time of the next frame (streaming only).
-  uint64_t next_frame_us() const { return injector_.next_due_us(); }
+  uint64_t next_frame_us() const { return port_.injector().next_due_us(); }
   // Renders the frame due at next_frame_us() from `state` and hands it to the
   // firmware's camera port. False when the sensor delivered nothing (a fault).
   bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector);
 
-  uint32_t frames_delivered() const { return frames_; }
-  const rig::sensor_bus::SensorBusServer& server() const { return server_; }
+  uint32_t frames_delivered() const { return port_.frames_delivered(); }
+  const rig::sensor_bus::SensorBusServer& server() const { return port_.server(); }
   const cv::Mat& last_image() const { return image_; }
 
  private:
-  emulators::camera::Ov7670 sensor_;
   emulators::camera::PushedFrameSource rendered_{"rig/render"};
-  emulators::camera::StimulusInjector injector_;
   rig::render::Renderer renderer_;
   rig::sensor_bus::CandumpWriter candump_;
-  BusBridge bridge_;
-  rig::sensor_bus::SensorBusServer server_;
-  std::unique_ptr<rig::process::CameraWriter> shm_;
-  std::vector<uint8_t> pixels_;
+  DetectorCameraPort port_;
   cv::Mat image_;
-  uint32_t frames_ = 0;
 };
 
 }  // namespace rig::trial
