@@ -22,3 +22,11 @@ add_executable(hal_host_channel_test channel_test.cpp)
 target_link_libraries(hal_host_channel_test PRIVATE hal_host_port Threads::Threads GTest::gtest_main)
 rig_warnings(hal_host_channel_test)
 gtest_discover_tests(hal_host_channel_test PROPERTIES LABELS unit)
+
+# The firmware's side of lockstep (host_clock.cpp, private to the port),
+# against a test standing in for the rig.
+add_executable(hal_host_clock_test host_clock_test.cpp)
+target_link_libraries(hal_host_clock_test PRIVATE hal_host_port protocols GTest::gtest_main)
+target_include_directories(hal_host_clock_test PRIVATE ${PROJECT_SOURCE_DIR}/hal/host/src)
+rig_warnings(hal_host_clock_test)
+gtest_discover_tests(hal_host_clock_test PROPERTIES LABELS unit TIMEOUT 30)
