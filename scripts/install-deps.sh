@@ -9,7 +9,7 @@ packages=(
   libopencv-dev libeigen3-dev libbullet-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev python3
   can-utils iproute2 user-mode-linux kmod
   qemu-system-arm libunicorn-dev
 )

@@ -1,7 +1,7 @@
 # rig/trial: one whole-system trial: the loop, outcome, verdict, outputs.
 add_library(rig_trial_report STATIC src/verdict.cpp src/timeline.cpp src/plots.cpp)
 target_include_directories(rig_trial_report PUBLIC include)
-target_link_libraries(rig_trial_report PUBLIC rig_scenario PRIVATE rig_plot ${OpenCV_LIBS})
+target_link_libraries(rig_trial_report PUBLIC rig_scenario PRIVATE rig_json rig_plot rig_output_png ${OpenCV_LIBS})
 rig_warnings(rig_trial_report)
 
 add_library(rig_trial STATIC
@@ -18,7 +18,7 @@ add_library(rig_trial STATIC
   src/quantum_loop.cpp
   src/trial_runner.cpp)
 target_include_directories(rig_trial PUBLIC include)
-target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_endpoint rig_lockstep rig_links
+target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_endpoint rig_lockstep rig_links rig_output_png
   rig_sensor_bus rig_render emulators_camera emulator_mpu6050 emulator_px4flow
   emulator_ranger emulator_nrf24l01 emulator_esc_motor lgmd fc_core detector_core ${OpenCV_LIBS})
 rig_warnings(rig_trial)

@@ -62,7 +62,8 @@ std::string agreement(const std::vector<cv::Mat>& frames, int w, int h) {
       }
     }
   }
-  std::printf("lgmd-bench: %dx%d library (%s) and OpenCV agree over %zu frames (worst relative difference %.2e)\n", w, h,
+  // stderr: stdout is the benchmark report (--benchmark_format=json must stay JSON).
+  std::fprintf(stderr, "lgmd-bench: %dx%d library (%s) and OpenCV agree over %zu frames (worst relative difference %.2e)\n", w, h,
               ModelT::frame_storage == lgmd::FrameStorage::keep_s ? "keep_s" : "recompute_s", frames.size(), worst);
   return "";
 }

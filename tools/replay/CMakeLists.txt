@@ -2,7 +2,7 @@
 # open-loop tool), the video reader, and lgmd-replay (the paper's "video simulation").
 add_library(replay_csv STATIC src/result_csv.cpp)
 target_include_directories(replay_csv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(replay_csv PUBLIC lgmd)
+target_link_libraries(replay_csv PUBLIC lgmd rig_output)
 rig_warnings(replay_csv)
 
 add_library(replay_video STATIC src/video_source.cpp)

@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "rig/output/png_file.hpp"
+
 namespace rig::plot {
 
 namespace {
@@ -53,7 +55,8 @@ void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const 
 
 }  // namespace
 
-bool write_png(const Figure& fig, const std::string& path, std::string& error) {
+bool write_png(const Figure& fig, const std::string& path, std::string& error,
+               const std::vector<std::string>& inputs) {
   if (fig.panels.empty()) {
     error = path + ": figure has no panels";
     return false;
@@ -168,21 +171,7 @@ bool write_png(const Figure& fig, const std::string& path, std::string& error) {
       legend_y += 16;
     }
   }
-  const std::string tmp = path + ".tmp.png";
-  bool ok = false;
-  try {
-    ok = cv::imwrite(tmp, img);
-  } catch (const cv::Exception& e) {
-    error = path + ": cannot write PNG: " + e.what();
-    std::remove(tmp.c_str());
-    return false;
-  }
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = path + ": cannot write PNG";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return rig::output::write_png(path, img, error, inputs);
 }
 
 }  // namespace rig::plot

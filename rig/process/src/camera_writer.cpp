@@ -11,10 +11,18 @@ namespace rig::process {
 
 namespace cs = protocols::camera_shm;
 
-std::unique_ptr<CameraWriter> CameraWriter::create(const std::string& name, const cs::Layout& layout,
+std::unique_ptr<CameraWriter> CameraWriter::create(const std::string& base_name, const cs::Layout& layout,
                                                    std::string& error) {
   const size_t size = cs::total_bytes(layout);
-  const int fd = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  // A name left by a rig that was killed before it could unlink it (one
+  // with this pid, long gone) must not stop this one: the next free
+  // "NAME.N" is taken instead; the firmware is told the name actually used.
+  std::string name = base_name;
+  int fd = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  for (int k = 1; fd < 0 && errno == EEXIST && k < 100; ++k) {
+    name = base_name + "." + std::to_string(k);
+    fd = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  }
   if (fd < 0) {
     error = "camera shared memory '" + name + "': " + std::strerror(errno);
     return nullptr;
@@ -47,7 +55,12 @@ CameraWriter::CameraWriter(std::string name, cs::Layout layout, uint8_t* data, s
 
 CameraWriter::~CameraWriter() {
   munmap(data_, size_);
-  shm_unlink(name_.c_str());
+  unlink_name();
+}
+
+void CameraWriter::unlink_name() {
+  if (linked_) shm_unlink(name_.c_str());
+  linked_ = false;
 }
 
 protocols::lockstep::FrameEvent CameraWriter::write(const uint8_t* pixels, size_t n,

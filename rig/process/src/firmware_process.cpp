@@ -56,7 +56,10 @@ FirmwareProcess::~FirmwareProcess() {
 }
 
 std::string FirmwareProcess::who() const {
-  return "firmware '" + spec_.name + "' (pid " + std::to_string(pid_) + ")";
+  // The role, and the file when it is not the usual one (--firmware /bin/true).
+  const std::string file = spec_.executable.substr(spec_.executable.rfind('/') + 1);
+  return "firmware '" + spec_.name + "' (" + (file == spec_.name ? "" : spec_.executable + ", ") + "pid " +
+         std::to_string(pid_) + ")";
 }
 
 std::string FirmwareProcess::slave_path(uint8_t usart) const {
@@ -281,7 +284,6 @@ void FirmwareProcess::ended(const std::string& during) {
     waitpid(pid_, &status, 0);
   }
   unregister_child_group(pid_);
-  const pid_t was = pid_;
   const std::string tail = stderr_text();
   std::string detail;
   if (WIFSIGNALED(status)) {
@@ -295,8 +297,7 @@ void FirmwareProcess::ended(const std::string& during) {
     if (result_.outcome != Outcome::faulted) result_.outcome = Outcome::exited;
   }
   const std::string prior = result_.outcome == Outcome::faulted ? result_.message + "; " : "";
-  result_.message = prior + "firmware '" + spec_.name + "' (pid " + std::to_string(was) + ") " +
-                    detail + (tail.empty() ? "" : "; its stderr: " + tail);
+  result_.message = prior + who() + " " + detail + (tail.empty() ? "" : "; its stderr: " + tail);
   pid_ = -1;
   waiting_ = false;
 }

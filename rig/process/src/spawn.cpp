@@ -1,6 +1,8 @@
 #include "spawn.hpp"
 
 #include <fcntl.h>
+#include <linux/close_range.h>
+#include <sys/syscall.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -10,6 +12,16 @@
 #include <cstring>
 
 namespace rig::process {
+
+void mark_all_close_on_exec(int from_fd) {
+  // close_range(CLOSE_RANGE_CLOEXEC) since Linux 5.11; a loop otherwise.
+  if (syscall(SYS_close_range, static_cast<unsigned>(from_fd), ~0u, CLOSE_RANGE_CLOEXEC) == 0) return;
+  const long max_fd = sysconf(_SC_OPEN_MAX);
+  for (long fd = from_fd; fd < (max_fd > 0 && max_fd < 1048576 ? max_fd : 65536); ++fd) {
+    const int flags = fcntl(static_cast<int>(fd), F_GETFD);
+    if (flags >= 0) fcntl(static_cast<int>(fd), F_SETFD, flags | FD_CLOEXEC);
+  }
+}
 
 pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector<FdMapping>& fds,
                          int stderr_fd, std::string& error) {
@@ -45,8 +57,17 @@ pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector
     int temp[32];
     const size_t n = fds.size() < 32 ? fds.size() : 32;
     for (size_t i = 0; i < n; ++i) temp[i] = fcntl(fds[i].parent_fd, F_DUPFD_CLOEXEC, 300);
+    // Nothing else of the rig's reaches the firmware: every descriptor from
+    // 3 up becomes close-on-exec (a log the rig opened without O_CLOEXEC
+    // too); the dup2s below make only the mapped ones survive the exec.
+    mark_all_close_on_exec(3);
     for (size_t i = 0; i < n; ++i) dup2(temp[i], fds[i].child_fd);
-    if (stderr_fd >= 0) dup2(stderr_fd, 2);
+    // The firmware's stdout and stderr go to its own capture, never to the
+    // rig's terminal or logs.
+    if (stderr_fd >= 0) {
+      dup2(stderr_fd, 1);
+      dup2(stderr_fd, 2);
+    }
     execv(args[0], args.data());
     const int e = errno;
     (void)!write(report[1], &e, sizeof e);

@@ -15,8 +15,15 @@ struct FdMapping {
 };
 
 // Returns the child's pid (also its process group id), or -1 with error
-// (including exec failure: missing or non-executable file).
+// (including exec failure: missing or non-executable file). The child gets
+// only the `fds` (and 0, 1, 2): every other descriptor is closed on exec,
+// whether or not the rig opened it close-on-exec. stdout and stderr both go
+// to `stderr_fd` when it is given.
 pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector<FdMapping>& fds,
                          int stderr_fd, std::string& error);
+
+// Sets FD_CLOEXEC on every descriptor >= from_fd. Async-signal-safe (for
+// the child between fork and exec).
+void mark_all_close_on_exec(int from_fd);
 
 }  // namespace rig::process

@@ -20,7 +20,7 @@ std::unique_ptr<rig::process::CameraWriter> make_shm(const std::string& name) {
     throw std::runtime_error("camera shared memory: bad layout");
   std::string error;
   auto shm = rig::process::CameraWriter::create(name, layout, error);
-  if (!shm) throw std::runtime_error("camera shared memory " + name + ": " + error);
+  if (!shm) throw std::runtime_error(error);  // names the object already
   return shm;
 }
 

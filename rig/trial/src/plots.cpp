@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rig/plot/time_series_plot.hpp"
+#include "rig/output/png_file.hpp"
 
 namespace rig::trial {
 
@@ -106,16 +107,7 @@ bool write_trajectory_png(const scenario::Scenario& s, const Timeline& timeline,
   draw_view(img, top, 1, s, timeline, outcome,
             s.name + ": seen from above (x right, y up), 1 m grid");
   draw_view(img, side, 2, s, timeline, outcome, "seen from the side (x right, z up)");
-  try {
-    if (!cv::imwrite(path, img)) {
-      error = path + ": cannot write PNG";
-      return false;
-    }
-  } catch (const cv::Exception& e) {
-    error = path + ": " + e.what();
-    return false;
-  }
-  return true;
+  return rig::output::write_png(path, img, error);
 }
 
 bool write_potentials_png(const scenario::Scenario& s, const Timeline& timeline,

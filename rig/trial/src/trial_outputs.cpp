@@ -1,5 +1,8 @@
 #include "rig/trial/trial_outputs.hpp"
 
+#include "rig/output/output_file.hpp"
+#include "rig/output/png_file.hpp"
+
 #include <cstdio>
 
 #include <opencv2/imgcodecs.hpp>
@@ -49,14 +52,17 @@ void TrialOutputs::camera_frame(uint32_t n, double vsync_s, const cv::Mat& image
     camera_index_.open(dir_ / "camera" / "frames.csv", std::ios::binary);
     camera_index_ << "frame,vsync_s,file\n";
   }
-  cv::imwrite((dir_ / "camera" / name).string(), image);
+  std::string error;  // a frame that cannot be written is missing from camera/, as before
+  rig::output::write_png((dir_ / "camera" / name).string(), image, error);
   char row[96];
   std::snprintf(row, sizeof row, "%u,%.6f,%s\n", n, vsync_s, name);
   camera_index_ << row;
 }
 
 void TrialOutputs::write_text(const std::string& name, const std::string& text) {
-  std::ofstream(dir_ / name, std::ios::binary) << text;
+  // Through rig/output: a temporary renamed into place, never a planted symlink.
+  std::string error;
+  rig::output::write_file((dir_ / name).string(), text, error);
 }
 
 void TrialOutputs::write_stderr(const std::string& firmware, const std::string& text) {

@@ -173,6 +173,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   auto det = rig::process::FirmwareProcess::launch(
       det_bench->firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
   if (!det) return std::nullopt;
+  det_bench->io().unlink_shm();  // mapped by both sides now: a crash cannot leak it
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench->io().bus_handler());
   if (!fc_bench.deliver_mission(*fc, error)) return std::nullopt;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "rig/json/json_writer.hpp"
+
 namespace rig::trial {
 
 namespace {
@@ -11,27 +13,6 @@ std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -78,45 +59,42 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
 }
 
 std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
-  std::string j = "{\n";
-  j += "  \"result\": " + json_string(v.passed ? "pass" : "fail") + ",\n";
-  j += "  \"scenario\": " + json_string(o.scenario) + ",\n";
-  j += "  \"seed\": " + std::to_string(o.seed) + ",\n";
-  j += "  \"collided\": " + std::string(o.collisions.empty() ? "false" : "true") + ",\n";
-  j += "  \"collisions\": [";
-  for (size_t i = 0; i < o.collisions.size(); ++i) {
-    j += std::string(i ? ", " : "") + "{\"t_s\": " + fixed(o.collisions[i].t_s, 4) +
-         ", \"with\": " + json_string(o.collisions[i].with) + "}";
-  }
-  j += "],\n";
-  j += "  \"min_clearance_m\": " + fixed(o.min_clearance_m, 4) + ",\n";
-  j += "  \"min_clearance_to\": " + json_string(o.min_clearance_to) + ",\n";
-  j += "  \"min_clearance_t_s\": " + fixed(o.min_clearance_t_s, 4) + ",\n";
-  j += "  \"escapes\": [";
-  for (size_t i = 0; i < o.escapes.size(); ++i) {
-    j += std::string(i ? ", " : "") + "{\"t_s\": " + fixed(o.escapes[i].t_s, 4) +
-         ", \"command\": " + json_string(protocols::to_string(o.escapes[i].command)) +
-         ", \"detector_seq\": " + std::to_string(o.escapes[i].detector_seq) +
-         ", \"acted\": " + (o.escapes[i].acted ? "true" : "false") + "}";
-  }
-  j += "],\n";
-  j += "  \"firmware_failure\": " + json_string(o.firmware_failure) + ",\n";
-  j += "  \"completed\": " + std::string(o.completed ? "true" : "false") + ",\n";
-  j += "  \"sim_time_s\": " + fixed(o.sim_time_s, 4) + ",\n";
-  j += "  \"wall_time_s\": " + fixed(o.wall_time_s, 3) + ",\n";
-  j += "  \"real_time_factor\": " +
-       fixed(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2) + ",\n";
-  j += "  \"counters\": {";
-  for (size_t i = 0; i < o.counters.size(); ++i) {
-    j += std::string(i ? ", " : "") + json_string(o.counters[i].first) + ": " +
-         std::to_string(o.counters[i].second);
-  }
-  j += "},\n";
-  j += "  \"reasons\": [";
-  for (size_t i = 0; i < v.reasons.size(); ++i)
-    j += std::string(i ? ", " : "") + json_string(v.reasons[i]);
-  j += "]\n}\n";
-  return j;
+  using namespace rig::json;
+  Array collisions;
+  for (const auto& c : o.collisions)
+    collisions.add(Object().add("t_s", number(c.t_s, 4)).add("with", string(c.with)).value());
+  Array escapes;
+  for (const auto& e : o.escapes)
+    escapes.add(Object()
+                    .add("t_s", number(e.t_s, 4))
+                    .add("command", string(protocols::to_string(e.command)))
+                    .add("detector_seq", unsigned_integer(e.detector_seq))
+                    .add("acted", boolean(e.acted))
+                    .value());
+  Object counters;
+  for (const auto& [name, count] : o.counters) counters.add(name, unsigned_integer(count));
+  Array reasons;
+  for (const auto& r : v.reasons) reasons.add(string(r));
+  // min_clearance_m is infinite when there was nothing to keep clear of (no
+  // obstacle, no intruder): null then, as for every non-finite number.
+  return Object()
+      .add("result", string(v.passed ? "pass" : "fail"))
+      .add("scenario", string(o.scenario))
+      .add("seed", unsigned_integer(o.seed))
+      .add("collided", boolean(!o.collisions.empty()))
+      .add("collisions", collisions.value())
+      .add("min_clearance_m", number(o.min_clearance_m, 4))
+      .add("min_clearance_to", string(o.min_clearance_to))
+      .add("min_clearance_t_s", number(o.min_clearance_t_s, 4))
+      .add("escapes", escapes.value())
+      .add("firmware_failure", string(o.firmware_failure))
+      .add("completed", boolean(o.completed))
+      .add("sim_time_s", number(o.sim_time_s, 4))
+      .add("wall_time_s", number(o.wall_time_s, 3))
+      .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))
+      .add("counters", counters.value())
+      .add("reasons", reasons.value())
+      .document();
 }
 
 }  // namespace rig::trial

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 
@@ -23,7 +24,7 @@ struct Launched {
   std::string pty;
 };
 
-Launched launch_helper() {
+Launched launch_helper(const char* firmware = ECHO_FIRMWARE) {
   Launched out;
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) return out;
@@ -31,7 +32,7 @@ Launched launch_helper() {
   if (out.helper == 0) {
     dup2(pipe_fds[1], 1);
     close(pipe_fds[0]);
-    execl(GUARD_HELPER, GUARD_HELPER, ECHO_FIRMWARE, static_cast<char*>(nullptr));
+    execl(GUARD_HELPER, GUARD_HELPER, firmware, static_cast<char*>(nullptr));
     _exit(127);
   }
   close(pipe_fds[1]);
@@ -88,3 +89,35 @@ void expect_rig_death_takes_firmware(int signal_to_rig, bool clean_exit_ok) {
 TEST(ChildGuard, SigtermToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGTERM, false); }
 TEST(ChildGuard, SigintToTheRigKillsItsFirmware) { expect_rig_death_takes_firmware(SIGINT, false); }
 TEST(ChildGuard, SigkillOfTheRigEndsItsFirmware) { expect_rig_death_takes_firmware(SIGKILL, true); }
+
+// A firmware that forks: its child is no child of the rig, so PDEATHSIG
+// does not reach it; the group reaper must.
+TEST(ChildGuard, SigkillOfTheRigEndsWhatItsFirmwareForked) {
+  ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  const std::string pid_file = ::testing::TempDir() + "forking_firmware.pid";
+  std::remove(pid_file.c_str());
+  ASSERT_EQ(setenv("FORKING_FIRMWARE_PID_FILE", pid_file.c_str(), 1), 0);
+  const Launched l = launch_helper(FORKING_FIRMWARE);
+  unsetenv("FORKING_FIRMWARE_PID_FILE");
+  ASSERT_GT(l.helper, 0);
+  ASSERT_GT(l.firmware, 0) << "the helper did not report its firmware";
+  pid_t grandchild = -1;
+  for (int i = 0; i < 5000 && grandchild <= 0; ++i) {  // the firmware writes it at start-up
+    if (FILE* f = std::fopen(pid_file.c_str(), "r")) {
+      if (std::fscanf(f, "%d", &grandchild) != 1) grandchild = -1;
+      std::fclose(f);
+    }
+    timespec ts{0, 1000000};
+    nanosleep(&ts, nullptr);
+  }
+  if (grandchild <= 0) kill(l.helper, SIGKILL);
+  ASSERT_GT(grandchild, 0) << "the firmware did not report its child";
+  ASSERT_EQ(kill(grandchild, 0), 0);
+
+  ASSERT_EQ(kill(l.helper, SIGKILL), 0);
+  ASSERT_NE(reap_within_5s(l.helper), -1);
+  ASSERT_NE(reap_within_5s(l.firmware), -1) << "firmware " << l.firmware << " outlived the rig";
+  const int status = reap_within_5s(grandchild);
+  ASSERT_NE(status, -1) << "the firmware's child " << grandchild << " outlived the rig";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+}

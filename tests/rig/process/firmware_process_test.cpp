@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -398,6 +402,37 @@ TEST(FirmwareProcess, CameraFramesArriveThroughSharedMemoryAtTheirTime) {
   EXPECT_GE(le64(&out[36]), 700u);
   EXPECT_LT(le64(&out[36]), 710u);
   EXPECT_EQ(u32(44) & 0xFFFFu, 384u);
+}
+
+// Once the firmware has mapped the camera (it said Hello) its name is gone
+// from /dev/shm, so a rig killed later leaks nothing, and frames still
+// arrive; a name a dead rig left behind does not stop a new one.
+TEST(FirmwareProcess, TheCameraNameIsGoneOnceBothSidesHaveItMapped) {
+  protocols::camera_shm::Layout layout;
+  ASSERT_TRUE(protocols::camera_shm::make_layout(2, 16, 8, 4, layout));
+  std::string error;
+  const std::string name = "/rig-process-unlink-" + std::to_string(getpid());
+  const int stale = shm_open(name.c_str(), O_RDWR | O_CREAT | O_EXCL, 0600);  // as a killed rig leaves it
+  ASSERT_GE(stale, 0);
+  close(stale);
+  auto cam = rp::CameraWriter::create(name, layout, error);
+  ASSERT_NE(cam, nullptr) << error;
+  EXPECT_EQ(cam->name(), name + ".1");
+  shm_unlink(name.c_str());
+  rp::FirmwareSpec spec;
+  spec.name = "camera";
+  spec.executable = CAMERA_FIRMWARE;
+  spec.usarts = {{1, 2000000}};
+  spec.camera_shm = cam->name();
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  cam->unlink_name();
+  EXPECT_FALSE(std::filesystem::exists("/dev/shm" + cam->name()));
+  std::vector<uint8_t> a(128, 1);
+  fw->deliver_frame(cam->write(a.data(), a.size(), 300));
+  const rp::QuantumResult r = fw->run_until(1000);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.tx[0].size(), 24u);
 }
 
 TEST(FirmwareProcess, TwoProcessesShareOneQuantum) {

@@ -57,3 +57,15 @@ add_test(NAME trial.link_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/link_faults)
 set_tests_properties(trial.link_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Every shipped scenario's verdict.json is strict JSON (no inf/nan, UTF-8).
+add_test(NAME trial.json_strict
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/json_strict.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_SOURCE_DIR}/fixtures ${CMAKE_CURRENT_BINARY_DIR}/json_strict)
+set_tests_properties(trial.json_strict PROPERTIES LABELS trial TIMEOUT 900)
+
+# SIGKILL of the rig mid-trial leaves no shared memory and no firmware process.
+add_test(NAME trial.sigkill_leaves_nothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
+set_tests_properties(trial.sigkill_leaves_nothing PROPERTIES LABELS trial TIMEOUT 300)

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 using rig::scenario::CollisionRule;
 using rig::scenario::PassCriteria;
 using rig::trial::judge;
@@ -102,6 +105,22 @@ TEST(Verdict, JsonCarriesTheRequiredFields) {
                           "say \\\"hi\\\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
   }
+}
+
+// A trial with nothing to keep clear of (no obstacle, no intruder: the
+// clearance is infinite) and text that is not UTF-8 still give JSON.
+TEST(Verdict, JsonHasNoNonFiniteNumberAndOnlyValidText) {
+  TrialOutcome o = clean_run();
+  o.min_clearance_m = std::numeric_limits<double>::infinity();
+  o.min_clearance_to = "";
+  o.min_clearance_t_s = std::nan("");
+  o.firmware_failure = "stderr ends: \xff\xfe\x01";
+  const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
+  EXPECT_NE(j.find("\"min_clearance_m\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"min_clearance_t_s\": null"), std::string::npos) << j;
+  EXPECT_EQ(j.find("inf"), std::string::npos) << j;
+  EXPECT_EQ(j.find("nan"), std::string::npos) << j;
+  EXPECT_NE(j.find("stderr ends: \\ufffd\\ufffd\\u0001"), std::string::npos) << j;
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 // lgmd-replay: options, the result CSV (no partial file on error), and whole
 // runs on generated videos, including bad inputs.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -158,6 +162,113 @@ TEST(ReplayRun, BadParamsFileIsAnErrorNamingIt) {
   EXPECT_NE(err.str().find(params + ":1: key 't_s'"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(csv));
   fs::remove(params);
+}
+
+// What --csv and --plot name is left as it was unless it is a plain file:
+// a device stays a device, a FIFO a FIFO, a planted temp symlink is not
+// followed, and the input is never written over.
+class ReplayOutputs : public testing::Test {
+ protected:
+  void SetUp() override {
+    // One folder per test: CTest runs them in parallel.
+    dir_ = fs::path(testing::TempDir()) /
+           (std::string("replay_outputs_") + testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    video_ = (dir_ / "V.avi").string();
+    stimgen::StimulusSpec s;
+    s.frames = 6;
+    s.lead_in = 2;
+    s.hold = 1;
+    std::string err;
+    ASSERT_TRUE(stimgen::write_video(s, video_, err)) << err;
+  }
+  fs::path dir_;
+  std::string video_;
+};
+
+TEST_F(ReplayOutputs, ACharacterDeviceStaysADevice) {
+  const fs::path dev = dir_ / "nulldev";
+  if (::mknod(dev.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) fs::create_symlink("/dev/null", dev);
+  std::string err;
+  EXPECT_EQ(run(video_, dev.string(), "", err), 0) << err;
+  struct stat st {};
+  ASSERT_EQ(::stat(dev.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+TEST_F(ReplayOutputs, AFifoStaysAFifoAndItsReaderGetsTheCsv) {
+  const fs::path fifo = dir_ / "pipe.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0);
+  std::string err;
+  EXPECT_EQ(run(video_, fifo.string(), "", err), 0) << err;
+  char head[6] = {};
+  EXPECT_EQ(::read(reader, head, 5), 5);
+  EXPECT_STREQ(head, "frame");
+  ::close(reader);
+  EXPECT_EQ(fs::symlink_status(fifo).type(), fs::file_type::fifo);
+}
+
+TEST_F(ReplayOutputs, APlantedSymlinkAtATemporaryNameIsNotFollowed) {
+  std::ofstream(dir_ / "target.txt") << "keep\n";
+  for (const char* planted : {"s.csv.tmp", "p.png.tmp.png"}) fs::create_symlink("target.txt", dir_ / planted);
+  std::string err;
+  EXPECT_EQ(run(video_, (dir_ / "s.csv").string(), (dir_ / "p.png").string(), err), 0) << err;
+  std::ifstream in(dir_ / "target.txt");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "keep");
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "p.png"));
+}
+
+TEST_F(ReplayOutputs, TheInputIsNeverAnOutput) {
+  const auto size = fs::file_size(video_);
+  std::string err;
+  EXPECT_EQ(run(video_, video_, "", err), 1);
+  EXPECT_NE(err.find("is also an input"), std::string::npos) << err;
+  EXPECT_EQ(run(video_, (dir_ / "o.csv").string(), video_, err), 1);
+  EXPECT_EQ(run(video_, (dir_ / "o.csv").string(), (dir_ / "o.csv").string(), err), 1);
+  EXPECT_EQ(fs::file_size(video_), size);
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
+}
+
+TEST_F(ReplayOutputs, APlotThatCannotBeWrittenFailsTheRun) {
+  std::string err;
+  EXPECT_EQ(run(video_, (dir_ / "o.csv").string(), "/nonexistent/p.png", err), 1);
+  EXPECT_NE(err.find("/nonexistent/p.png"), std::string::npos) << err;
+}
+
+// Half a video file reads as fewer frames than its container declares:
+// a warning, and with --all-frames an error that leaves no CSV.
+TEST_F(ReplayOutputs, ATruncatedVideoIsReportedAndFailsWithAllFrames) {
+  stimgen::StimulusSpec s;  // 55 frames
+  std::string err;
+  const std::string full = (dir_ / "full.avi").string(), half = (dir_ / "half.avi").string();
+  ASSERT_TRUE(stimgen::write_video(s, full, err)) << err;
+  fs::copy_file(full, half);
+  fs::resize_file(half, fs::file_size(full) / 2);
+  replay::ReplaySummary summary;
+  const std::string csv = (dir_ / "half.csv").string();
+  EXPECT_EQ(run(full, csv, "", err, &summary), 0) << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+  EXPECT_EQ(summary.frames, summary.frames_declared);
+  EXPECT_EQ(run(half, csv, "", err, &summary), 0) << err;
+  EXPECT_LT(summary.frames, uint32_t(s.total_frames()));
+  EXPECT_NE(err.find("warning: " + half + ": read " + std::to_string(summary.frames) + " of the " +
+                     std::to_string(s.total_frames()) + " frames its container declares"),
+            std::string::npos)
+      << err;
+  fs::remove(csv);
+  replay::ReplayOptions o;
+  o.video = half;
+  o.csv_path = csv;
+  o.all_frames = true;
+  std::ostringstream out, e;
+  EXPECT_EQ(replay::run_replay(o, out, e), 1);
+  EXPECT_NE(e.str().find("frames its container declares"), std::string::npos) << e.str();
+  EXPECT_FALSE(fs::exists(csv));
 }
 
 }  // namespace

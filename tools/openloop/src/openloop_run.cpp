@@ -24,6 +24,7 @@
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/detector_camera_port.hpp"
 #include "self_path.hpp"
+#include "rig/output/output_file.hpp"
 
 namespace tools::openloop {
 
@@ -85,6 +86,12 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
     err << "lgmd-openloop: " << what << "\n";
     return 1;
   };
+  // Outputs are checked before any work: neither may be an input or the
+  // other output, nor a folder or other node that cannot take a file.
+  const std::vector<std::string> inputs{o.video, o.params_path};
+  const std::vector<std::string> plot_inputs{o.video, o.params_path, o.csv_path};
+  if (const std::string why = rig::output::refuse_outputs({o.csv_path, o.plot_path}, inputs); !why.empty())
+    return fail(why);
 
   // The firmware runs its compiled-in parameters (detector_firmware
   // flight_params.hpp): the detector link has no configuration message, so a
@@ -137,6 +144,7 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
       executable, port->shm_name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
   auto fw = rig::process::FirmwareProcess::launch(spec, error);
   if (!fw) return fail(error);
+  port->unlink_shm();  // mapped by both sides now: a crash cannot leak it
   fw->set_bus_handler(port->bus_handler());
 
   Collector collect{protocols::DetectorLinkDecoder{}, s};
@@ -235,16 +243,14 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
     return fail(o.video + ": no frame reached the firmware");
 
   tools::replay::ResultCsvWriter csv;
-  if (!csv.open(o.csv_path, error)) return fail(error);
+  if (!csv.open(o.csv_path, error, inputs)) return fail(error);
   for (const auto& row : rows)
     if (!csv.write(row, error)) return fail(error);
+  if (!csv.commit(error)) return fail(error);
+  // After the CSV, so that a plot that cannot be written costs only itself.
   if (!o.plot_path.empty() &&
-      !tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-openloop: " + o.video, o.plot_path, error))
-    return fail(error);
-  if (!csv.commit(error)) {
-    if (!o.plot_path.empty()) std::remove(o.plot_path.c_str());
-    return fail(error);
-  }
+      !tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-openloop: " + o.video, o.plot_path, error, plot_inputs))
+    return fail(error + " (the CSV " + o.csv_path + " was written)");
   out << "lgmd-openloop: " << rows.size() << " frames through lgmd-detector in "
       << static_cast<double>(s.end_us) / 1e6 << " s simulated, " << s.heartbeats.size()
       << " heartbeats (last status 0x" << std::hex

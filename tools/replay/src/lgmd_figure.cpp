@@ -72,12 +72,13 @@ Figure lgmd_figure(const std::vector<ResultRow>& rows, float spike_threshold,
 }
 
 bool write_lgmd_png(const std::vector<ResultRow>& rows, float spike_threshold,
-                    const std::string& title, const std::string& path, std::string& error) {
+                    const std::string& title, const std::string& path, std::string& error,
+                    const std::vector<std::string>& inputs) {
   if (rows.empty()) {
     error = path + ": no frames to plot";
     return false;
   }
-  return write_png(lgmd_figure(rows, spike_threshold, title), path, error);
+  return write_png(lgmd_figure(rows, spike_threshold, title), path, error, inputs);
 }
 
 }  // namespace tools::replay

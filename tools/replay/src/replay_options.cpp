@@ -6,10 +6,12 @@ namespace tools::replay {
 
 std::string replay_usage() {
   return "usage: lgmd-replay VIDEO --csv OUT.csv [--size 99x72] [--params FILE.yaml] "
-         "[--plot OUT.png] [--resample area|camera]\n"
+         "[--plot OUT.png] [--resample area|camera] [--all-frames]\n"
          "  VIDEO: anything OpenCV reads (avi, mp4, an image pattern like dir/%04d.png)\n"
          "  --resample camera: the detector firmware's box filter (frames up to 160 px wide,\n"
          "    e.g. a trial's camera/ frames), so they replay as the board saw them\n"
+         "  --all-frames: fail (no CSV) when fewer frames can be read than the video declares\n"
+         "    (a truncated file); without it that is a warning\n"
          "  writes one row per frame: frame,t_s,U,D,L,R,kappa,ffi,spike,collision,command\n";
 }
 
@@ -57,6 +59,8 @@ bool parse_replay_options(int argc, const char* const* argv, ReplayOptions& out,
     };
     if (a == "-h" || a == "--help") {
       o.help = true;
+    } else if (a == "--all-frames") {
+      o.all_frames = true;
     } else if (a == "--csv") {
       if (!value(o.csv_path)) return false;
     } else if (a == "--plot") {

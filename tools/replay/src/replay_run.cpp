@@ -10,6 +10,7 @@
 #include "tools/replay/lgmd_figure.hpp"
 #include "tools/replay/result_csv.hpp"
 #include "tools/replay/video_source.hpp"
+#include "rig/output/output_file.hpp"
 
 namespace tools::replay {
 
@@ -19,6 +20,14 @@ int run_replay(const ReplayOptions& o, std::ostream& out, std::ostream& err,
                ReplaySummary* summary_out) {
   lgmd::Params params{};
   std::string error;
+  // Outputs are checked before any work: neither may be an input or the
+  // other output, nor a folder or other node that cannot take a file.
+  const std::vector<std::string> inputs{o.video, o.params_path};
+  const std::vector<std::string> plot_inputs{o.video, o.params_path, o.csv_path};
+  if (const std::string why = rig::output::refuse_outputs({o.csv_path, o.plot_path}, inputs); !why.empty()) {
+    err << "lgmd-replay: " << why << "\n";
+    return 1;
+  }
   if (!o.params_path.empty() && !lgmd::load_params_yaml(o.params_path, params, error)) {
     err << "lgmd-replay: " << error << "\n";
     return 1;
@@ -36,7 +45,7 @@ int run_replay(const ReplayOptions& o, std::ostream& out, std::ostream& err,
   // t_s follows the video's own frame rate when it states one.
   const float fps = video.fps() > 0.0 ? static_cast<float>(video.fps()) : params.frame_rate_hz;
   ResultCsvWriter csv;
-  if (!csv.open(o.csv_path, error)) {
+  if (!csv.open(o.csv_path, error, inputs)) {
     err << "lgmd-replay: " << error << "\n";
     return 1;
   }
@@ -64,20 +73,24 @@ int run_replay(const ReplayOptions& o, std::ostream& out, std::ostream& err,
     return 1;  // the writer's destructor removes the temp file
   }
 
+  if (const std::string short_by = video.shortfall(); !short_by.empty()) {
+    err << "lgmd-replay: " << (o.all_frames ? "" : "warning: ") << o.video << ": " << short_by << "\n";
+    if (o.all_frames) return 1;  // the writer's destructor removes the temp file
+  }
   summary.frames = static_cast<uint32_t>(rows.size());
+  summary.frames_declared = video.frames_declared();
   if (rows.empty()) {
     err << "lgmd-replay: " << o.video << ": no frames could be read (empty or unreadable video)\n";
     return 1;
   }
-  if (!o.plot_path.empty()) {
-    if (!tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-replay: " + o.video, o.plot_path, error)) {
-      err << "lgmd-replay: " << error << "\n";
-      return 1;
-    }
-  }
   if (!csv.commit(error)) {
     err << "lgmd-replay: " << error << "\n";
-    if (!o.plot_path.empty()) std::remove(o.plot_path.c_str());
+    return 1;
+  }
+  // After the CSV, so that a plot that cannot be written costs only itself.
+  if (!o.plot_path.empty() &&
+      !tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-replay: " + o.video, o.plot_path, error, plot_inputs)) {
+    err << "lgmd-replay: " << error << " (the CSV " << o.csv_path << " was written)\n";
     return 1;
   }
   out << "lgmd-replay: " << summary.frames << " frames at " << o.width << "x" << o.height

@@ -34,71 +34,22 @@ std::string format_row(const ResultRow& row) {
   return buf;
 }
 
-ResultCsvWriter::~ResultCsvWriter() { abandon(); }
-
-bool ResultCsvWriter::open(const std::string& path, std::string& error) {
-  abandon();
-  path_ = path;
-  tmp_path_ = path + ".tmp";
+bool ResultCsvWriter::open(const std::string& path, std::string& error,
+                           const std::vector<std::string>& inputs) {
   rows_ = 0;
-  file_ = std::fopen(tmp_path_.c_str(), "wb");
-  if (!file_) {
-    error = tmp_path_ + ": cannot create: " + std::strerror(errno);
-    return false;
-  }
-  if (std::fprintf(file_, "%s\n", kResultCsvHeader) < 0) {
-    error = tmp_path_ + ": write error";
-    abandon();
-    return false;
-  }
-  return true;
+  return file_.open(path, error, inputs) &&
+         file_.write(std::string(kResultCsvHeader) + "\n", error);
 }
 
 bool ResultCsvWriter::write(const ResultRow& row, std::string& error) {
-  if (!file_) {
-    error = path_ + ": writer is not open";
-    return false;
-  }
-  if (std::fprintf(file_, "%s\n", format_row(row).c_str()) < 0) {
-    error = tmp_path_ + ": write error: " + std::strerror(errno);
-    return false;
-  }
+  if (!file_.write(format_row(row) + "\n", error)) return false;
   ++rows_;
   return true;
 }
 
-bool ResultCsvWriter::commit(std::string& error) {
-  if (!file_) {
-    error = path_ + ": writer is not open";
-    return false;
-  }
-  const bool flushed = std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!flushed || !closed) {
-    error = tmp_path_ + ": write error on close";
-    std::remove(tmp_path_.c_str());
-    return false;
-  }
-  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-    error = path_ + ": cannot rename from " + tmp_path_ + ": " + std::strerror(errno);
-    std::remove(tmp_path_.c_str());
-    return false;
-  }
-  tmp_path_.clear();
-  return true;
-}
+bool ResultCsvWriter::commit(std::string& error) { return file_.commit(error); }
 
-void ResultCsvWriter::abandon() {
-  if (file_) {
-    std::fclose(file_);
-    file_ = nullptr;
-  }
-  if (!tmp_path_.empty()) {
-    std::remove(tmp_path_.c_str());
-    tmp_path_.clear();
-  }
-}
+void ResultCsvWriter::abandon() { file_.abandon(); }
 
 namespace {
 

@@ -1,6 +1,7 @@
 #include "tools/replay/video_source.hpp"
 
 #include <filesystem>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "detector/luma_downsample.hpp"
@@ -53,6 +54,7 @@ bool VideoSource::open(const std::string& path, int width, int height, std::stri
   height_ = height;
   resample_ = resample;
   frames_ = 0;
+  declared_frames_ = 0;
   error_.clear();
   const bool is_pattern = path.find('%') != std::string::npos;
   if (!is_pattern && !std::filesystem::exists(path)) {
@@ -63,10 +65,24 @@ bool VideoSource::open(const std::string& path, int width, int height, std::stri
     error = path + ": is a directory (give a video file or a pattern like dir/%04d.png)";
     return false;
   }
-  if (!capture_.open(path, cv::CAP_ANY) || !capture_.isOpened()) {
-    error = path + ": OpenCV cannot read it as a video or image sequence";
-    return false;
+  {
+    // OpenCV's backends (GStreamer first, on Debian) print their own
+    // warnings on stderr for a file they cannot read, ahead of the error
+    // below: silence them while opening. A file goes to FFmpeg, a pattern
+    // to the image-sequence reader; any other backend only when both fail.
+    const auto previous = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    bool opened = capture_.open(path, is_pattern ? cv::CAP_IMAGES : cv::CAP_FFMPEG) && capture_.isOpened();
+    if (!opened) opened = capture_.open(path, cv::CAP_ANY) && capture_.isOpened();
+    cv::utils::logging::setLogLevel(previous);
+    if (!opened) {
+      error = path + ": OpenCV cannot read it as a video or image sequence";
+      return false;
+    }
   }
+  // What the container says it holds (0 when it does not say): a reader
+  // that stops short of it has a truncated or damaged file.
+  const double declared = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+  declared_frames_ = !is_pattern && declared >= 1.0 && declared < 1e9 ? static_cast<uint32_t>(declared) : 0;
   fps_ = capture_.get(cv::CAP_PROP_FPS);
   if (!(fps_ >= 1.0 && fps_ <= 1000.0)) fps_ = 0.0;
   if (resample == Resample::camera) {
@@ -81,6 +97,12 @@ bool VideoSource::open(const std::string& path, int width, int height, std::stri
     }
   }
   return true;
+}
+
+std::string VideoSource::shortfall() const {
+  if (declared_frames_ == 0 || frames_ >= declared_frames_) return {};
+  return "read " + std::to_string(frames_) + " of the " + std::to_string(declared_frames_) +
+         " frames its container declares (truncated or damaged?)";
 }
 
 bool VideoSource::next(cv::Mat& luminance) {

@@ -9,6 +9,9 @@
 #include <opencv2/videoio.hpp>
 #include <random>
 
+#include "rig/output/output_file.hpp"
+#include "rig/output/png_file.hpp"
+
 namespace tools::stimgen {
 
 namespace {
@@ -219,10 +222,8 @@ bool write_video(const StimulusSpec& spec, const std::string& path, std::string&
       g.render(f, frame);
       char name[4096];
       std::snprintf(name, sizeof name, path.c_str(), f);
-      const std::string tmp = std::string(name) + ".tmp.png";
-      if (!cv::imwrite(tmp, frame) || std::rename(tmp.c_str(), name) != 0) {
-        std::remove(tmp.c_str());
-        error = std::string(name) + ": cannot write frame " + std::to_string(f);
+      if (!rig::output::write_png(name, frame, error)) {
+        error += " (frame " + std::to_string(f) + ")";
         return false;
       }
     }
@@ -233,13 +234,13 @@ bool write_video(const StimulusSpec& spec, const std::string& path, std::string&
     error = path + ": output must end in .avi (FFV1, lossless) or be a PNG pattern with %";
     return false;
   }
-  const std::string tmp = (p.parent_path() / ("." + p.filename().string() + ".tmp.avi")).string();
+  rig::output::NamedTemporary tmp;
+  if (!tmp.open(path, ".avi", error)) return false;
   {
-    cv::VideoWriter writer(tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), spec.fps,
+    cv::VideoWriter writer(tmp.name(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), spec.fps,
                            cv::Size(spec.width, spec.height), false);
     if (!writer.isOpened()) {
       error = path + ": cannot open an FFV1 video writer (OpenCV/FFmpeg)";
-      std::remove(tmp.c_str());
       return false;
     }
     for (int f = 0; f < g.frame_count(); ++f) {
@@ -247,12 +248,7 @@ bool write_video(const StimulusSpec& spec, const std::string& path, std::string&
       writer.write(frame);
     }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = path + ": cannot rename from " + tmp;
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return tmp.commit(error);
 }
 
 }  // namespace tools::stimgen

@@ -55,6 +55,7 @@ struct Figure {
 
 // Renders and writes a PNG. False with `error` set (bad path, empty figure,
 // series with mismatched x/y lengths: named by panel and label).
-bool write_png(const Figure& figure, const std::string& path, std::string& error);
+bool write_png(const Figure& figure, const std::string& path, std::string& error,
+               const std::vector<std::string>& inputs = {});
 
 }  // namespace rig::plot

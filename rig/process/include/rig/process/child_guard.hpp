@@ -4,6 +4,14 @@
 // group before the rig's previous handler (or the default action) runs, and
 // each child asks the kernel to SIGKILL it if the rig dies (PR_SET_PDEATHSIG).
 //
+// PR_SET_PDEATHSIG reaches only the rig's own children, not a process a
+// firmware forks. For those, the first registration starts a group reaper:
+// a small process forked from the rig that holds the read end of a pipe and
+// learns each group as it is registered. However the rig ends (SIGKILL
+// included) the pipe's write end closes with it; the reaper then SIGKILLs
+// every group still registered and exits. (A process that leaves its
+// group with setsid/setpgid escapes this; a firmware has no reason to.)
+//
 // The registry is process-global because a signal handler can reach nothing
 // else; it is a fixed array of atomics, safe to touch from the handler.
 #include <sys/types.h>

@@ -31,6 +31,8 @@ class DetectorCameraPort {
 
   rig::endpoint::BusHandler bus_handler() { return bridge_.handler(); }
   const std::string& shm_name() const { return shm_->name(); }
+  // Once the firmware has mapped the camera (it said Hello): nothing left to leak.
+  void unlink_shm() { shm_->unlink_name(); }
   emulators::camera::Ov7670& sensor() { return sensor_; }
   const emulators::camera::Ov7670& sensor() const { return sensor_; }
   emulators::camera::StimulusInjector& injector() { return injector_; }

@@ -41,6 +41,8 @@ class DetectorPeripherals {
 
   rig::endpoint::BusHandler bus_handler() { return port_.bus_handler(); }
   const std::string& shm_name() const { return port_.shm_name(); }
+  // Once the detector has mapped the camera (it said Hello): nothing left to leak.
+  void unlink_shm() { port_.unlink_shm(); }
 
   // Starts the frame schedule once the sensor is configured; false with
   // `error` if the firmware chose a mode the camera port does not carry.

@@ -15,6 +15,7 @@ rig::plot::Figure lgmd_figure(const std::vector<ResultRow>& rows, float spike_th
 
 // lgmd_figure() then write_png().
 bool write_lgmd_png(const std::vector<ResultRow>& rows, float spike_threshold,
-                    const std::string& title, const std::string& path, std::string& error);
+                    const std::string& title, const std::string& path, std::string& error,
+                    const std::vector<std::string>& inputs = {});
 
 }  // namespace tools::replay

@@ -21,6 +21,7 @@ struct ReplayOptions {
   int width = 99;
   int height = 72;
   bool help = false;
+  bool all_frames = false;  // --all-frames: fewer frames than the container declares is an error
 };
 
 std::string replay_usage();

@@ -9,6 +9,7 @@ namespace tools::replay {
 
 struct ReplaySummary {
   uint32_t frames = 0;
+  uint32_t frames_declared = 0;  // by the container; 0: it declares none
   int first_collision_frame = -1;  // -1: none
   std::string first_command = "none";
   uint32_t collision_frames = 0;

@@ -6,14 +6,14 @@
 // t_s = frame / frame_rate_hz; U..ffi printed with 6 significant digits;
 // spike and collision as 0/1; command one of none, up, down, left, right.
 //
-// The file is written to "PATH.tmp" and renamed onto PATH by commit(), so a
-// failed run never leaves a partial CSV at PATH (the temp file is removed if
-// the writer is destroyed without commit()).
-#include <cstdio>
+// The file is written through rig::output::OutputFile: a temporary beside
+// PATH renamed onto it by commit(), so a failed run never leaves a partial
+// CSV at PATH; a device or FIFO is written in place; an input is refused.
 #include <string>
 #include <vector>
 
 #include "lgmd/model.hpp"
+#include "rig/output/output_file.hpp"
 
 namespace tools::replay {
 
@@ -36,25 +36,24 @@ std::string format_row(const ResultRow& row);
 
 class ResultCsvWriter {
  public:
-  ResultCsvWriter() = default;
-  ~ResultCsvWriter();  // removes the temp file unless commit() succeeded
+  ResultCsvWriter() = default;  // the destructor abandons an uncommitted file
   ResultCsvWriter(const ResultCsvWriter&) = delete;
   ResultCsvWriter& operator=(const ResultCsvWriter&) = delete;
 
-  // Opens PATH.tmp and writes the header. False with `error` set on failure.
-  bool open(const std::string& path, std::string& error);
+  // Opens PATH (output_file.hpp) and writes the header. False with `error`
+  // set on failure; `inputs` are files PATH must not be.
+  bool open(const std::string& path, std::string& error,
+            const std::vector<std::string>& inputs = {});
   bool write(const ResultRow& row, std::string& error);
-  // Flushes, closes and renames PATH.tmp onto PATH.
+  // Flushes, closes and renames the temporary onto PATH.
   bool commit(std::string& error);
-  // Closes and removes PATH.tmp, leaving PATH as it was.
+  // Closes and removes the temporary, leaving PATH as it was.
   void abandon();
 
   size_t rows_written() const { return rows_; }
 
  private:
-  std::string path_;
-  std::string tmp_path_;
-  std::FILE* file_ = nullptr;
+  rig::output::OutputFile file_;
   size_t rows_ = 0;
 };
 

@@ -30,6 +30,12 @@ class VideoSource {
   // The container's frame rate, or 0 when it reports none.
   double fps() const { return fps_; }
   uint32_t frames_read() const { return frames_; }
+  // The frame count the container declares, or 0 when it declares none
+  // (image sequences, some streams). Fewer frames read than this means the
+  // file is truncated or damaged.
+  uint32_t frames_declared() const { return declared_frames_; }
+  // Empty, or a warning naming both counts when the reader stopped short.
+  std::string shortfall() const;
 
  private:
   cv::VideoCapture capture_;
@@ -38,6 +44,7 @@ class VideoSource {
   Resample resample_ = Resample::area;
   double fps_ = 0.0;
   uint32_t frames_ = 0;
+  uint32_t declared_frames_ = 0;
   std::string error_;
 };
 

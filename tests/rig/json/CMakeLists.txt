@@ -1,0 +1,4 @@
+add_executable(json_writer_test json_writer_test.cpp)
+target_link_libraries(json_writer_test PRIVATE rig_json GTest::gtest_main)
+rig_warnings(json_writer_test)
+gtest_discover_tests(json_writer_test PROPERTIES LABELS unit)
