@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "rig/scenario/load.hpp"
+#include "rig/scenario/yaml_fields.hpp"
 #include "rig/trial/trial_runner.hpp"
+#include "rig/world/vehicle_params_file.hpp"
 
 #ifndef RIG_DEFAULT_FIXTURES_DIR
 #error "RIG_DEFAULT_FIXTURES_DIR must name the fixtures folder"
@@ -56,8 +58,41 @@ constexpr const char* kUsage =
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
     "'hover-push-left' means fixtures/scenarios/hover-push-left.yaml.\n";
 
+// The help of one command: its usage line and the options it takes (the
+// lines of kUsage that name it), or all of kUsage.
+std::string usage_of(const std::string& command) {
+  if (command != "list" && command != "check" && command != "run" && command != "sweep") return kUsage;
+  std::string out, line, options;
+  std::string text = kUsage;
+  size_t at = 0;
+  bool in_command = false, in_option = false;
+  while (at < text.size()) {
+    const size_t nl = text.find('\n', at);
+    line = text.substr(at, nl - at);
+    at = nl == std::string::npos ? text.size() : nl + 1;
+    const bool continuation = line.rfind("                           ", 0) == 0;
+    if (line.rfind("  " + command + " ", 0) == 0 || line == "  " + command) {
+      in_command = true;
+      out += "usage: lgmd-rig " + line.substr(2) + "\n";
+      continue;
+    }
+    if (continuation) {
+      if (in_command) out += line + "\n";
+      if (in_option) options += line + "\n";
+      continue;
+    }
+    in_command = false;
+    in_option = line.rfind("  --", 0) == 0 &&
+                (line.find(" " + command + ":") != std::string::npos || line.find("--fixtures") != std::string::npos);
+    if (in_option) options += line + "\n";
+  }
+  out += "\noptions:\n" + options + "  -h, --help               this text\n";
+  return out;
+}
+
 struct Options {
   std::string command;
+  std::string help_for;  // the command before --help, if any
   std::vector<std::string> args;
   std::string fixtures = RIG_DEFAULT_FIXTURES_DIR;
   std::optional<uint64_t> seed;
@@ -71,23 +106,13 @@ struct Options {
   std::optional<uint64_t> max_collisions;
 };
 
-bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
-  if (text.empty() || text.size() > 20) return false;
-  uint64_t v = 0;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return false;
-    const uint64_t d = static_cast<uint64_t>(c - '0');
-    if (v > (max - d) / 10) return false;
-    v = v * 10 + d;
-  }
-  out = v;
-  return true;
-}
+using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
 
 bool parse(int argc, char** argv, Options& o, std::string& error) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-h" || a == "--help") {
+      o.help_for = o.command;  // "run --help": run's part of the help
       o.command = "help";
       return true;
     }
@@ -162,13 +187,44 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
   return true;
 }
 
+// Where a scenario argument may be: a file by that path, else (for a bare
+// name) the shipped scenario of that name. A folder of that name, such as
+// an earlier --out, is not a scenario.
+std::vector<std::string> scenario_candidates(const std::string& name, const std::string& fixtures) {
+  std::vector<std::string> c{name};
+  if (name.find('/') == std::string::npos)
+    c.push_back((fs::path(fixtures) / "scenarios" / (name + ".yaml")).string());
+  return c;
+}
+
 std::string resolve_scenario(const std::string& name, const std::string& fixtures) {
-  // A file by that path wins; a bare name is a shipped scenario (a folder of
-  // that name, such as an earlier --out, is not a scenario).
-  if (fs::is_regular_file(name)) return name;
-  const fs::path named = fs::path(fixtures) / "scenarios" / (name + ".yaml");
-  if (name.find('/') == std::string::npos && fs::exists(named)) return named.string();
-  return name;  // the loader reports it as missing, with the path the user gave
+  for (const auto& c : scenario_candidates(name, fixtures))
+    if (fs::is_regular_file(c)) return c;
+  return name;  // load_scenario_named reports it, with every path tried
+}
+
+// Loads a scenario argument; when no file is there, the error lists every
+// path that was tried.
+std::optional<rig::scenario::Scenario> load_scenario_named(const std::string& name, const Options& o,
+                                                          rig::scenario::Diagnostics& diag) {
+  const std::string path = resolve_scenario(name, o.fixtures);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    std::string tried;
+    for (const auto& c : scenario_candidates(name, o.fixtures)) tried += (tried.empty() ? "" : ", ") + c;
+    diag.errors.push_back("no scenario '" + name + "': no file at " + tried);
+    return std::nullopt;
+  }
+  auto s = rig::scenario::load_scenario(path, o.fixtures, diag);
+  if (!s) return s;
+  // The vehicle file is part of the scenario: check reads it as a run would.
+  try {
+    (void)rig::world::load_vehicle_params(s->vehicle_file);
+  } catch (const rig::world::VehicleFileError& e) {
+    for (const auto& p : e.problems()) diag.errors.push_back(p);
+    return std::nullopt;
+  }
+  return s;
 }
 
 int list_scenarios(const Options& o) {
@@ -204,7 +260,7 @@ int check_scenarios(const Options& o) {
   for (const auto& a : o.args) {
     rig::scenario::Diagnostics diag;
     const std::string path = resolve_scenario(a, o.fixtures);
-    if (rig::scenario::load_scenario(path, o.fixtures, diag)) {
+    if (load_scenario_named(a, o, diag)) {
       std::printf("%s: ok\n", path.c_str());
     } else {
       std::fprintf(stderr, "%s", diag.joined().c_str());
@@ -225,7 +281,7 @@ std::string self_directory(const char* argv0) {
 int run_one(const Options& o, const char* argv0, const std::string& name,
             std::optional<uint64_t> seed, const std::string& out_dir, bool* collided = nullptr) {
   rig::scenario::Diagnostics diag;
-  const auto scenario = rig::scenario::load_scenario(resolve_scenario(name, o.fixtures), o.fixtures, diag);
+  const auto scenario = load_scenario_named(name, o, diag);
   if (!scenario) {
     std::fprintf(stderr, "%s", diag.joined().c_str());
     return 1;
@@ -282,9 +338,29 @@ int sweep(const Options& o, const char* argv0) {
   const std::string base = o.out_dir.empty() ? "out/sweep" : o.out_dir;
   uint64_t trials = 0, passed = 0, collisions = 0;
   std::vector<std::string> failed;
+  // One folder per scenario file: two files of the same name in different
+  // folders get NAME and NAME-2, never one folder for both.
+  std::vector<std::pair<std::string, std::string>> folders;  // (resolved file, folder)
+  const auto folder_of = [&](const std::string& name) {
+    std::error_code ec;
+    const std::string file = fs::weakly_canonical(resolve_scenario(name, o.fixtures), ec).string();
+    for (const auto& [f, d] : folders)
+      if (f == file) return d;
+    const std::string stem = fs::path(name).stem().string();
+    std::string folder = stem;
+    for (int k = 2;; ++k) {
+      bool taken = false;
+      for (const auto& fd : folders) taken = taken || fd.second == folder;
+      if (!taken) break;
+      folder = stem + "-" + std::to_string(k);
+    }
+    folders.emplace_back(file, folder);
+    return folder;
+  };
   for (const auto& name : o.args) {
+    const std::string folder = folder_of(name);
     for (uint64_t seed = 1; seed <= o.seeds; ++seed) {
-      const std::string dir = base + "/" + fs::path(name).stem().string() + "/seed" + std::to_string(seed);
+      const std::string dir = base + "/" + folder + "/seed" + std::to_string(seed);
       ++trials;
       bool collided = false;
       if (run_one(o, argv0, name, seed, dir, &collided) == 0)
@@ -316,7 +392,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (o.command == "help") {
-    std::printf("%s", kUsage);
+    std::printf("%s", usage_of(o.help_for).c_str());
     return 0;
   }
   if (o.command == "list") return list_scenarios(o);

@@ -2,5 +2,11 @@
 find_package(yaml-cpp REQUIRED)
 add_library(rig_scenario STATIC src/yaml_fields.cpp src/load.cpp)
 target_include_directories(rig_scenario PUBLIC include)
-target_link_libraries(rig_scenario PUBLIC protocols PRIVATE yaml-cpp)
+target_link_libraries(rig_scenario PUBLIC protocols PRIVATE yaml-cpp yaml_input)
 rig_warnings(rig_scenario)
+
+if(RIG_FUZZ)
+  rig_fuzz_instrument(rig_scenario)
+  rig_fuzzer(fuzz_scenario fuzz/fuzz_scenario.cpp rig_scenario)
+  target_compile_definitions(fuzz_scenario PRIVATE RIG_FUZZ_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
+endif()

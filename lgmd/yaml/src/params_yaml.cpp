@@ -7,9 +7,13 @@
 #include <set>
 #include <sstream>
 
+#include "lgmd/yaml/yaml_input.hpp"
+
 namespace lgmd {
 
 namespace {
+
+constexpr size_t kMaxParamsFileBytes = 64 * 1024;  // a parameter file is a few hundred bytes
 
 std::string where(const std::string& source, const YAML::Mark& mark) {
   std::ostringstream os;
@@ -44,13 +48,13 @@ bool parse_enum(const std::string& text, Enum& out, std::string& names, uint8_t 
 
 bool parse_params_yaml(const std::string& text, const std::string& source_name,
                        Params& params, std::string& error) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    error = where(source_name, e.mark) + ": YAML syntax: " + e.msg;
+  std::vector<std::string> problems;
+  const std::optional<YAML::Node> parsed = yaml_input::parse(text, source_name, yaml_input::kMaxDepth, problems);
+  if (!parsed) {
+    error = problems.front();
     return false;
   }
+  const YAML::Node& root = *parsed;
   if (root.IsNull()) return true;  // an empty file changes nothing
   if (!root.IsMap()) {
     error = where(source_name, root.Mark()) + ": expected a map of parameter: value";
@@ -65,7 +69,9 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       return false;
     }
     const std::string key = kv.first.Scalar();
-    const std::string prefix = loc + ": key '" + key + "': ";
+    // Errors quote a key or value only when it looks like one (a file that
+    // is not a parameter file is never echoed).
+    const std::string prefix = loc + ": key " + yaml_input::shown(key) + ": ";
     if (!seen.insert(key).second) {
       error = prefix + "given twice";
       return false;
@@ -81,7 +87,7 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       known = true;
       double v = 0.0;
       if (!parse_float(value, v)) {
-        error = prefix + "'" + value + "' is not a finite number";
+        error = prefix + yaml_input::shown(value) + " is not a finite number";
         return false;
       }
       if (v < static_cast<double>(spec.min) || v > static_cast<double>(spec.max)) {
@@ -98,7 +104,7 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       known = true;
       double v = 0.0;
       if (!parse_float(value, v) || v != std::floor(v)) {
-        error = prefix + "'" + value + "' is not an integer";
+        error = prefix + yaml_input::shown(value) + " is not an integer";
         return false;
       }
       if (v < spec.min || v > spec.max) {
@@ -123,7 +129,7 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       enum_ok = parse_enum(value, out.escape_policy, names, 2);
     }
     if (!enum_ok) {
-      error = prefix + "'" + value + "' is not one of " + names;
+      error = prefix + yaml_input::shown(value) + " is not one of " + names;
       return false;
     }
     if (!known) {
@@ -140,18 +146,12 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
 }
 
 bool load_params_yaml(const std::string& path, Params& params, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open parameter file";
+  std::string text;
+  if (!yaml_input::read_file(path, kMaxParamsFileBytes, text, error)) {
+    error = path + ": " + error;
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    error = path + ": read error";
-    return false;
-  }
-  return parse_params_yaml(text.str(), path, params, error);
+  return parse_params_yaml(text, path, params, error);
 }
 
 std::string params_to_yaml(const Params& params) {

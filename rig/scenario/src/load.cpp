@@ -1,7 +1,7 @@
 #include "rig/scenario/load.hpp"
 
+#include <cctype>
 #include <filesystem>
-#include <limits>
 
 namespace rig::scenario {
 namespace fs = std::filesystem;
@@ -12,6 +12,15 @@ constexpr double kBig = 1e6;
 // The arena and everything in it must fit a room-sized box; a value outside
 // this is a typo (mm for m), not a scene.
 constexpr double kMaxCoordinate_m = 100.0;
+
+// Limits on what one scenario may hold (docs/scenarios.md): each far above
+// any room-sized trial, each low enough that checking a file stays instant.
+constexpr size_t kMaxObstacles = 256;
+constexpr size_t kMaxIntruders = 64;
+constexpr size_t kMaxPathPoints = 1000;  // per intruder
+constexpr size_t kMaxWaypoints = 1000;
+constexpr size_t kMaxFaultWindows = 1000;  // per kind, per link
+constexpr size_t kMaxNameLength = 64;
 
 const std::vector<std::string> kTextures = {"checker", "stripes", "noise", "plain", "bricks"};
 // The escape commands a scenario may name (protocols' name table).
@@ -50,7 +59,7 @@ IntruderSpec read_intruder(Fields& f, size_t index) {
   in.shape = read_shape(f);
   in.size_m = f.get_vec3("size_m", 0.001, kMaxCoordinate_m);
   in.texture = f.choice_or("texture", in.texture, kTextures);
-  auto points = f.seq_of_maps("path");
+  auto points = f.seq_of_maps("path", kMaxPathPoints);
   if (points.empty()) f.error("path", "needs at least one {t_s, position_m} point");
   double last_t = -1.0;
   for (auto& p : points) {
@@ -80,7 +89,7 @@ MissionSpec read_mission(Fields& f) {
     m.forward_start_s = f.number_or("forward_start_s", 0.0, 0.0, kBig);
   }
   if (m.kind == MissionKind::waypoints) {
-    auto points = f.seq_of_maps("waypoints");
+    auto points = f.seq_of_maps("waypoints", kMaxWaypoints);
     if (points.empty()) f.error("waypoints", "needs at least one {position_m}");
     for (auto& p : points) {
       m.waypoints_m.push_back(p.get_vec3("position_m", -kMaxCoordinate_m, kMaxCoordinate_m));
@@ -121,7 +130,7 @@ LinkSpec read_link(Fields& f) {
     using Windows = std::vector<std::array<double, 2>>;
     for (const auto& [key, into] : {std::pair<const char*, Windows*>{"silent_windows", &x.silent_windows_s},
                                     std::pair<const char*, Windows*>{"stall_windows", &x.stall_windows_s}}) {
-      for (auto& w : faults->seq_of_maps(key)) {
+      for (auto& w : faults->seq_of_maps(key, kMaxFaultWindows)) {
         const double from = w.get_number("from_s", 0.0, kBig);
         const double to = w.get_number("to_s", 0.0, kBig);
         if (to <= from) w.error("to_s", "must be after from_s");
@@ -151,9 +160,29 @@ std::string resolve_vehicle(Fields& f, const std::string& scenario_file,
   } else {
     resolved = resolve_relative(scenario_file, v);
   }
-  if (!fs::exists(resolved)) f.error("vehicle", "no vehicle file at " + resolved);
+  std::error_code ec;
+  if (!fs::exists(resolved, ec))
+    f.error("vehicle", "no vehicle file at " + resolved);
+  else if (!fs::is_regular_file(resolved, ec))
+    f.error("vehicle", resolved + " is not a regular file");
   return resolved;
 }
+
+// The name becomes the output folder out/NAME: one path component of
+// letters, digits, '.', '_' and '-', not starting with '.'.
+void check_name(Fields& f, const std::string& name) {
+  if (!f.has("name")) return;  // reported as missing already
+  bool ok = !name.empty() && name.size() <= kMaxNameLength && name[0] != '.';
+  for (const char c : name)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-');
+  if (!ok)
+    f.error("name", "must be 1 to " + std::to_string(kMaxNameLength) +
+                        " letters, digits, '.', '_' or '-', not starting with '.' (it names the "
+                        "output folder out/NAME)");
+}
+
+std::optional<Scenario> read_scenario(const YAML::Node& root, const std::string& path,
+                                      const std::string& fixtures_dir, Diagnostics& diag);
 
 }  // namespace
 
@@ -161,22 +190,37 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
                                       Diagnostics& diag) {
   const auto root = load_yaml_file(path, diag);
   if (!root) return std::nullopt;
+  return read_scenario(*root, path, fixtures_dir, diag);
+}
+
+std::optional<Scenario> load_scenario_text(const std::string& text, const std::string& path,
+                                           const std::string& fixtures_dir, Diagnostics& diag) {
+  const auto root = parse_yaml_text(text, path, diag);
+  if (!root) return std::nullopt;
+  return read_scenario(*root, path, fixtures_dir, diag);
+}
+
+namespace {
+
+std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::string& path,
+                                      const std::string& fixtures_dir, Diagnostics& diag) {
+  const YAML::Node* root = &root_node;
   Fields top(*root, path, "", diag);
 
   Scenario s;
   s.file = path;
   s.name = top.get_string("name");
+  check_name(top, s.name);
   s.description = top.string_or("description", "");
-  s.seed = static_cast<uint64_t>(
-      top.integer_or("seed", 1, 0, std::numeric_limits<int64_t>::max()));
+  s.seed = top.unsigned_or("seed", 1);
   s.duration_s = top.get_number("duration_s", 0.1, 3600.0);
   s.vehicle_file = resolve_vehicle(top, path, fixtures_dir);
 
   if (auto arena = top.opt_map("arena")) s.arena = read_arena(*arena);
   size_t i = 0;
-  for (auto& o : top.seq_of_maps("obstacles")) s.obstacles.push_back(read_obstacle(o, i++));
+  for (auto& o : top.seq_of_maps("obstacles", kMaxObstacles)) s.obstacles.push_back(read_obstacle(o, i++));
   i = 0;
-  for (auto& in : top.seq_of_maps("intruders")) s.intruders.push_back(read_intruder(in, i++));
+  for (auto& in : top.seq_of_maps("intruders", kMaxIntruders)) s.intruders.push_back(read_intruder(in, i++));
   if (auto mission = top.opt_map("mission")) {
     s.mission = read_mission(*mission);
   } else {
@@ -234,5 +278,7 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
   if (!diag.ok()) return std::nullopt;
   return s;
 }
+
+}  // namespace
 
 }  // namespace rig::scenario

@@ -1,9 +1,9 @@
 #include "rig/scenario/yaml_fields.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "lgmd/yaml/yaml_input.hpp"
 
 namespace rig::scenario {
 
@@ -116,6 +116,30 @@ long long Fields::integer_or(const std::string& key, long long fallback, long lo
   return value;
 }
 
+bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
+  if (text.empty() || text.size() > 20) return false;
+  uint64_t v = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+    const uint64_t d = static_cast<uint64_t>(c - '0');
+    if (v > (max - d) / 10) return false;
+    v = v * 10 + d;
+  }
+  out = v;
+  return true;
+}
+
+uint64_t Fields::unsigned_or(const std::string& key, uint64_t fallback) {
+  const std::optional<YAML::Node> node = lookup(key);
+  if (!node) return fallback;
+  uint64_t value = 0;
+  if (!node->IsScalar() || !parse_u64(node->Scalar(), UINT64_MAX, value)) {
+    error(key, "expected an integer in [0, 18446744073709551615]");
+    return fallback;
+  }
+  return value;
+}
+
 long long Fields::get_integer(const std::string& key, long long min, long long max) {
   if (!has(key)) {
     known_.insert(key);
@@ -214,21 +238,26 @@ std::optional<std::array<double, 3>> Fields::opt_vec3(const std::string& key, do
     error(key, "expected [x, y, z]");
     return std::nullopt;
   }
+  // Every bad component is named (x, y or z), not only the first.
   std::array<double, 3> out{};
+  bool ok = true;
   for (size_t i = 0; i < 3; ++i) {
     const YAML::Node item = (*node)[i];
+    const std::string which = "component " + std::to_string(i) + " (" + "xyz"[i] + ")";
     double value = 0;
-    if (!item.IsScalar() || !YAML::convert<double>::decode(item, value) || !std::isfinite(value)) {
-      error(key, "component " + std::to_string(i) + " is not a number");
-      return std::nullopt;
-    }
-    if (value < min || value > max) {
-      error(key, "component " + std::to_string(i) + " = " + item.Scalar() + " is outside " +
-                     range_text(min, max));
-      return std::nullopt;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, value)) {
+      error(key, which + " is not a number");
+      ok = false;
+    } else if (!std::isfinite(value)) {
+      error(key, which + " = " + item.Scalar() + " is not a finite number");
+      ok = false;
+    } else if (value < min || value > max) {
+      error(key, which + " = " + item.Scalar() + " is outside " + range_text(min, max));
+      ok = false;
     }
     out[i] = value;
   }
+  if (!ok) return std::nullopt;
   return out;
 }
 
@@ -251,12 +280,17 @@ std::optional<Fields> Fields::opt_map(const std::string& key) {
   return Fields(*node, file_, field_path(key), *diag_);
 }
 
-std::vector<Fields> Fields::seq_of_maps(const std::string& key) {
+std::vector<Fields> Fields::seq_of_maps(const std::string& key, size_t max_items) {
   std::vector<Fields> out;
   const std::optional<YAML::Node> node = lookup(key);
   if (!node) return out;
   if (!node->IsSequence()) {
     error(key, "expected a list");
+    return out;
+  }
+  if (node->size() > max_items) {
+    error(key, std::to_string(node->size()) + " items, more than the " + std::to_string(max_items) +
+                   " a scenario may have here");
     return out;
   }
   const YAML::Node seq = *node;
@@ -278,31 +312,28 @@ void Fields::finish() {
 }
 
 std::optional<YAML::Node> load_yaml_file(const std::string& path, Diagnostics& diag) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    diag.errors.push_back(path + ": is a folder, not a YAML file");
+  std::string text, error;
+  if (!lgmd::yaml_input::read_file(path, kMaxScenarioFileBytes, text, error)) {
+    diag.errors.push_back(path + ": " + error);
     return std::nullopt;
   }
-  std::ifstream in(path);
-  if (!in) {
-    diag.errors.push_back(path + ": cannot open");
+  return parse_yaml_text(text, path, diag);
+}
+
+std::optional<YAML::Node> parse_yaml_text(const std::string& text, const std::string& path, Diagnostics& diag) {
+  if (text.size() > kMaxScenarioFileBytes) {
+    diag.errors.push_back(path + ": more than the " + std::to_string(kMaxScenarioFileBytes) +
+                          " bytes this file may have");
     return std::nullopt;
   }
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root.IsMap()) {
-      diag.errors.push_back(path + ":1: expected a mapping at the top level");
-      return std::nullopt;
-    }
-    return root;
-  } catch (const YAML::Exception& e) {
-    diag.errors.push_back(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " +
-                          e.msg);
-    return std::nullopt;
-  } catch (const std::exception& e) {  // a read error under the parser (I/O, not syntax)
-    diag.errors.push_back(path + ": cannot read: " + e.what());
+  const std::optional<YAML::Node> root =
+      lgmd::yaml_input::parse(text, path, lgmd::yaml_input::kMaxDepth, diag.errors);
+  if (!root) return std::nullopt;
+  if (!root->IsMap()) {
+    diag.errors.push_back(path + ":1: expected a mapping at the top level");
     return std::nullopt;
   }
+  return root;
 }
 
 }  // namespace rig::scenario

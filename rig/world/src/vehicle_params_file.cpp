@@ -6,8 +6,20 @@
 #include <set>
 #include <sstream>
 
+#include "lgmd/yaml/yaml_input.hpp"
+
 namespace rig::world {
 namespace {
+
+using lgmd::yaml_input::shown;
+
+// A key as the field of an error: itself when it looks like a name.
+std::string field_name(const std::string& key) {
+  const std::string s = shown(key);
+  return s.front() == '\'' ? key : s;
+}
+
+constexpr size_t kMaxVehicleFileBytes = 64 * 1024;  // quad330.yaml is about 3 KB
 
 std::string join_lines(const std::vector<std::string>& lines) {
   std::string out;
@@ -39,8 +51,8 @@ class Reader {
       return YAML::Node(YAML::NodeType::Undefined);
     }
     for (const auto& kv : e) {
-      const auto k = kv.first.as<std::string>();
-      if (k != "value" && k != "unit" && k != "source") problem(kv.first, key, "unknown key '" + k + "'");
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+      if (k != "value" && k != "unit" && k != "source") problem(kv.first, key, "unknown key " + shown(k));
     }
     bool ok = true;
     if (!e["value"]) {
@@ -51,7 +63,7 @@ class Reader {
       problem(e, key + ".unit", "missing; expected '" + unit + "'");
       ok = false;
     } else if (e["unit"].as<std::string>() != unit) {
-      problem(e["unit"], key + ".unit", "is '" + e["unit"].as<std::string>() + "', expected '" + unit + "'");
+      problem(e["unit"], key + ".unit", "is " + shown(e["unit"].as<std::string>()) + ", expected '" + unit + "'");
       ok = false;
     }
     if (!e["source"] || !e["source"].IsScalar() || e["source"].as<std::string>().empty()) {
@@ -115,8 +127,8 @@ class Reader {
         continue;
       }
       for (const auto& kv : r) {
-        const auto k = kv.first.as<std::string>();
-        if (k != "position_m" && k != "spin") problem(kv.first, field, "unknown key '" + k + "'");
+        const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+        if (k != "position_m" && k != "spin") problem(kv.first, field, "unknown key " + shown(k));
       }
       if (!r["position_m"]) {
         problem(r, field + ".position_m", "missing");
@@ -136,8 +148,8 @@ class Reader {
 
   void unknown_keys(const YAML::Node& root) {
     for (const auto& kv : root) {
-      const auto k = kv.first.as<std::string>();
-      if (!known_.count(k)) problem(kv.first, k, "unknown vehicle parameter");
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(not a name)");
+      if (!known_.count(k)) problem(kv.first, field_name(k), "unknown vehicle parameter");
     }
   }
 
@@ -153,15 +165,22 @@ VehicleFileError::VehicleFileError(const std::vector<std::string>& problems)
     : std::runtime_error(join_lines(problems)), problems_(problems) {}
 
 VehicleParams load_vehicle_params(const std::string& path) {
+  // A scenario names this file: it may be any file, so it is bounded before
+  // it is read, and no error quotes a line of it (only names).
+  std::string text, error;
+  if (!lgmd::yaml_input::read_file(path, kMaxVehicleFileBytes, text, error))
+    throw VehicleFileError({path + ":0: " + error + " (the vehicle file)"});
+  return load_vehicle_params_text(text, path);
+}
+
+VehicleParams load_vehicle_params_text(const std::string& text, const std::string& path) {
   std::vector<std::string> problems;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw VehicleFileError({path + ":0: cannot open the vehicle file"});
-  } catch (const YAML::ParserException& e) {
-    throw VehicleFileError({path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg});
-  }
+  if (text.size() > kMaxVehicleFileBytes)
+    throw VehicleFileError({path + ":0: more than the " + std::to_string(kMaxVehicleFileBytes) +
+                            " bytes a vehicle file may have"});
+  const std::optional<YAML::Node> parsed = lgmd::yaml_input::parse(text, path, lgmd::yaml_input::kMaxDepth, problems);
+  if (!parsed) throw VehicleFileError(problems);
+  const YAML::Node& root = *parsed;
   if (!root.IsMap()) throw VehicleFileError({path + ":1: expected a mapping of vehicle parameters"});
 
   Reader r(path, problems);

@@ -82,4 +82,40 @@ TEST(LgmdParamsYaml, MissingFileIsAnError) {
   std::remove(path.c_str());
 }
 
+// A parameter file named on a command line may be any file: errors name the
+// line and key but never echo a line that is not a parameter.
+TEST(LgmdParamsYaml, ErrorsNeverEchoAnotherFilesContents) {
+  Params p;
+  std::string err;
+  EXPECT_FALSE(parse_params_yaml("root:x:0:0:root:/root:/bin/bash: 1\n", "passwd", p, err));
+  EXPECT_EQ(err.find("/bin/bash"), std::string::npos) << err;
+  EXPECT_EQ(err.find("root"), std::string::npos) << err;
+  EXPECT_NE(err.find("passwd:1: key (a "), std::string::npos) << err;
+  EXPECT_FALSE(parse_params_yaml("t_s: secret-token-from-elsewhere/abc\n", "f.yaml", p, err));
+  EXPECT_EQ(err.find("secret"), std::string::npos) << err;
+  EXPECT_NE(err.find("f.yaml:1: key 't_s': (a "), std::string::npos) << err;
+}
+
+TEST(LgmdParamsYaml, OnlyASmallRegularFileIsRead) {
+  Params p;
+  std::string err;
+  EXPECT_FALSE(lgmd::load_params_yaml("/dev/zero", p, err));
+  EXPECT_NE(err.find("/dev/zero: is not a regular file"), std::string::npos) << err;
+  const std::string big = testing::TempDir() + "params_big.yaml";
+  {
+    std::ofstream out(big);
+    for (int i = 0; i < 10000; ++i) out << "# a comment line to make the file large\n";
+  }
+  EXPECT_FALSE(lgmd::load_params_yaml(big, p, err));
+  EXPECT_NE(err.find("more than the 65536"), std::string::npos) << err;
+  std::remove(big.c_str());
+}
+
+TEST(LgmdParamsYaml, DeepNestingIsRefusedBeforeParsing) {
+  Params p;
+  std::string err;
+  EXPECT_FALSE(parse_params_yaml("t_s: " + std::string(200000, '[') + std::string(200000, ']') + "\n", "d.yaml", p, err));
+  EXPECT_NE(err.find("d.yaml:1: nested deeper than 32 levels"), std::string::npos) << err;
+}
+
 }  // namespace

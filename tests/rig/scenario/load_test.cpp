@@ -125,7 +125,7 @@ TEST_F(ScenarioLoad, OutOfRangeNestedFieldIsNamedWithPathAndLine) {
       diag);
   EXPECT_FALSE(s.has_value());
   ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
-  EXPECT_NE(diag.errors[0].find(":6: obstacles[1].size_m: component 1 = -1 is outside"),
+  EXPECT_NE(diag.errors[0].find(":6: obstacles[1].size_m: component 1 (y) = -1 is outside"),
             std::string::npos)
       << diag.errors[0];
 }
@@ -186,6 +186,95 @@ TEST_F(ScenarioLoad, CrossFieldChecks) {
   EXPECT_NE(all.find("intruders[0].path[1].t_s: times along a path must increase"),
             std::string::npos)
       << all;
+}
+
+constexpr const char* kMinimal = "duration_s: 2\nmission: {kind: hover}\n";
+
+// The name is the output folder out/NAME: it may not climb out of out/ or be empty.
+TEST_F(ScenarioLoad, ANameThatIsNotOneFolderNameIsRefused) {
+  for (const char* bad : {"\"../../x\"", "\"\"", "a/b", "..", ".hidden", "\"x\\u0000y\""}) {
+    Diagnostics diag;
+    EXPECT_FALSE(load(std::string("name: ") + bad + "\n" + kMinimal, diag).has_value()) << bad;
+    EXPECT_NE(diag.joined().find("s.yaml:1: name: must be 1 to 64 letters"), std::string::npos)
+        << bad << ": " << diag.joined();
+  }
+  Diagnostics ok;
+  EXPECT_TRUE(load(std::string("name: hover_2.b-c\n") + kMinimal, ok).has_value()) << ok.joined();
+}
+
+TEST_F(ScenarioLoad, DuplicateKeysAreErrorsWithTheirLine) {
+  Diagnostics diag;
+  EXPECT_FALSE(load(std::string("name: x\n") + kMinimal + "duration_s: 9\n", diag).has_value());
+  EXPECT_NE(diag.joined().find("s.yaml:4: key 'duration_s': given twice"), std::string::npos) << diag.joined();
+  Diagnostics nested;
+  EXPECT_FALSE(load("name: x\nduration_s: 2\nmission: {kind: hover, kind: forward}\n", nested).has_value());
+  EXPECT_NE(nested.joined().find("s.yaml:3: key 'kind': given twice"), std::string::npos) << nested.joined();
+}
+
+TEST_F(ScenarioLoad, DeepNestingIsAClearError) {
+  Diagnostics diag;
+  EXPECT_FALSE(load("name: x\n" + std::string(kMinimal) + "description: " + std::string(200000, '[') +
+                        std::string(200000, ']') + "\n",
+                    diag)
+                   .has_value());
+  EXPECT_NE(diag.joined().find("s.yaml:4: nested deeper than 32 levels"), std::string::npos) << diag.joined();
+  Diagnostics block;
+  std::string dashes;
+  for (int i = 0; i < 5000; ++i) dashes += "- ";
+  EXPECT_FALSE(load("name: x\n" + std::string(kMinimal) + "obstacles:\n  " + dashes + "x\n", block).has_value());
+  EXPECT_NE(block.joined().find("s.yaml:5: nested deeper"), std::string::npos) << block.joined();
+}
+
+TEST_F(ScenarioLoad, SizeAndCountLimitsAreClearErrors) {
+  std::string many = "name: x\n" + std::string(kMinimal) + "obstacles:\n";
+  for (int i = 0; i < 257; ++i) many += "  - {center_m: [1, 0, 1], size_m: [0.1, 0.1, 0.1]}\n";
+  Diagnostics diag;
+  EXPECT_FALSE(load(many, diag).has_value());
+  EXPECT_NE(diag.joined().find("obstacles: 257 items, more than the 256"), std::string::npos) << diag.joined();
+
+  std::string path = "name: x\n" + std::string(kMinimal) + "intruders:\n  - size_m: [0.1, 0.1, 0.1]\n    path:\n";
+  for (int i = 0; i < 1001; ++i) path += "      - {t_s: " + std::to_string(i) + ", position_m: [1, 0, 1]}\n";
+  Diagnostics diag2;
+  EXPECT_FALSE(load(path, diag2).has_value());
+  EXPECT_NE(diag2.joined().find("intruders[0].path: 1001 items, more than the 1000"), std::string::npos)
+      << diag2.joined();
+
+  std::string big = "name: x\n" + std::string(kMinimal) + "description: \"" + std::string(2 * 1024 * 1024, 'a') + "\"\n";
+  Diagnostics diag3;
+  EXPECT_FALSE(load(big, diag3).has_value());
+  EXPECT_NE(diag3.joined().find("more than the 1048576 this file may have"), std::string::npos) << diag3.joined();
+
+  Diagnostics diag4;
+  EXPECT_FALSE(load_scenario("/dev/zero", dir_.string(), diag4).has_value());
+  EXPECT_NE(diag4.joined().find("/dev/zero: is not a regular file"), std::string::npos) << diag4.joined();
+}
+
+TEST_F(ScenarioLoad, EveryNonFiniteComponentIsNamed) {
+  Diagnostics diag;
+  EXPECT_FALSE(load("name: x\nduration_s: 2\nmission: {kind: hover, start_m: [.nan, 0, .inf]}\n", diag).has_value());
+  const std::string all = diag.joined();
+  EXPECT_NE(all.find("mission.start_m: component 0 (x) = .nan is not a finite number"), std::string::npos) << all;
+  EXPECT_NE(all.find("mission.start_m: component 2 (z) = .inf is not a finite number"), std::string::npos) << all;
+  EXPECT_EQ(all.find("component 1"), std::string::npos) << all;
+}
+
+// The scenario's seed takes every value --seed does: 0 to 2^64-1.
+TEST_F(ScenarioLoad, SeedTakesTheWholeRangeOfTheCommandLine) {
+  Diagnostics diag;
+  auto s = load(std::string("name: x\nseed: 18446744073709551615\n") + kMinimal, diag);
+  ASSERT_TRUE(s.has_value()) << diag.joined();
+  EXPECT_EQ(s->seed, 18446744073709551615ull);
+  for (const char* bad : {"-1", "18446744073709551616", "1.5", "0x10"}) {
+    Diagnostics d;
+    EXPECT_FALSE(load(std::string("name: x\nseed: ") + bad + "\n" + kMinimal, d).has_value()) << bad;
+    EXPECT_NE(d.joined().find("seed: expected an integer in [0, 18446744073709551615]"), std::string::npos) << d.joined();
+  }
+}
+
+TEST_F(ScenarioLoad, AVehicleThatIsNotARegularFileIsRefused) {
+  Diagnostics diag;
+  EXPECT_FALSE(load(std::string("name: x\nvehicle: /dev/zero\n") + kMinimal, diag).has_value());
+  EXPECT_NE(diag.joined().find("vehicle: /dev/zero is not a regular file"), std::string::npos) << diag.joined();
 }
 
 }  // namespace

@@ -87,5 +87,32 @@ TEST(VehicleParamsFile, RotorSpinMustBeCwOrCcw) {
       << error_of(path);
 }
 
+// A scenario names the vehicle file, so it may name any file: the loader
+// reads only a small regular file and never quotes a line of it.
+TEST(VehicleParamsFile, AnotherFilesLinesAreNeverEchoed) {
+  const std::string path = write_temp("shadow", "root:$6$saltsalt$hashhashhash:19000:0:99999:7::: x\n"
+                                                "daemon: '*:19000:0:99999:7:::'\n");
+  const std::string err = error_of(path);
+  EXPECT_FALSE(err.empty());
+  for (const char* secret : {"saltsalt", "hashhash", "19000"}) EXPECT_EQ(err.find(secret), std::string::npos) << err;
+}
+
+TEST(VehicleParamsFile, DevicesFoldersAndHugeFilesAreRefusedUnread) {
+  EXPECT_NE(error_of("/dev/zero").find("/dev/zero:0: is not a regular file"), std::string::npos) << error_of("/dev/zero");
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  EXPECT_NE(error_of(dir).find("is a folder"), std::string::npos) << error_of(dir);
+  const std::string big = write_temp("big", std::string(70 * 1024, '#'));
+  EXPECT_NE(error_of(big).find("more than the 65536 this file may have"), std::string::npos) << error_of(big);
+}
+
+TEST(VehicleParamsFile, DuplicateKeysAndDeepNestingAreErrors) {
+  std::string text = read_all(kQuad330);
+  text += "mass_kg: {value: 5.0, unit: kg, source: a second mass}\n";
+  const std::string dup = write_temp("dup", text);
+  EXPECT_NE(error_of(dup).find("key 'mass_kg': given twice"), std::string::npos) << error_of(dup);
+  const std::string deep = write_temp("deep", "mass_kg: " + std::string(10000, '[') + std::string(10000, ']') + "\n");
+  EXPECT_NE(error_of(deep).find(deep + ":1: nested deeper than 32 levels"), std::string::npos) << error_of(deep);
+}
+
 }  // namespace
 }  // namespace rig::world

@@ -15,4 +15,9 @@ namespace rig::scenario {
 std::optional<Scenario> load_scenario(const std::string& path, const std::string& fixtures_dir,
                                       Diagnostics& diag);
 
+// The same checks on a document already in memory; `path` names it in
+// errors and anchors its relative paths.
+std::optional<Scenario> load_scenario_text(const std::string& text, const std::string& path,
+                                           const std::string& fixtures_dir, Diagnostics& diag);
+
 }  // namespace rig::scenario

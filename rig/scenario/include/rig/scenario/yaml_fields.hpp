@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -33,6 +34,8 @@ class Fields {
   double number_or(const std::string& key, double fallback, double min, double max);
   long long get_integer(const std::string& key, long long min, long long max);
   long long integer_or(const std::string& key, long long fallback, long long min, long long max);
+  // 0..2^64-1 in decimal digits, what --seed takes (parse_u64).
+  uint64_t unsigned_or(const std::string& key, uint64_t fallback);
   bool bool_or(const std::string& key, bool fallback);
   std::string get_string(const std::string& key);
   std::string string_or(const std::string& key, const std::string& fallback);
@@ -49,7 +52,8 @@ class Fields {
 
   // Sub-mappings and sequences of mappings.
   std::optional<Fields> opt_map(const std::string& key);
-  std::vector<Fields> seq_of_maps(const std::string& key);  // absent -> empty
+  // Absent -> empty; more than `max_items` -> an error and empty.
+  std::vector<Fields> seq_of_maps(const std::string& key, size_t max_items = 1000);
 
   void error(const std::string& key, const std::string& message);
   // Reports unknown keys; call once after reading every field.
@@ -69,8 +73,18 @@ class Fields {
   std::set<std::string> known_;
 };
 
-// Parses `path`; on a syntax error or a non-mapping root, adds the error and
-// returns nullopt.
+// A scenario file is at most this big (the shipped ones are under 2 KB).
+inline constexpr size_t kMaxScenarioFileBytes = 1024 * 1024;
+
+// Parses `path` (lgmd/yaml/yaml_input.hpp: a regular file of at most
+// kMaxScenarioFileBytes, nesting bounded, duplicate keys refused); on any
+// error or a non-mapping root, adds the error and returns nullopt.
 std::optional<YAML::Node> load_yaml_file(const std::string& path, Diagnostics& diag);
+// The same on text already read; `path` names it in errors.
+std::optional<YAML::Node> parse_yaml_text(const std::string& text, const std::string& path, Diagnostics& diag);
+
+// Decimal digits only, at most `max`: how the command line and a scenario
+// both read a seed.
+bool parse_u64(const std::string& text, uint64_t max, uint64_t& out);
 
 }  // namespace rig::scenario

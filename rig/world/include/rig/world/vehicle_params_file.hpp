@@ -24,6 +24,10 @@ class VehicleFileError : public std::runtime_error {
 
 // Throws VehicleFileError listing all problems (missing file, YAML syntax,
 // missing field, wrong unit, out of range, unknown key).
+// The file must be a regular file of at most 64 KiB (lgmd/yaml/yaml_input.hpp);
+// errors never quote its lines, only names that look like parameter names.
 VehicleParams load_vehicle_params(const std::string& path);
+// The same checks on text already read; `path` names it in errors.
+VehicleParams load_vehicle_params_text(const std::string& text, const std::string& path);
 
 }  // namespace rig::world
