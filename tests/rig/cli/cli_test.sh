@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# lgmd-rig's command line on bad input: a missing scenario lists the paths
+# tried; 'run --help' is run's help; check reads the vehicle file (and
+# quotes none of it); two scenario files of one name get two sweep folders.
+# usage: cli_test.sh LGMD_RIG FIXTURES_DIR WORKDIR
+set -uo pipefail
+rig=$1 fixtures=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+
+"$rig" run nosuchname --fixtures "$fixtures" > "$work/o" 2> "$work/e"; rc=$?
+[ $rc = 1 ] || fail "run nosuchname exited $rc"
+grep -q "no scenario 'nosuchname': no file at nosuchname, $fixtures/scenarios/nosuchname.yaml" "$work/e" \
+  || fail "run nosuchname: $(cat "$work/e")"
+
+"$rig" run --help > "$work/o" 2>&1 || fail "run --help exited non-zero"
+head -1 "$work/o" | grep -q '^usage: lgmd-rig run' || fail "run --help: $(head -1 "$work/o")"
+grep -q -- '--seed N' "$work/o" || fail "run --help lacks --seed"
+grep -q -- '--seeds N' "$work/o" && fail "run --help shows sweep's --seeds"
+
+mkdir -p "$work/a" "$work/b"
+sed "s|^vehicle: .*|vehicle: /etc/passwd|" "$fixtures/scenarios/hover-push-left.yaml" > "$work/a/passwd.yaml"
+"$rig" check "$work/a/passwd.yaml" --fixtures "$fixtures" > "$work/o" 2> "$work/e"; rc=$?
+[ $rc = 1 ] || fail "check of a scenario whose vehicle is /etc/passwd exited $rc"
+grep -q "/etc/passwd:" "$work/e" || fail "check did not read the vehicle: $(cat "$work/e")"
+grep -q "root:" "$work/e" && fail "check echoed /etc/passwd: $(cat "$work/e")"
+
+cp "$fixtures/scenarios/hover-push-left.yaml" "$work/a/same.yaml"
+cp "$fixtures/scenarios/hover-push-right.yaml" "$work/b/same.yaml"
+"$rig" sweep "$work/a/same.yaml" "$work/b/same.yaml" --seeds 1 --duration-s 0.2 --save-camera-every 0 \
+  --fixtures "$fixtures" --out "$work/sweep" > "$work/o" 2>&1
+for d in same/seed1 same-2/seed1; do
+  [ -s "$work/sweep/$d/verdict.json" ] || fail "sweep wrote no $d/verdict.json: $(ls "$work/sweep")"
+done
+grep -q hover-push-right "$work/sweep/same-2/seed1/verdict.json" || fail "same-2 is not the second file's trial"
+[ $status = 0 ] && echo "cli: all checks passed"
+exit $status
