@@ -42,10 +42,11 @@ endif()
 
 # Order follows the dependency rule (docs/architecture.md, "Include rules"):
 # protocols <- hal <- lgmd <- firmwares; emulators <- rig <- tools.
-# A fuzzing build (clang, -DRIG_FUZZ=ON) holds only the decoders under fuzz.
+# A fuzzing build (clang, -DRIG_FUZZ=ON) holds only the decoders and loaders under fuzz.
 set(_rig_folders protocols hal lgmd detector_firmware emulators fc_firmware rig tools)
 if(RIG_FUZZ)
-  set(_rig_folders protocols)
+  include(Fuzzing)  # rig_fuzzer(), the `fuzzers` target
+  set(_rig_folders protocols lgmd rig)  # the decoders and the input loaders
 endif()
 foreach(dir IN LISTS _rig_folders)
   add_subdirectory(${dir})

@@ -8,8 +8,8 @@ rig_firmware_flags(lgmd)
 # leaves most of them scalar.
 target_compile_options(lgmd PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
-if(NOT RIG_BOARD_BUILD AND NOT RIG_FUZZ)
-  add_subdirectory(yaml)
+if(NOT RIG_BOARD_BUILD)
+  add_subdirectory(yaml)  # in a fuzzing build too: the parameter loader is fuzzed
 endif()
 
 # Board build only: a probe that links one lgmd::Model configured for 99x72,

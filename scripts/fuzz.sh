@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of protocols/ (clang++, -fsanitize=fuzzer,
-# address,undefined; one per decoder) into build-fuzz/ and runs each for
-# FUZZ_SECONDS (default 30), seeded from the golden vectors in
-# fixtures/golden/. Fails on the first crash, sanitizer report, timeout or
+# Builds the libFuzzer targets (clang++, -fsanitize=fuzzer,address,undefined)
+# into build-fuzz/: one per protocols/ decoder, and the input loaders
+# (fuzz_scenario, fuzz_vehicle, fuzz_lgmd_params). Runs each for
+# FUZZ_SECONDS (default 30), or for FUZZ_RUNS executions, seeded from the
+# golden vectors in fixtures/golden/ and the shipped scenario, vehicle and
+# parameter files. Fails on the first crash, sanitizer report, timeout or
 # violated property; the reproducer is left in build-fuzz/crashes/<fuzzer>/
 # (replay it with: build-fuzz/bin/<fuzzer> <file>).
 #   FUZZ_SECONDS   run time per fuzzer (default 30)
+#   FUZZ_RUNS      instead: executions per fuzzer (scripts/fuzz.sh --long: 10^7)
 #   FUZZ_BUILD_DIR build folder (default build-fuzz)
 #   FUZZ_ONLY      run only the fuzzers whose name contains this
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--long" ]; then FUZZ_RUNS=${FUZZ_RUNS:-10000000}; fi
 seconds=${FUZZ_SECONDS:-30}
+runs=${FUZZ_RUNS:-}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${RIG_JOBS:-$(nproc)}
 
@@ -52,6 +57,15 @@ hex_seeds fixtures/golden/detector_link.hex fuzz_detector_link
 hex_seeds fixtures/golden/telemetry.hex fuzz_telemetry
 hex_seeds fixtures/golden/can_record.hex fuzz_can_record
 candump_seeds fixtures/golden/sensor_bus.candump
+file_seeds() {  # <fuzzer name> <file>...: each file one seed
+  local dir="$seeds/$1"
+  shift
+  mkdir -p "$dir"
+  cp "$@" "$dir/"
+}
+file_seeds fuzz_scenario fixtures/scenarios/*.yaml
+file_seeds fuzz_vehicle fixtures/vehicles/*.yaml
+file_seeds fuzz_lgmd_params fixtures/lgmd/*.yaml
 
 # Run RIG_JOBS fuzzers at a time (each is single-threaded), then report in order.
 run_one() {  # <fuzzer>
@@ -60,9 +74,13 @@ run_one() {  # <fuzzer>
   corpus="$build/corpus/$name"
   crashes="$build/crashes/$name"
   mkdir -p "$corpus" "$crashes" "$seeds/$name"
-  "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  local limit=(-max_total_time="$seconds")
+  if [ -n "$runs" ]; then limit=(-runs="$runs"); fi
+  local t0=$SECONDS
+  "$fuzzer" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$crashes/" "$corpus" "$seeds/$name" >"$build/$name.log" 2>&1
   echo $? >"$build/$name.status"
+  echo $((SECONDS - t0)) >"$build/$name.seconds"
 }
 fuzzers=()
 for fuzzer in "$build"/bin/fuzz_*; do
@@ -85,9 +103,9 @@ for fuzzer in "${fuzzers[@]}"; do
   log="$build/$name.log"
   crashes="$build/crashes/$name"
   if [ "$(cat "$build/$name.status" 2>/dev/null)" = 0 ]; then
-    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1)
-    echo "fuzz: $name: ${runs:-?} inputs in ${seconds} s, ${cov:-cov: ?}, no crash"
+    done_runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+    echo "fuzz: $name: ${done_runs:-?} inputs in $(cat "$build/$name.seconds") s, ${cov:-cov: ?}, no crash"
   else
     echo "fuzz: $name FAILED (log: $log, reproducer in $crashes/):" >&2
     grep -E 'ERROR|SUMMARY|Test unit written|runtime error' "$log" >&2 || tail -20 "$log" >&2
