@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The host tree under sanitizers, each in its own build folder:
+#   build-asan: everything with AddressSanitizer + UndefinedBehaviorSanitizer,
+#               and the whole CTest suite that scripts/test.sh runs (unit
+#               tests and trials: the rig, both firmware processes and every
+#               tool are instrumented);
+#   build-tsan: ThreadSanitizer on the threaded parts: the renderer's row
+#               threads, the shared-memory rings and channels, and the
+#               process supervision (firmware processes, the child guard).
+# Any sanitizer report fails the step. Prints how long each part took.
+#   SANITIZERS_ONLY=asan|tsan   run one of the two
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+jobs=${RIG_JOBS:-$(nproc)}
+only=${SANITIZERS_ONLY:-}
+
+configure() {  # <build dir> <flags> <extra cmake args...>
+  local dir=$1 flags=$2
+  shift 2
+  local extra=()
+  if [ ! -f "$dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then extra+=(-G Ninja); fi
+  if command -v ccache >/dev/null; then
+    extra+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S . -B "$dir" "${extra[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIG_BUILD_BENCHMARKS=OFF \
+    -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" "$@" >/dev/null
+}
+
+status=0
+if [ -z "$only" ] || [ "$only" = asan ]; then
+  t0=$SECONDS
+  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake --build build-asan -j "$jobs"
+  t_build=$((SECONDS - t0))
+  # Leaks are reported too; a report ends the process with an error.
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:exitcode=86
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  t1=$SECONDS
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan' || status=1
+  echo "sanitizers: ASan+UBSan: build ${t_build} s, whole suite $((SECONDS - t1)) s"
+  unset ASAN_OPTIONS UBSAN_OPTIONS
+fi
+
+if [ -z "$only" ] || [ "$only" = tsan ]; then
+  t0=$SECONDS
+  configure build-tsan "-fsanitize=thread -fno-omit-frame-pointer"
+  threaded=(rig_render_test hal_host_channel_test hal_host_fd_can_link_test rig_process_test
+            rig_process_guard_test)
+  cmake --build build-tsan -j "$jobs" --target "${threaded[@]}"
+  t_build=$((SECONDS - t0))
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:exitcode=66
+  t1=$SECONDS
+  for t in "${threaded[@]}"; do
+    echo "== TSan: $t"
+    "build-tsan/bin/$t" --gtest_brief=1 || status=1
+  done
+  echo "sanitizers: TSan: build ${t_build} s, ${threaded[*]} $((SECONDS - t1)) s"
+  unset TSAN_OPTIONS
+fi
+exit $status
