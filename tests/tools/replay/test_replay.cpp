@@ -176,12 +176,12 @@ class ReplayOutputs : public testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     video_ = (dir_ / "V.avi").string();
-    stimgen::StimulusSpec s;
+    tools::stimgen::StimulusSpec s;
     s.frames = 6;
     s.lead_in = 2;
     s.hold = 1;
     std::string err;
-    ASSERT_TRUE(stimgen::write_video(s, video_, err)) << err;
+    ASSERT_TRUE(tools::stimgen::write_video(s, video_, err)) << err;
   }
   fs::path dir_;
   std::string video_;
@@ -243,13 +243,13 @@ TEST_F(ReplayOutputs, APlotThatCannotBeWrittenFailsTheRun) {
 // Half a video file reads as fewer frames than its container declares:
 // a warning, and with --all-frames an error that leaves no CSV.
 TEST_F(ReplayOutputs, ATruncatedVideoIsReportedAndFailsWithAllFrames) {
-  stimgen::StimulusSpec s;  // 55 frames
+  tools::stimgen::StimulusSpec s;  // 55 frames
   std::string err;
   const std::string full = (dir_ / "full.avi").string(), half = (dir_ / "half.avi").string();
-  ASSERT_TRUE(stimgen::write_video(s, full, err)) << err;
+  ASSERT_TRUE(tools::stimgen::write_video(s, full, err)) << err;
   fs::copy_file(full, half);
   fs::resize_file(half, fs::file_size(full) / 2);
-  replay::ReplaySummary summary;
+  tools::replay::ReplaySummary summary;
   const std::string csv = (dir_ / "half.csv").string();
   EXPECT_EQ(run(full, csv, "", err, &summary), 0) << err;
   EXPECT_EQ(err.find("warning"), std::string::npos) << err;
@@ -261,12 +261,12 @@ TEST_F(ReplayOutputs, ATruncatedVideoIsReportedAndFailsWithAllFrames) {
             std::string::npos)
       << err;
   fs::remove(csv);
-  replay::ReplayOptions o;
+  tools::replay::ReplayOptions o;
   o.video = half;
   o.csv_path = csv;
   o.all_frames = true;
   std::ostringstream out, e;
-  EXPECT_EQ(replay::run_replay(o, out, e), 1);
+  EXPECT_EQ(tools::replay::run_replay(o, out, e), 1);
   EXPECT_NE(e.str().find("frames its container declares"), std::string::npos) << e.str();
   EXPECT_FALSE(fs::exists(csv));
 }
