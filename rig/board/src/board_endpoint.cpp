@@ -1,0 +1,191 @@
+#include "rig/board/board_endpoint.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "emulators/stm32f4/elf_image.hpp"
+
+namespace rig::board {
+
+namespace ls = protocols::lockstep;
+using emulators::stm32f4::kPsPerUs;
+using emulators::stm32f4::RunState;
+
+namespace {
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+}  // namespace
+
+BoardEndpoint::BoardEndpoint(BoardEndpointConfig config)
+    : config_(std::move(config)), machine_(config_.machine) {
+  try {
+    machine_.load(emulators::stm32f4::read_elf(config_.image_path));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(config_.name + ": board image " + config_.image_path + ": " + e.what());
+  }
+  for (int u = 1; u <= 6; ++u)
+    machine_.usart(u).on_tx([this, u](const emulators::stm32f4::TxByte& b) {
+      tx_[static_cast<size_t>(u - 1)].push_back(b);
+    });
+  machine_.tim1().on_output([this](const emulators::stm32f4::PwmOutput& o) {
+    const uint64_t pulse_ps = o.driven ? o.high_ps : 0;
+    const auto pulse_us = static_cast<uint16_t>(std::min<uint64_t>((pulse_ps + kPsPerUs / 2) / kPsPerUs, 0xFFFF));
+    const auto time_us = (o.from_ps + kPsPerUs - 1) / kPsPerUs;  // never early
+    pwm_.push_back(ls::PwmEvent{static_cast<uint8_t>(o.channel - 1), pulse_us, time_us});
+  });
+  machine_.on_semihost_output([this](emulators::stm32f4::semihost::Stream, std::string_view text) {
+    semihost_text_.append(text);
+    constexpr size_t kKeep = 8192;
+    if (semihost_text_.size() > kKeep) semihost_text_.erase(0, semihost_text_.size() - kKeep);
+  });
+}
+
+bool BoardEndpoint::alive() const { return machine_.state() == RunState::running; }
+
+bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
+                                  uint32_t spacing_ns, std::string& error) {
+  if (usart < 1 || usart > 6) {
+    error = config_.name + ": no USART" + std::to_string(usart) + " on the STM32F407 (1..6)";
+    return false;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t complete_ps = first_us * kPsPerUs + static_cast<uint64_t>(i) * spacing_ns * 1000u;
+    rx_.push_back(RxByte{usart, data[i], complete_ps});
+  }
+  return true;
+}
+
+void BoardEndpoint::deliver_frame(const ls::FrameEvent&) {
+  // The DCMI far side is not fed from the camera's shared memory here: the
+  // next quantum fails with that said, rather than the image missing frames.
+  ++frames_ignored_;
+}
+
+bool BoardEndpoint::failed(endpoint::QuantumResult& failure) {
+  failure = {};
+  switch (machine_.state()) {
+    case RunState::running:
+      return false;
+    case RunState::exited:
+      failure.outcome = endpoint::Outcome::exited;
+      failure.exit_status = machine_.exit_status();
+      failure.message = config_.name + ": board image exited with status " + std::to_string(machine_.exit_status());
+      return true;
+    case RunState::error:
+      failure.outcome = endpoint::Outcome::faulted;
+      failure.message = config_.name + ": board emulation stopped: " + machine_.error();
+      return true;
+    case RunState::reset_requested:
+      failure.outcome = endpoint::Outcome::faulted;
+      failure.message = config_.name + ": board image requested a system reset (not modelled)";
+      return true;
+  }
+  return false;
+}
+
+bool BoardEndpoint::run_to(uint64_t t_ps, endpoint::QuantumResult& failure) {
+  if (t_ps > machine_.now_ps()) {
+    const double cpu0 = thread_cpu_s();
+    machine_.run_until_ps(t_ps);
+    cpu_s_ += thread_cpu_s() - cpu0;
+  }
+  return !failed(failure);
+}
+
+void BoardEndpoint::add_tx(uint8_t usart, const emulators::stm32f4::TxByte& b) {
+  ls::Done& d = result_.done;
+  const uint64_t time_us = b.end_ps / kPsPerUs;
+  const uint32_t spacing_ns = static_cast<uint32_t>((machine_.usart(usart).frame_ps() + 500) / 1000);
+  ls::ByteRun* last = d.n_tx_runs > 0 ? &d.tx_runs[d.n_tx_runs - 1] : nullptr;
+  // A run goes on while its spacing gives each byte's time exactly.
+  const bool continues = last != nullptr && last->usart == usart && last->count < 0xFFFF &&
+                         last->spacing_ns == spacing_ns && ls::byte_time_us(*last, last->count) == time_us;
+  if (continues) {
+    ++last->count;
+  } else if (d.n_tx_runs == ls::kMaxByteRuns) {
+    d.flags |= ls::kDoneTxOverflow;
+    return;
+  } else {
+    d.tx_runs[d.n_tx_runs++] = ls::ByteRun{usart, 1, spacing_ns, time_us};
+  }
+  result_.tx[usart - 1u].push_back(b.byte);
+}
+
+bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) {
+  if (frames_ignored_ > 0) {
+    failure = {};
+    failure.outcome = endpoint::Outcome::io_error;
+    failure.message = config_.name + ": a camera frame was delivered, but a board endpoint does not feed "
+                                     "frames to the image's DCMI";
+    return false;
+  }
+  if (failed(failure)) return false;
+  const uint64_t end_ps = end_us * kPsPerUs;
+  // Each RX byte enters the line one frame time before its stop bit ends,
+  // so that it lands in RDR at the time the link gave it; a byte whose start
+  // lies before the present enters at once (late by that much, at most a
+  // frame time).
+  while (!rx_.empty()) {
+    auto start_of = [&](const RxByte& b) {
+      const uint64_t frame_ps = machine_.usart(b.usart).frame_ps();
+      return b.complete_ps > frame_ps ? b.complete_ps - frame_ps : 0;
+    };
+    auto first = std::min_element(rx_.begin(), rx_.end(),
+                                  [&](const RxByte& a, const RxByte& b) { return start_of(a) < start_of(b); });
+    const uint64_t start_ps = start_of(*first);
+    if (start_ps > end_ps) break;
+    if (!run_to(start_ps, failure)) return false;
+    // Bytes of one USART leave in delivery order.
+    auto same = std::find_if(rx_.begin(), rx_.end(), [&](const RxByte& b) { return b.usart == first->usart; });
+    machine_.usart(same->usart).receive(&same->value, 1);
+    rx_.erase(same);
+  }
+  if (!run_to(end_ps, failure)) return false;
+
+  result_ = {};
+  result_.done.sequence = ++sequence_;
+  result_.done.now_us = end_us;
+  for (uint8_t u = 1; u <= 6; ++u) {
+    for (const auto& b : tx_[u - 1u]) add_tx(u, b);
+    tx_[u - 1u].clear();
+  }
+  std::stable_sort(pwm_.begin(), pwm_.end(), [](const ls::PwmEvent& a, const ls::PwmEvent& b) { return a.time_us < b.time_us; });
+  for (const auto& e : pwm_) {
+    if (result_.done.n_pwm_events == ls::kMaxPwmEvents) {
+      result_.done.flags |= ls::kDonePwmOverflow;
+      break;
+    }
+    result_.done.pwm_events[result_.done.n_pwm_events++] = e;
+  }
+  pwm_.clear();
+  return true;
+}
+
+bool BoardEndpoint::grant_ahead(endpoint::TimeUs, endpoint::QuantumResult& failure) {
+  // Never granted ahead: the next begin_quantum runs the quantum in turn.
+  failure = {};
+  return true;
+}
+
+bool BoardEndpoint::collect_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) {
+  return begin_quantum(end_us, failure);
+}
+
+endpoint::QuantumResult BoardEndpoint::take_result() { return std::move(result_); }
+
+endpoint::QuantumResult BoardEndpoint::shutdown() {
+  endpoint::QuantumResult r;
+  r.outcome = endpoint::Outcome::exited;
+  r.exit_status = machine_.state() == RunState::exited ? machine_.exit_status() : 0;
+  r.message = config_.name + ": board emulation ended at " + std::to_string(machine_.now_ps() / kPsPerUs) + " us";
+  return r;
+}
+
+}  // namespace rig::board

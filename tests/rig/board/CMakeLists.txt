@@ -1,0 +1,16 @@
+# rig/board: the I2C adapter against the rig's device emulators (label unit),
+# and board images in a BoardEndpoint (label board: they need the
+# arm-none-eabi build from scripts/board-size.sh; RIG_BOARD_IMAGES_DIR as in
+# tests/emulators/stm32f4).
+add_executable(rig_board_tests i2c_target_devices_test.cpp board_endpoint_test.cpp)
+target_link_libraries(rig_board_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow emulator_ranger
+                      GTest::gtest_main)
+rig_warnings(rig_board_tests)
+gtest_discover_tests(rig_board_tests PROPERTIES LABELS unit)
+
+add_executable(rig_board_image_tests board_images_test.cpp)
+target_link_libraries(rig_board_image_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow
+                      emulator_ranger GTest::gtest_main)
+target_compile_definitions(rig_board_image_tests PRIVATE RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
+rig_warnings(rig_board_image_tests)
+gtest_discover_tests(rig_board_image_tests PROPERTIES LABELS board)
