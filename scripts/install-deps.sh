@@ -11,7 +11,7 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   clang libclang-rt-14-dev python3
   can-utils iproute2 user-mode-linux kmod
-  qemu-system-arm libunicorn-dev
+  qemu-system-arm libunicorn-dev libssl-dev
 )
 
 missing=()

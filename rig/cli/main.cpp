@@ -46,6 +46,10 @@ constexpr const char* kUsage =
     "  --out DIR                run: output folder (default: out/SCENARIO)\n"
     "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
     "                           (default: beside lgmd-rig)\n"
+    "  --firmware KIND          run/sweep: host (default) or board for both firmwares, or per\n"
+    "                           firmware: fc=board,detector=host (board: the .elf in the\n"
+    "                           STM32F407 emulator; detector=board is not available yet)\n"
+    "  --board-image fc=PATH    the FC's board image (default build-arm/bin/fc-firmware.elf)\n"
     "  --quantum-us N           run: lockstep quantum, a multiple of the 1 ms physics step\n"
     "                           (default 2000: one FC control cycle)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
@@ -104,9 +108,47 @@ struct Options {
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
   std::optional<uint64_t> max_collisions;
+  bool fc_board = false;
+  std::string fc_board_image = "build-arm/bin/fc-firmware.elf";
 };
 
 using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
+
+// --firmware host|board|fc=K,detector=K
+bool parse_firmware_kinds(const std::string& text, Options& o, std::string& error) {
+  bool detector_board = false;
+  auto kind = [&](const std::string& k, bool& board) {
+    if (k == "host" || k == "board") {
+      board = k == "board";
+      return true;
+    }
+    error = "--firmware '" + text + "': '" + k + "' is neither host nor board";
+    return false;
+  };
+  if (text == "host" || text == "board") {
+    o.fc_board = detector_board = text == "board";
+  } else {
+    size_t at = 0;
+    while (at <= text.size()) {
+      const size_t comma = std::min(text.find(',', at), text.size());
+      const std::string item = text.substr(at, comma - at);
+      const size_t eq = item.find('=');
+      const std::string who = item.substr(0, eq);
+      if (eq == std::string::npos || (who != "fc" && who != "detector")) {
+        error = "--firmware '" + text + "': expected host, board or fc=KIND,detector=KIND";
+        return false;
+      }
+      if (!kind(item.substr(eq + 1), who == "fc" ? o.fc_board : detector_board)) return false;
+      at = comma + 1;
+    }
+  }
+  if (detector_board) {
+    error = "--firmware '" + text + "': detector=board is not available: the board endpoint does not feed "
+            "camera frames to the detector image's DCMI yet";
+    return false;
+  }
+  return true;
+}
 
 bool parse(int argc, char** argv, Options& o, std::string& error) {
   for (int i = 1; i < argc; ++i) {
@@ -119,7 +161,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
-                             a == "--save-camera-every";
+                             a == "--save-camera-every" || a == "--firmware" || a == "--board-image";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -130,6 +172,15 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       o.out_dir = argv[++i];
     } else if (a == "--firmware-dir") {
       o.firmware_dir = argv[++i];
+    } else if (a == "--firmware") {
+      if (!parse_firmware_kinds(argv[++i], o, error)) return false;
+    } else if (a == "--board-image") {
+      const std::string v = argv[++i];
+      if (v.rfind("fc=", 0) != 0 || v.size() == 3) {
+        error = "--board-image '" + v + "': expected fc=PATH (detector images are not available yet)";
+        return false;
+      }
+      o.fc_board_image = v.substr(3);
     } else if (a == "--seed") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], UINT64_MAX, v)) {
@@ -296,6 +347,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
+  if (o.fc_board) t.fc_board_image = o.fc_board_image;
   std::string error;
   const auto report = rig::trial::run_trial(sc, t, error);
   if (!report) {

@@ -24,11 +24,20 @@ rig::process::FirmwareSpec FcBench::firmware_spec(const std::string& executable,
   return s;
 }
 
-bool FcBench::deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error) const {
+std::unique_ptr<rig::board::BoardEndpoint> FcBench::board_endpoint(const std::string& image_path) {
+  auto fc = std::make_unique<rig::board::BoardEndpoint>(rig::board::BoardEndpointConfig{"fc-firmware", image_path, {}});
+  board_i2c_.attach(io_.imu());
+  board_i2c_.attach(io_.flow());
+  board_i2c_.attach(io_.ranger());
+  fc->machine().i2c(fc::pinout::kSensorI2c).attach(&board_i2c_);
+  return fc;
+}
+
+bool FcBench::deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error, uint64_t first_us) const {
   const std::string lines = mission_console_lines(sc_);
   const uint32_t byte_ns = 10'000'000'000u / kConsoleBaud;  // 10 bits a character (8N1)
   return fc.deliver_usart(kConsoleUsart, reinterpret_cast<const uint8_t*>(lines.data()), lines.size(),
-                          1 + byte_ns / 1000, byte_ns, error);
+                          first_us + 1 + byte_ns / 1000, byte_ns, error);
 }
 
 }  // namespace rig::trial

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "detector/flight_params.hpp"
+#include "rig/board/image_digest.hpp"
 #include "rig/links/link.hpp"
 #include "rig/lockstep/quantum_clock.hpp"
 #include "rig/process/firmware_process.hpp"
@@ -118,6 +119,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   if (options.seed) sc.seed = *options.seed;
 
   for (const auto* exe : {&options.fc_executable, &options.detector_executable}) {
+    if (exe == &options.fc_executable && !options.fc_board_image.empty()) continue;
     if (::access(exe->c_str(), X_OK) != 0) {
       error = "firmware '" + *exe + "' is not an executable file";
       return std::nullopt;
@@ -167,22 +169,38 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
 
   // --- the two firmware endpoints -----------------------------------------
-  auto fc = rig::process::FirmwareProcess::launch(fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms),
-                                                  error);
-  if (!fc) return std::nullopt;
+  std::unique_ptr<endpoint::FirmwareEndpoint> fc;
+  FirmwareRun fc_run{"fc-firmware", "host", options.fc_executable, ""};
+  if (options.fc_board_image.empty()) {
+    fc = rig::process::FirmwareProcess::launch(fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms),
+                                               error);
+    if (!fc) return std::nullopt;
+  } else {
+    const auto sha = rig::board::sha256_hex_of_file(options.fc_board_image, error);
+    if (!sha) return std::nullopt;
+    try {
+      fc = fc_bench.board_endpoint(options.fc_board_image);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::nullopt;
+    }
+    fc_run = FirmwareRun{fc->name(), fc->kind(), options.fc_board_image, *sha};
+  }
   auto det = rig::process::FirmwareProcess::launch(
       det_bench->firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
   if (!det) return std::nullopt;
   det_bench->io().unlink_shm();  // mapped by both sides now: a crash cannot leak it
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench->io().bus_handler());
-  if (!fc_bench.deliver_mission(*fc, error)) return std::nullopt;
+  if (!fc_bench.deliver_mission(*fc, error, options.fc_board_image.empty() ? 0 : FcBench::kBoardMissionAtUs))
+    return std::nullopt;
 
   // --- the loop ------------------------------------------------------------
   TrialReport report;
   TrialOutcome& o = report.outcome;
   o.scenario = sc.name;
   o.seed = sc.seed;
+  o.firmwares = {fc_run, FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
   QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs}, *clock,
                    options.stop_after_collision_s, options.timeline_period_us);
   const bool failed = !loop.run(o);

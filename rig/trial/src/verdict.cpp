@@ -73,6 +73,13 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
                     .value());
   Object counters;
   for (const auto& [name, count] : o.counters) counters.add(name, unsigned_integer(count));
+  Array firmwares;
+  for (const auto& f : o.firmwares) {
+    Object fw;
+    fw.add("name", string(f.name)).add("kind", string(f.kind)).add("image", string(f.image));
+    if (!f.image_sha256.empty()) fw.add("sha256", string(f.image_sha256));
+    firmwares.add(fw.value());
+  }
   Array reasons;
   for (const auto& r : v.reasons) reasons.add(string(r));
   // min_clearance_m is infinite when there was nothing to keep clear of (no
@@ -87,6 +94,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("min_clearance_to", string(o.min_clearance_to))
       .add("min_clearance_t_s", number(o.min_clearance_t_s, 4))
       .add("escapes", escapes.value())
+      .add("firmwares", firmwares.value())
       .add("firmware_failure", string(o.firmware_failure))
       .add("completed", boolean(o.completed))
       .add("sim_time_s", number(o.sim_time_s, 4))

@@ -123,4 +123,16 @@ TEST(Verdict, JsonHasNoNonFiniteNumberAndOnlyValidText) {
   EXPECT_NE(j.find("stderr ends: \\ufffd\\ufffd\\u0001"), std::string::npos) << j;
 }
 
+TEST(Verdict, JsonNamesWhatRanEachFirmware) {
+  TrialOutcome o = clean_run();
+  o.firmwares = {{"fc-firmware", "board", "build-arm/bin/fc-firmware.elf", "ab12"},
+                 {"lgmd-detector", "host", "build/bin/lgmd-detector", ""}};
+  const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
+  const std::string want =
+      "\"firmwares\": [{\"name\": \"fc-firmware\", \"kind\": \"board\", \"image\": "
+      "\"build-arm/bin/fc-firmware.elf\", \"sha256\": \"ab12\"}, {\"name\": \"lgmd-detector\", \"kind\": "
+      "\"host\", \"image\": \"build/bin/lgmd-detector\"}]";
+  EXPECT_NE(j.find(want), std::string::npos) << j;
+}
+
 }  // namespace

@@ -4,10 +4,13 @@
 // own pin-out (fc/board_pinout.hpp): USART2 the detector link, USART3 the
 // console, I2C1/SPI1/GPIO on sensor bus CAN1 (rig-internal, or SocketCAN).
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <string>
 
 #include "fc/board_pinout.hpp"
+#include "rig/board/board_endpoint.hpp"
+#include "rig/board/i2c_target_devices.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 #include "rig/process/firmware_process.hpp"
 #include "rig/scenario/scenario.hpp"
@@ -28,13 +31,23 @@ class FcBench {
   // The host build's process: its USARTs at the scenario's bauds, its sensor
   // devices reached over CAN1.
   rig::process::FirmwareSpec firmware_spec(const std::string& executable, uint32_t reply_timeout_ms) const;
+  // The board image in the STM32F407 emulator, with the MPU6050, PX4Flow
+  // and SRF02 on its I2C1 (byte level, i2c_target_devices.hpp). The radio
+  // on SPI1 is not attached (the image reports radio=absent): no telemetry.
+  // Throws std::runtime_error when the image cannot be loaded.
+  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
   // The scenario's mission, typed on the console at start as an operator
-  // would (mission_console.hpp), at the console's baud.
-  bool deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error) const;
+  // would (mission_console.hpp), at the console's baud, from first_us on.
+  bool deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error, uint64_t first_us = 0) const;
+  // A board image enables its console receiver during boot (its boot line
+  // is out at 210 ms); bytes before that are lost, as on the chip, so the
+  // mission is typed after it.
+  static constexpr uint64_t kBoardMissionAtUs = 300'000;
 
  private:
   const scenario::Scenario& sc_;
   FcPeripherals io_;
+  rig::board::I2cTargetDevices board_i2c_;
 };
 
 }  // namespace rig::trial

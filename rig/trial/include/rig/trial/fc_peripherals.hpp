@@ -44,6 +44,11 @@ class FcPeripherals {
   // Decodes the payloads the ground station received up to now_us.
   void collect_telemetry(uint64_t now_us);
 
+  // The devices on I2C1, for a board image's byte-level I2C master.
+  emulators::mpu6050::Mpu6050Emulator& imu() { return imu_; }
+  emulators::px4flow::Px4FlowEmulator& flow() { return flow_; }
+  emulators::ranger::Srf02Emulator& ranger() { return ranger_; }
+
   const FcEstimate& estimate() const { return estimate_; }
   const rig::sensor_bus::SensorBusServer& server() const { return server_; }
   uint64_t telemetry_packets() const { return packets_; }

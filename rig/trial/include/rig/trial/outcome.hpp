@@ -27,6 +27,15 @@ struct CollisionEvent {
   std::string with;        // obstacle/intruder name, or "floor (hard landing)"
 };
 
+// What ran one firmware: "host" (a host build as a process) or "board" (a
+// board image in the STM32F407 emulator, with its file and SHA-256).
+struct FirmwareRun {
+  std::string name;
+  std::string kind;
+  std::string image;         // board: the .elf; host: the executable
+  std::string image_sha256;  // board only
+};
+
 struct TrialOutcome {
   std::string scenario;
   uint64_t seed = 0;
@@ -34,6 +43,7 @@ struct TrialOutcome {
   double wall_time_s = 0;
   bool completed = false;             // ran to duration_s
   std::string firmware_failure;       // which firmware hung/crashed/exited, and how
+  std::vector<FirmwareRun> firmwares;  // fc, then detector
   std::vector<CollisionEvent> collisions;
   double min_clearance_m = 1e9;
   std::string min_clearance_to;

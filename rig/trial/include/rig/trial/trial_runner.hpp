@@ -31,6 +31,9 @@ struct TrialOptions {
   std::optional<uint64_t> seed;        // overrides the scenario's
   std::string fc_executable;           // fc-firmware host build
   std::string detector_executable;     // lgmd-detector host build
+  // Non-empty: the FC runs this board image (.elf) in the STM32F407
+  // emulator instead of its host build (rig/board).
+  std::string fc_board_image;
   // Lockstep quantum: both firmwares run this much simulated time between
   // two synchronisations. 2 ms is one FC control cycle (500 Hz); the cost of
   // a trial is mostly the per-quantum round trip, so longer quanta run
