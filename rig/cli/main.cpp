@@ -3,7 +3,8 @@
 //   lgmd-rig list [--fixtures DIR]           scenarios shipped in fixtures/scenarios
 //   lgmd-rig check SCENARIO...               validate scenario files, report every error
 //   lgmd-rig run [SCENARIO] [--seed N] [--out DIR]   one whole-system trial
-//   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K] [--max-collisions K]  N seeds of each
+//   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K] [--max-collisions K] [-j N]  N seeds of each
+//   lgmd-rig campaign PLAN.yaml --out DIR [-j N] [--shard I/N]   a fault campaign (rig/campaign)
 //   lgmd-rig --help
 //
 // Exit status: 0 success (run: the trial passed); 1 a check or the trial
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "rig/campaign/campaign_cli.hpp"
 #include "rig/scenario/load.hpp"
 #include "rig/trial/trial_runner.hpp"
 
@@ -51,6 +53,7 @@ constexpr const char* kUsage =
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
+    "  -j N                     sweep: trials at once (default: one per CPU)\n"
     "  -h, --help               this text\n"
     "\n"
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
@@ -69,6 +72,7 @@ struct Options {
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
   std::optional<uint64_t> max_collisions;
+  unsigned jobs = 0;  // sweep: 0 is the runner's default
 };
 
 bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
@@ -94,7 +98,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
     const bool takes_value = a == "--fixtures" || a == "--seed" || a == "--out" ||
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
-                             a == "--save-camera-every";
+                             a == "--save-camera-every" || a == "-j";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -139,6 +143,13 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         o.min_pass = v;
       else
         o.max_collisions = v;
+    } else if (a == "-j") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 4096, v) || v == 0) {
+        error = std::string("-j '") + argv[i] + "': expected 1..4096";
+        return false;
+      }
+      o.jobs = static_cast<unsigned>(v);
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || v < 1000 || v % 1000 != 0) {
@@ -274,36 +285,25 @@ int run(const Options& o, const char* argv0) {
   return run_one(o, argv0, o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0], o.seed, o.out_dir);
 }
 
+rig::campaign::CommonOptions common_options(const Options& o, const char* argv0) {
+  rig::campaign::CommonOptions c;
+  c.rig_executable = self_directory(argv0) + "/lgmd-rig";
+  c.fixtures_dir = o.fixtures;
+  c.firmware_dir = o.firmware_dir;
+  c.out_dir = o.out_dir;
+  c.jobs = o.jobs;
+  c.quantum_us = o.quantum_us;
+  c.duration_s = o.duration_s;
+  c.save_camera_every = o.save_camera_every;
+  return c;
+}
+
 int sweep(const Options& o, const char* argv0) {
   if (o.args.empty()) {
     std::fprintf(stderr, "lgmd-rig sweep: name at least one scenario\n");
     return 2;
   }
-  const std::string base = o.out_dir.empty() ? "out/sweep" : o.out_dir;
-  uint64_t trials = 0, passed = 0, collisions = 0;
-  std::vector<std::string> failed;
-  for (const auto& name : o.args) {
-    for (uint64_t seed = 1; seed <= o.seeds; ++seed) {
-      const std::string dir = base + "/" + fs::path(name).stem().string() + "/seed" + std::to_string(seed);
-      ++trials;
-      bool collided = false;
-      if (run_one(o, argv0, name, seed, dir, &collided) == 0)
-        ++passed;
-      else
-        failed.push_back(name + " seed " + std::to_string(seed) + (collided ? " (collided)" : ""));
-      if (collided) ++collisions;
-    }
-  }
-  const uint64_t need = o.min_pass.value_or(trials);
-  std::printf("\nsweep: %llu of %llu trials passed (need %llu)\n",
-              static_cast<unsigned long long>(passed), static_cast<unsigned long long>(trials),
-              static_cast<unsigned long long>(need));
-  std::printf("sweep: %llu collided", static_cast<unsigned long long>(collisions));
-  if (o.max_collisions) std::printf(" (at most %llu allowed)", static_cast<unsigned long long>(*o.max_collisions));
-  std::printf("\n");
-  for (const auto& f : failed) std::printf("  failed: %s\n", f.c_str());
-  const bool collisions_ok = !o.max_collisions || collisions <= *o.max_collisions;
-  return passed >= need && collisions_ok ? 0 : 1;
+  return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, common_options(o, argv0));
 }
 
 }  // namespace
@@ -311,6 +311,11 @@ int sweep(const Options& o, const char* argv0) {
 int main(int argc, char** argv) {
   Options o;
   std::string error;
+  if (argc > 1 && std::string(argv[1]) == "campaign") {  // its own options (-j, --shard): rig/campaign
+    rig::campaign::CommonOptions c = common_options(o, argv[0]);
+    c.save_camera_every.reset();  // the plan's (default 0)
+    return rig::campaign::campaign_command(std::vector<std::string>(argv + 2, argv + argc), c);
+  }
   if (!parse(argc, argv, o, error)) {
     std::fprintf(stderr, "lgmd-rig: %s\n\n%s", error.c_str(), kUsage);
     return 2;
