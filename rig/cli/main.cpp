@@ -262,6 +262,8 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   std::printf("%s (seed %llu): %s\n", scenario->name.c_str(),
               static_cast<unsigned long long>(out.seed), report->verdict.passed ? "PASS" : "FAIL");
   for (const auto& why : report->verdict.reasons) std::printf("  - %s\n", why.c_str());
+  for (const auto& f : out.faults_not_applied)
+    std::printf("  WARNING: fault configured but never applied: %s (verdict.json faults_not_applied)\n", f.c_str());
   std::printf("  collided: %s, min clearance %.3f m (%s), escapes:", out.collisions.empty() ? "no" : "yes",
               out.min_clearance_m, out.min_clearance_to.c_str());
   if (out.escapes.empty()) std::printf(" none");

@@ -111,7 +111,10 @@ bool Nrf24l01Emulator::station_hears() {
   for (uint8_t i = 0; i < aw; ++i)
     if (tx_addr_[i] != station_.address[i]) return false;
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  return u(rng_) >= station_.loss_probability;
+  const bool not_lost = u(rng_) >= station_.loss_probability;  // drawn for every attempt
+  if (air_ == nullptr) return not_lost;
+  const bus::TimeUs start_us = attempt_done_us_ - air_time_us();
+  return air_->carries(start_us, attempt_done_us_, tx_fifo_.front()) && not_lost;
 }
 
 void Nrf24l01Emulator::maybe_start(bus::TimeUs now_us) {

@@ -185,7 +185,15 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
   if (auto camera = top.opt_map("camera")) s.camera = read_camera(*camera);
   if (auto links = top.opt_map("links")) {
     if (auto d = links->opt_map("detector_fc")) s.detector_link = read_link(*d);
-    if (auto r = links->opt_map("radio")) s.radio_link = read_link(*r);
+    if (auto r = links->opt_map("radio")) {
+      // A 2.4 GHz packet link: its rate is the nRF24's register and it has no
+      // UART clock; these fields would be accepted and do nothing.
+      for (const char* unused : {"baud", "latency_s"})
+        if (r->has(unused)) r->error(unused, "not a property of the radio link (an nRF24L01 packet link)");
+      s.radio_link = read_link(*r);
+      if (s.radio_link.faults.baud_mismatch_pct != 0)
+        r->error("faults", "baud_mismatch_pct: the radio link has no UART clock to mismatch");
+    }
     links->finish();
   }
   if (auto bus = top.opt_map("sensor_bus")) {

@@ -12,9 +12,11 @@
 #include "rig/process/firmware_process.hpp"
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/fc_bench.hpp"
+#include "rig/trial/link_faults.hpp"
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/plots.hpp"
 #include "rig/trial/quantum_loop.hpp"
+#include "rig/trial/radio_air_path.hpp"
 #include "rig/trial/trial_outputs.hpp"
 #include "rig/trial/world_from_scenario.hpp"
 #include "rig/world/vehicle_params_file.hpp"
@@ -27,30 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-links::FaultConfig faults_from(const scenario::LinkFaults& f) {
-  links::FaultConfig c;
-  c.bit_error_rate = f.bit_error_rate;
-  c.byte_drop_rate = f.byte_drop_rate;
-  c.garbage_rate = f.garbage_rate;
-  c.duplicate_rate = f.duplicate_rate;
-  c.burst_rate = f.burst_rate;
-  c.burst_length_bytes = f.burst_length_bytes;
-  c.jitter_max_ns = static_cast<links::TimeNs>(std::llround(f.jitter_max_s * 1e9));
-  c.baud_mismatch_pct = f.baud_mismatch_pct;
-  auto windows = [&](const std::vector<std::array<double, 2>>& ws, links::OutageKind kind) {
-    for (const auto& w : ws) {
-      links::OutageWindow o;
-      o.start_ns = static_cast<links::TimeNs>(std::llround(w[0] * 1e9));
-      o.duration_ns = static_cast<links::TimeNs>(std::llround((w[1] - w[0]) * 1e9));
-      o.kind = kind;
-      c.outage_windows.push_back(o);
-    }
-  };
-  windows(f.silent_windows_s, links::OutageKind::disconnect);
-  windows(f.stall_windows_s, links::OutageKind::stall);
-  return c;
-}
 
 // The detector -> FC link as the scenario describes it. Both firmwares run a
 // quantum at the same time, so a byte the detector finishes inside quantum k
@@ -81,7 +59,8 @@ void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, TrialOutcome& o, Tri
   out.write_stderr(fw.name(), fw.stderr_text());
 }
 
-void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link, TrialOutcome& o) {
+void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
+           const RadioAirPath& radio, const scenario::Scenario& sc, TrialOutcome& o) {
   const auto link_stats = loop.detector_tap().stats();
   const auto& lcnt = link.counts(links::Direction::a_to_b);
   o.counters = {
@@ -97,6 +76,13 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (const auto& field : links::kFaultCountFields)
     o.counters.push_back({std::string("link_detector_fc_") + field.name, lcnt.*field.member});
   o.counters.push_back({"detector_link_crc_errors_seen_by_rig", link_stats.framing.bad_crc});
+  for (const auto& field : links::kFaultCountFields)
+    o.counters.push_back({std::string("link_radio_") + field.name, radio.counts().*field.member});
+  o.counters.push_back({"radio_attempts", radio.attempts()});
+  o.counters.push_back({"radio_attempts_spoilt_by_link_faults", radio.attempts_spoilt()});
+  o.faults_not_applied = faults_not_applied(sc.detector_link.faults, lcnt, "links.detector_fc.faults.");
+  for (auto& f : faults_not_applied(sc.radio_link.faults, radio.counts(), "links.radio.faults."))
+    o.faults_not_applied.push_back(std::move(f));
 }
 
 void record_clearance(const world::World& world, TrialOutcome& o) {
@@ -157,6 +143,14 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
 
   FcBench fc_bench(sc, outputs->fc_candump(), outputs->ground_station());
+  std::unique_ptr<RadioAirPath> radio_air;  // links.radio.faults, between the nRF24 and the station
+  try {
+    radio_air = std::make_unique<RadioAirPath>(sc.radio_link.faults, sc.seed * 31 + 11);
+  } catch (const std::exception& e) {
+    error = std::string("links.radio: ") + e.what();
+    return std::nullopt;
+  }
+  fc_bench.io().set_radio_air_path(radio_air.get());
   std::unique_ptr<DetectorBench> det_bench;
   try {
     det_bench = std::make_unique<DetectorBench>(sc, *world, outputs->detector_candump(),
@@ -195,7 +189,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   shut_down(*fc, failed, o, *outputs);
   shut_down(*det, failed, o, *outputs);
   loop.console().finish();
-  count(loop, fc_bench, *det_bench, *link, o);
+  count(loop, fc_bench, *det_bench, *link, *radio_air, sc, o);
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;

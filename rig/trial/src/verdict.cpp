@@ -1,6 +1,7 @@
 #include "rig/trial/verdict.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace rig::trial {
@@ -89,7 +90,8 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
          ", \"with\": " + json_string(o.collisions[i].with) + "}";
   }
   j += "],\n";
-  j += "  \"min_clearance_m\": " + fixed(o.min_clearance_m, 4) + ",\n";
+  // No obstacle at all leaves the clearance infinite, which JSON cannot hold.
+  j += "  \"min_clearance_m\": " + (std::isfinite(o.min_clearance_m) ? fixed(o.min_clearance_m, 4) : "null") + ",\n";
   j += "  \"min_clearance_to\": " + json_string(o.min_clearance_to) + ",\n";
   j += "  \"min_clearance_t_s\": " + fixed(o.min_clearance_t_s, 4) + ",\n";
   j += "  \"escapes\": [";
@@ -112,6 +114,10 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
          std::to_string(o.counters[i].second);
   }
   j += "},\n";
+  j += "  \"faults_not_applied\": [";
+  for (size_t i = 0; i < o.faults_not_applied.size(); ++i)
+    j += std::string(i ? ", " : "") + json_string(o.faults_not_applied[i]);
+  j += "],\n";
   j += "  \"reasons\": [";
   for (size_t i = 0; i < v.reasons.size(); ++i)
     j += std::string(i ? ", " : "") + json_string(v.reasons[i]);

@@ -103,3 +103,34 @@ TEST(Nrf24l01Emulator, SameSeedSameLosses) {
 }
 
 }  // namespace
+
+// The air path sees each attempt with its air-time span and payload; an
+// attempt it spoils is neither received nor acknowledged, so the radio
+// retries, and one it carries again is delivered once.
+TEST(Nrf24l01Emulator, AirPathSpoilsAttemptsAndTheRadioRetries) {
+  struct SpoilFirst final : emulators::nrf24l01::AirPath {
+    int calls = 0;
+    std::vector<std::pair<uint64_t, uint64_t>> spans;
+    bool carries(uint64_t start_us, uint64_t end_us, const std::vector<uint8_t>& payload) override {
+      spans.emplace_back(start_us, end_us);
+      EXPECT_EQ(payload, (std::vector<uint8_t>{7, 8}));
+      return ++calls > 2;  // the first two attempts are spoilt
+    }
+  } air;
+  Nrf24l01Emulator e(1);
+  e.set_air_path(&air);
+  bring_up(e, 0x05);  // ARD 250 us, ARC 5
+  xfer(e, 10000, {0xA0, 7, 8});
+  e.advance_to(30000);
+  EXPECT_EQ(air.calls, 3);
+  EXPECT_EQ(e.attempts(), 3u);
+  ASSERT_EQ(e.received().size(), 1u);
+  const uint64_t air_us = 8u * (1 + 5 + 2 + 2) + 9u;
+  EXPECT_EQ(air.spans[0].first, 10000u + 130u);
+  EXPECT_EQ(air.spans[0].second, 10000u + 130u + air_us);
+  EXPECT_EQ(e.received()[0].received_us, air.spans[2].second);
+  EXPECT_EQ(xfer(e, 30000, {0xFF}) & 0x30, 0x20);  // TX_DS, no MAX_RT
+  std::vector<uint8_t> rx;
+  xfer(e, 30000, {0x08, 0}, &rx);
+  EXPECT_EQ(rx[1] & 0x0F, 2);  // ARC_CNT: two retries
+}

@@ -3,6 +3,11 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
+add_executable(rig_link_faults_test link_faults_test.cpp)
+target_link_libraries(rig_link_faults_test PRIVATE rig_trial GTest::gtest_main)
+rig_warnings(rig_link_faults_test)
+gtest_discover_tests(rig_link_faults_test PROPERTIES LABELS unit)
+
 add_executable(rig_motor_harness_test motor_harness_test.cpp)
 target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_motor_harness_test PRIVATE
@@ -57,3 +62,10 @@ add_test(NAME trial.link_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/link_faults)
 set_tests_properties(trial.link_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# The radio link's faults reach the radio and are counted (or reported when
+# they never struck); radio fields an nRF24 has no use for are refused.
+add_test(NAME trial.radio_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/radio_faults)
+set_tests_properties(trial.radio_faults PROPERTIES LABELS trial TIMEOUT 600)

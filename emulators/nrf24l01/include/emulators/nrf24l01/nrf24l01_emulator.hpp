@@ -17,6 +17,11 @@
 // rate, range knob and a seeded per-attempt loss probability; received()
 // lists every payload it got, with the simulated time it arrived.
 //
+// Air: an optional AirPath sees every attempt the station could hear and
+// may spoil it (the rig puts its link fault model there); a spoilt attempt
+// fails the station's CRC, so it is not received and not acknowledged, and
+// the radio retries as it would over a noisy channel.
+//
 // Faults: disconnected (MISO reads 0xFF, nothing changes), dead chip
 // (registers read 0x00 and keep nothing: "wrong identity" for a part that
 // has no ID register), stuck (transmissions never finish: no TX_DS/MAX_RT).
@@ -50,6 +55,14 @@ struct Faults {
   bool stuck = false;
 };
 
+// What the air between the radio and the station does to one attempt: true
+// when the station receives the packet intact.
+class AirPath {
+ public:
+  virtual ~AirPath() = default;
+  virtual bool carries(bus::TimeUs start_us, bus::TimeUs end_us, const std::vector<uint8_t>& payload) = 0;
+};
+
 class Nrf24l01Emulator final : public bus::SpiTarget {
  public:
   static constexpr size_t kPayloadMax = 32;
@@ -67,6 +80,9 @@ class Nrf24l01Emulator final : public bus::SpiTarget {
   const GroundStation& station() const { return station_; }
   const std::vector<GroundStationPacket>& received() const { return received_; }
   Faults& faults() { return faults_; }
+  // Every attempt in range, on the station's channel, address and rate goes
+  // through `air` (not owned; nullptr: a clean channel).
+  void set_air_path(AirPath* air) { air_ = air; }
   // Runs the radio up to now (transfer() and set_input_pin() do this too).
   void advance_to(bus::TimeUs now_us);
   uint8_t register_value(Reg r) const { return regs_[static_cast<uint8_t>(r)]; }
@@ -102,6 +118,7 @@ class Nrf24l01Emulator final : public bus::SpiTarget {
 
   GroundStation station_{};
   Faults faults_{};
+  AirPath* air_ = nullptr;
   std::vector<GroundStationPacket> received_;
   std::mt19937_64 rng_;
 };

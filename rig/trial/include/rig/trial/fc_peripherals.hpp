@@ -39,6 +39,8 @@ class FcPeripherals {
   FcPeripherals(uint64_t seed, std::ostream& candump, std::ostream& ground_station);
 
   rig::process::BusHandler bus_handler() { return bridge_.handler(); }
+  // The radio link's faults (not owned; nullptr: a clean channel).
+  void set_radio_air_path(emulators::nrf24l01::AirPath* air) { radio_.set_air_path(air); }
   // Physical faces from the true state at now_us.
   void update(const world::World& world, const world::TrueState& state, uint64_t now_us);
   // Decodes the payloads the ground station received up to now_us.

@@ -41,6 +41,9 @@ struct TrialOutcome {
   std::vector<EscapeEvent> escapes;
   // Link and bus health, as counts (name -> value) for the report.
   std::vector<std::pair<std::string, uint64_t>> counters;
+  // Scenario fault fields that were set but struck nothing (e.g.
+  // "links.radio.faults.silent_windows"): listed in verdict.json and printed.
+  std::vector<std::string> faults_not_applied;
 };
 
 }  // namespace rig::trial
