@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   can-utils iproute2 user-mode-linux kmod
   qemu-system-arm libunicorn-dev
+  slurm-wlm munge
 )
 
 missing=()
