@@ -211,6 +211,7 @@ std::optional<Scenario> load_scenario(const std::string& path, const std::string
                   "message carries parameters to it (use lgmd-replay --params for the model alone)");
     lgmd->finish();
   }
+  if (auto sensors = top.opt_map("sensors")) s.sensors = read_sensor_faults(*sensors);
   if (auto pass = top.opt_map("pass")) {
     const std::string rule =
         pass->choice_or("collision", "forbidden", {"forbidden", "required", "ignored"});

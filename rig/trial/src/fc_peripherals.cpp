@@ -43,20 +43,29 @@ FcPeripherals::FcPeripherals(uint64_t seed, std::ostream& candump, std::ostream&
 void FcPeripherals::update(const world::World& world, const world::TrueState& s, uint64_t now_us) {
   const auto& f = s.specific_force_body_mps2;
   const auto& w = s.angular_rate_body_rad_s;
-  imu_.set_specific_force({f.x(), f.y(), f.z()});
-  imu_.set_angular_rate({w.x(), w.y(), w.z()});
+  SensorTruth truth;
+  truth.specific_force_mps2 = {f.x(), f.y(), f.z()};
+  truth.angular_rate_radps = {w.x(), w.y(), w.z()};
 
   const Eigen::Vector3d v_body = s.attitude.conjugate() * s.velocity_mps;
-  emulators::px4flow::FlowState flow;
+  emulators::px4flow::FlowState& flow = truth.flow;
   flow.body_velocity_mps = {v_body.x(), v_body.y(), v_body.z()};
   flow.body_rate_radps = {w.x(), w.y(), w.z()};
   flow.height_m = s.height_above_floor_m;
   flow.tilt_cos = (s.attitude * Eigen::Vector3d::UnitZ()).z();
   flow.texture_quality = 1.0;  // the arena floor is textured everywhere
-  flow_.set_state(now_us, flow);
+  truth.range_m = world.cast_ray_m(kRangerOrigin_m, kDown, 6.0);
 
-  ranger_.set_range_m(world.cast_ray_m(kRangerOrigin_m, kDown, 6.0));
+  if (sensor_faults_) sensor_faults_->apply(now_us, truth, imu_, flow_, ranger_);
+  imu_.set_specific_force(truth.specific_force_mps2);
+  imu_.set_angular_rate(truth.angular_rate_radps);
+  flow_.set_state(now_us, truth.flow);
+  ranger_.set_range_m(truth.range_m);
   radio_.advance_to(now_us);
+}
+
+void FcPeripherals::set_sensor_faults(const scenario::SensorFaults& faults, uint64_t seed, uint64_t quantum_us) {
+  sensor_faults_.emplace(faults, seed, quantum_us);
 }
 
 void FcPeripherals::collect_telemetry(uint64_t now_us) {

@@ -83,6 +83,8 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   o.faults_not_applied = faults_not_applied(sc.detector_link.faults, lcnt, "links.detector_fc.faults.");
   for (auto& f : faults_not_applied(sc.radio_link.faults, radio.counts(), "links.radio.faults."))
     o.faults_not_applied.push_back(std::move(f));
+  for (auto& c : fc.io().sensor_faults()->counters()) o.counters.push_back(std::move(c));
+  for (auto& f : fc.io().sensor_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
 }
 
 void record_clearance(const world::World& world, TrialOutcome& o) {
@@ -151,6 +153,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     return std::nullopt;
   }
   fc_bench.io().set_radio_air_path(radio_air.get());
+  fc_bench.io().set_sensor_faults(sc.sensors, sc.seed * 31 + 13, options.quantum_us);
   std::unique_ptr<DetectorBench> det_bench;
   try {
     det_bench = std::make_unique<DetectorBench>(sc, *world, outputs->detector_candump(),

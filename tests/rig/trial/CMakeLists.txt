@@ -3,10 +3,10 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
-add_executable(rig_link_faults_test link_faults_test.cpp)
-target_link_libraries(rig_link_faults_test PRIVATE rig_trial GTest::gtest_main)
-rig_warnings(rig_link_faults_test)
-gtest_discover_tests(rig_link_faults_test PROPERTIES LABELS unit)
+add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp)
+target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
+rig_warnings(rig_trial_faults_test)
+gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
 
 add_executable(rig_motor_harness_test motor_harness_test.cpp)
 target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
@@ -69,3 +69,9 @@ add_test(NAME trial.radio_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/radio_faults)
 set_tests_properties(trial.radio_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Every sensor fault at its physical face, applied and counted in a whole trial.
+add_test(NAME trial.sensor_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sensor_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sensor_faults)
+set_tests_properties(trial.sensor_faults PROPERTIES LABELS trial TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "protocols/escape_command.hpp"
+#include "rig/scenario/sensor_faults.hpp"
 
 namespace rig::scenario {
 
@@ -120,6 +121,7 @@ struct Scenario {
   std::string can_interface = "vcan0";
   LgmdSpec lgmd;
   PassCriteria pass;
+  SensorFaults sensors;      // faults at the sensors' physical faces (sensor_faults.hpp)
 };
 
 }  // namespace rig::scenario

@@ -5,6 +5,7 @@
 // faces are set from the world's true state at the start of every quantum;
 // the radio's payloads are decoded as telemetry for the ground-station log.
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "rig/sensor_bus/sensor_bus_server.hpp"
 #include "rig/world/world.hpp"
 #include "rig/trial/bus_bridge.hpp"
+#include "rig/trial/sensor_fault_injector.hpp"
 
 namespace rig::trial {
 
@@ -41,7 +43,10 @@ class FcPeripherals {
   rig::process::BusHandler bus_handler() { return bridge_.handler(); }
   // The radio link's faults (not owned; nullptr: a clean channel).
   void set_radio_air_path(emulators::nrf24l01::AirPath* air) { radio_.set_air_path(air); }
-  // Physical faces from the true state at now_us.
+  // The scenario's sensor faults, applied in every update() from now on.
+  void set_sensor_faults(const scenario::SensorFaults& faults, uint64_t seed, uint64_t quantum_us);
+  const std::optional<SensorFaultInjector>& sensor_faults() const { return sensor_faults_; }
+  // Physical faces from the true state at now_us (through the sensor faults, if set).
   void update(const world::World& world, const world::TrueState& state, uint64_t now_us);
   // Decodes the payloads the ground station received up to now_us.
   void collect_telemetry(uint64_t now_us);
@@ -63,6 +68,7 @@ class FcPeripherals {
   size_t radio_taken_ = 0;
   uint64_t packets_ = 0, bad_packets_ = 0;
   FcEstimate estimate_;
+  std::optional<SensorFaultInjector> sensor_faults_;
 };
 
 }  // namespace rig::trial
