@@ -99,6 +99,7 @@ CameraSpec read_camera(Fields& f) {
   c.horizontal_fov_deg = f.number_or("horizontal_fov_deg", c.horizontal_fov_deg, 10.0, 170.0);
   c.fps = f.number_or("fps", c.fps, 1.0, 120.0);
   if (auto mount = f.opt_vec3("mount_offset_m", -1.0, 1.0)) c.mount_offset_m = *mount;
+  if (auto faults = f.opt_map("faults")) c.faults = read_camera_faults(*faults);
   f.finish();
   return c;
 }

@@ -70,4 +70,29 @@ SensorFaults read_sensor_faults(Fields& f) {
   return s;
 }
 
+bool CameraFaults::any() const {
+  return drop_rate > 0 || !frozen_windows_s.empty() || !blackout_windows_s.empty() || !gain_steps.empty() ||
+         noise_sd > 0;
+}
+
+CameraFaults read_camera_faults(Fields& f) {
+  CameraFaults c;
+  c.drop_rate = f.number_or("drop_rate", 0.0, 0.0, 1.0);
+  c.frozen_windows_s = read_windows(f, "frozen_windows");
+  c.blackout_windows_s = read_windows(f, "blackout_windows");
+  double last_from = -1.0;
+  for (auto& g : f.seq_of_maps("gain_steps")) {
+    GainStep step;
+    step.from_s = g.get_number("from_s", 0.0, kLongest_s);
+    step.gain = g.get_number("gain", 0.0, 16.0);
+    if (step.from_s <= last_from) g.error("from_s", "gain steps must be in increasing time");
+    last_from = step.from_s;
+    g.finish();
+    c.gain_steps.push_back(step);
+  }
+  c.noise_sd = f.number_or("noise_sd", 0.0, 0.0, 128.0);
+  f.finish();
+  return c;
+}
+
 }  // namespace rig::scenario

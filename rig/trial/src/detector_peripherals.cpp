@@ -54,9 +54,15 @@ bool DetectorPeripherals::poll_configuration(uint64_t now_us, std::string& error
 
 bool DetectorPeripherals::deliver_frame(const world::TrueState& state,
                                         rig::endpoint::FirmwareEndpoint& detector) {
+  const uint64_t vsync_us = port_.injector().next_due_us();
   renderer_.render_into(rig::render::Pose{state.position_m, state.attitude}, image_);
+  const bool dropped = faults_ && !faults_->apply(vsync_us, image_);
   rendered_.push(image_);
   emulators::camera::SensorMode mode;
+  if (dropped) {  // lost before the camera port: the schedule moves on, the firmware gets nothing
+    std::vector<uint8_t> lost;
+    return port_.injector().render(lost, mode) == emulators::camera::InjectOutcome::frame;
+  }
   return port_.deliver_next(detector, mode) == emulators::camera::InjectOutcome::frame;
 }
 

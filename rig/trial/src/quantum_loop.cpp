@@ -93,8 +93,9 @@ bool QuantumLoop::sense_and_camera(const world::TrueState& state, std::string& e
   if (!cam.streaming() || cam.next_frame_us() > clock_.next_us()) return true;
   const auto render0 = Clock::now();
   const TimeUs vsync_us = cam.next_frame_us();
+  const uint32_t delivered_before = cam.frames_delivered();  // a dropped frame (camera.faults) adds none
   cam.deliver_frame(state, p_.detector);
-  if (const uint32_t n = cam.frames_delivered(); n > 0)
+  if (const uint32_t n = cam.frames_delivered(); n > delivered_before)
     p_.outputs.camera_frame(n - 1, static_cast<double>(vsync_us) * 1e-6, cam.last_image());
   const double render_s = seconds_since(render0);
   timing_.render_s += render_s;

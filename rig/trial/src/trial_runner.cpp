@@ -85,6 +85,8 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
     o.faults_not_applied.push_back(std::move(f));
   for (auto& c : fc.io().sensor_faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : fc.io().sensor_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
+  for (auto& c : det.io().faults()->counters()) o.counters.push_back(std::move(c));
+  for (auto& f : det.io().faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
 }
 
 void record_clearance(const world::World& world, TrialOutcome& o) {
@@ -162,6 +164,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     error = e.what();
     return std::nullopt;
   }
+
+  det_bench->io().inject_faults(sc.camera.faults, sc.seed * 31 + 17);
 
   // --- the two firmware endpoints -----------------------------------------
   auto fc = rig::process::FirmwareProcess::launch(fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms),

@@ -97,4 +97,46 @@ TEST_F(SensorFaultsLoad, MistakesNameFileLineAndField) {
   EXPECT_NE(j.find(f + ":13: sensors.camera: unknown field"), std::string::npos) << j;
 }
 
+TEST_F(SensorFaultsLoad, CameraFaultsReadBackAndAreChecked) {
+  std::ofstream(dir_ / "c.yaml") << R"(name: c
+duration_s: 5
+mission: {kind: hover}
+camera:
+  faults:
+    drop_rate: 0.1
+    frozen_windows: [{from_s: 1, to_s: 2}]
+    blackout_windows: [{from_s: 3, to_s: 4}]
+    gain_steps: [{from_s: 1, gain: 2}, {from_s: 3, gain: 0.5}]
+    noise_sd: 4
+)";
+  rig::scenario::Diagnostics diag;
+  const auto s = rig::scenario::load_scenario((dir_ / "c.yaml").string(), dir_.string(), diag);
+  ASSERT_TRUE(s) << diag.joined();
+  const auto& f = s->camera.faults;
+  EXPECT_EQ(f.drop_rate, 0.1);
+  EXPECT_EQ(f.frozen_windows_s[0][1], 2.0);
+  EXPECT_EQ(f.blackout_windows_s[0][0], 3.0);
+  ASSERT_EQ(f.gain_steps.size(), 2u);
+  EXPECT_EQ(f.gain_steps[1].gain, 0.5);
+  EXPECT_EQ(f.noise_sd, 4.0);
+
+  std::ofstream(dir_ / "bad.yaml") << R"(name: c
+duration_s: 5
+mission: {kind: hover}
+camera:
+  faults:
+    drop_rate: 2
+    gain_steps: [{from_s: 3, gain: 2}, {from_s: 1, gain: 20}]
+)";
+  rig::scenario::Diagnostics bad;
+  EXPECT_FALSE(rig::scenario::load_scenario((dir_ / "bad.yaml").string(), dir_.string(), bad));
+  const std::string j = bad.joined();
+  const std::string file = (dir_ / "bad.yaml").string();
+  EXPECT_NE(j.find(file + ":6: camera.faults.drop_rate: 2 is outside [0, 1]"), std::string::npos) << j;
+  EXPECT_NE(j.find(file + ":7: camera.faults.gain_steps[1].gain: 20 is outside [0, 16]"), std::string::npos) << j;
+  EXPECT_NE(j.find(file + ":7: camera.faults.gain_steps[1].from_s: gain steps must be in increasing time"),
+            std::string::npos)
+      << j;
+}
+
 }  // namespace

@@ -3,7 +3,7 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
-add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp)
+add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp)
 target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
 rig_warnings(rig_trial_faults_test)
 gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
@@ -75,3 +75,9 @@ add_test(NAME trial.sensor_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sensor_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/sensor_faults)
 set_tests_properties(trial.sensor_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Camera image faults in whole trials: counted, and a blinded camera escapes nothing.
+add_test(NAME trial.camera_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/camera_faults)
+set_tests_properties(trial.camera_faults PROPERTIES LABELS trial TIMEOUT 600)

@@ -65,6 +65,7 @@ struct CameraSpec {
   double horizontal_fov_deg = 60.0;
   double fps = 30.0;
   Vec3 mount_offset_m{0.10, 0.0, 0.0};  // from the vehicle's centre, body frame
+  CameraFaults faults;                  // image faults (sensor_faults.hpp)
 };
 
 struct LinkFaults {

@@ -52,4 +52,22 @@ struct SensorFaults {
 // Reads `sensors: {imu: {...}, flow: {...}, ranger: {...}}` with range checks.
 SensorFaults read_sensor_faults(Fields& f);
 
+// The detector camera's image faults (scenario field camera.faults), applied
+// to each rendered frame before it goes on the sensor.
+struct GainStep {
+  double from_s = 0.0;
+  double gain = 1.0;  // brightness factor from from_s on (an exposure or gain step)
+};
+
+struct CameraFaults {
+  double drop_rate = 0.0;      // frames lost before the DCMI port, per frame (seeded)
+  Windows frozen_windows_s;    // the last frame delivered again (a hung sensor pipeline)
+  Windows blackout_windows_s;  // all black (lens covered, sensor in reset)
+  std::vector<GainStep> gain_steps;
+  double noise_sd = 0.0;       // white noise per pixel, grey levels (seeded)
+  bool any() const;
+};
+
+CameraFaults read_camera_faults(Fields& f);
+
 }  // namespace rig::scenario

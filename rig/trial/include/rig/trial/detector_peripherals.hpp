@@ -9,6 +9,7 @@
 // sensor (1 ms without SCCB traffic), as on the board: a frame's VSYNC falls
 // every frame period of the mode the firmware chose.
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "rig/sensor_bus/sensor_bus_server.hpp"
 #include "rig/world/world.hpp"
 #include "rig/scenario/scenario.hpp"
+#include "rig/trial/camera_fault_injector.hpp"
 #include "rig/trial/detector_camera_port.hpp"
 
 namespace rig::trial {
@@ -53,6 +55,11 @@ class DetectorPeripherals {
   bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector);
 
   uint32_t frames_delivered() const { return port_.frames_delivered(); }
+  // The scenario's camera faults (camera.faults), applied to every frame
+  // rendered from now on; a dropped frame moves the schedule on but never
+  // reaches the firmware (frames_delivered() does not count it).
+  void inject_faults(const scenario::CameraFaults& faults, uint64_t seed) { faults_.emplace(faults, seed); }
+  const std::optional<CameraFaultInjector>& faults() const { return faults_; }
   const rig::sensor_bus::SensorBusServer& server() const { return port_.server(); }
   const cv::Mat& last_image() const { return image_; }
 
@@ -62,6 +69,7 @@ class DetectorPeripherals {
   rig::sensor_bus::CandumpWriter candump_;
   DetectorCameraPort port_;
   cv::Mat image_;
+  std::optional<CameraFaultInjector> faults_;
 };
 
 }  // namespace rig::trial

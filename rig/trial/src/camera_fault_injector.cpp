@@ -1,0 +1,82 @@
+#include "rig/trial/camera_fault_injector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rig::trial {
+
+namespace {
+
+bool inside(const scenario::Windows& ws, double t_s) {
+  return std::any_of(ws.begin(), ws.end(), [&](const auto& w) { return t_s >= w[0] && t_s < w[1]; });
+}
+
+enum : size_t { kDrop, kFrozen, kBlackout, kGain, kNoise };
+
+}  // namespace
+
+CameraFaultInjector::CameraFaultInjector(const scenario::CameraFaults& faults, uint64_t seed)
+    : f_(faults), drop_rng_(seed), noise_rng_(seed ^ 0x5DEECE66Dull) {
+  counts_ = {
+      {"drop_rate", "camera_frames_dropped", f_.drop_rate > 0},
+      {"frozen_windows", "camera_frames_frozen", !f_.frozen_windows_s.empty()},
+      {"blackout_windows", "camera_frames_blacked_out", !f_.blackout_windows_s.empty()},
+      {"gain_steps", "camera_frames_gain_changed", !f_.gain_steps.empty()},
+      {"noise_sd", "camera_frames_noisy", f_.noise_sd > 0},
+  };
+}
+
+bool CameraFaultInjector::apply(uint64_t vsync_us, cv::Mat& gray) {
+  const double t_s = static_cast<double>(vsync_us) * 1e-6;
+  if (f_.drop_rate > 0) {
+    std::bernoulli_distribution dropped(f_.drop_rate);
+    if (dropped(drop_rng_)) {
+      ++counts_[kDrop].n;
+      return false;
+    }
+  }
+  if (inside(f_.frozen_windows_s, t_s) && !last_delivered_.empty()) {
+    last_delivered_.copyTo(gray);  // the sensor repeats itself: nothing else changes it
+    ++counts_[kFrozen].n;
+    return true;
+  }
+  if (inside(f_.blackout_windows_s, t_s)) {
+    gray.setTo(0);
+    ++counts_[kBlackout].n;
+  } else {
+    double gain = 1.0;
+    for (const auto& g : f_.gain_steps)
+      if (t_s >= g.from_s) gain = g.gain;
+    if (gain != 1.0) {
+      gray.convertTo(gray, CV_8UC1, gain);  // saturates at 0 and 255
+      ++counts_[kGain].n;
+    }
+  }
+  if (f_.noise_sd > 0) {
+    std::normal_distribution<double> noise(0.0, f_.noise_sd);
+    for (int r = 0; r < gray.rows; ++r) {
+      uint8_t* row = gray.ptr<uint8_t>(r);
+      for (int c = 0; c < gray.cols; ++c)
+        row[c] = static_cast<uint8_t>(std::clamp(std::lround(row[c] + noise(noise_rng_)), 0L, 255L));
+    }
+    ++counts_[kNoise].n;
+  }
+  gray.copyTo(last_delivered_);
+  return true;
+}
+
+std::vector<std::pair<std::string, uint64_t>> CameraFaultInjector::counters() const {
+  std::vector<std::pair<std::string, uint64_t>> out;
+  for (const auto& c : counts_)
+    if (c.configured) out.emplace_back(c.counter, c.n);
+  return out;
+}
+
+std::vector<std::string> CameraFaultInjector::not_applied() const {
+  std::vector<std::string> out;
+  for (const auto& c : counts_)
+    if (c.configured && c.n == 0) out.push_back(std::string("camera.faults.") + c.field);
+  return out;
+}
+
+}  // namespace rig::trial
