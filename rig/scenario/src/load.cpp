@@ -108,6 +108,7 @@ CameraSpec read_camera(Fields& f) {
   c.horizontal_fov_deg = f.number_or("horizontal_fov_deg", c.horizontal_fov_deg, 10.0, 170.0);
   c.fps = f.number_or("fps", c.fps, 1.0, 120.0);
   if (auto mount = f.opt_vec3("mount_offset_m", -1.0, 1.0)) c.mount_offset_m = *mount;
+  if (auto faults = f.opt_map("faults")) c.faults = read_camera_faults(*faults);
   f.finish();
   return c;
 }
@@ -229,7 +230,15 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
   if (auto camera = top.opt_map("camera")) s.camera = read_camera(*camera);
   if (auto links = top.opt_map("links")) {
     if (auto d = links->opt_map("detector_fc")) s.detector_link = read_link(*d);
-    if (auto r = links->opt_map("radio")) s.radio_link = read_link(*r);
+    if (auto r = links->opt_map("radio")) {
+      // A 2.4 GHz packet link: its rate is the nRF24's register and it has no
+      // UART clock; these fields would be accepted and do nothing.
+      for (const char* unused : {"baud", "latency_s"})
+        if (r->has(unused)) r->error(unused, "not a property of the radio link (an nRF24L01 packet link)");
+      s.radio_link = read_link(*r);
+      if (s.radio_link.faults.baud_mismatch_pct != 0)
+        r->error("faults", "baud_mismatch_pct: the radio link has no UART clock to mismatch");
+    }
     links->finish();
   }
   if (auto bus = top.opt_map("sensor_bus")) {
@@ -247,6 +256,7 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
                   "message carries parameters to it (use lgmd-replay --params for the model alone)");
     lgmd->finish();
   }
+  if (auto sensors = top.opt_map("sensors")) s.sensors = read_sensor_faults(*sensors);
   if (auto pass = top.opt_map("pass")) {
     const std::string rule =
         pass->choice_or("collision", "forbidden", {"forbidden", "required", "ignored"});

@@ -82,6 +82,8 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
   }
   Array reasons;
   for (const auto& r : v.reasons) reasons.add(string(r));
+  Array not_applied;
+  for (const auto& f : o.faults_not_applied) not_applied.add(string(f));
   // min_clearance_m is infinite when there was nothing to keep clear of (no
   // obstacle, no intruder): null then, as for every non-finite number.
   return Object()
@@ -101,6 +103,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("wall_time_s", number(o.wall_time_s, 3))
       .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))
       .add("counters", counters.value())
+      .add("faults_not_applied", not_applied.value())
       .add("reasons", reasons.value())
       .document();
 }

@@ -30,9 +30,11 @@ cp "$fixtures/scenarios/hover-push-left.yaml" "$work/a/same.yaml"
 cp "$fixtures/scenarios/hover-push-right.yaml" "$work/b/same.yaml"
 "$rig" sweep "$work/a/same.yaml" "$work/b/same.yaml" --seeds 1 --duration-s 0.2 --save-camera-every 0 \
   --fixtures "$fixtures" --out "$work/sweep" > "$work/o" 2>&1
-for d in same/seed1 same-2/seed1; do
-  [ -s "$work/sweep/$d/verdict.json" ] || fail "sweep wrote no $d/verdict.json: $(ls "$work/sweep")"
+# Each trial has its own folder, numbered in plan order (rig/campaign).
+for d in t0000-same-s1 t0001-same-s1; do
+  [ -s "$work/sweep/trials/$d/verdict.json" ] || fail "sweep wrote no trials/$d/verdict.json: $(ls "$work/sweep/trials")"
 done
-grep -q hover-push-right "$work/sweep/same-2/seed1/verdict.json" || fail "same-2 is not the second file's trial"
+grep -q hover-push-left "$work/sweep/trials/t0000-same-s1/verdict.json" || fail "t0000 is not the first file's trial"
+grep -q hover-push-right "$work/sweep/trials/t0001-same-s1/verdict.json" || fail "t0001 is not the second file's trial"
 [ $status = 0 ] && echo "cli: all checks passed"
 exit $status

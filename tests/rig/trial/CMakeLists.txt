@@ -3,6 +3,11 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
+add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp)
+target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
+rig_warnings(rig_trial_faults_test)
+gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
+
 add_executable(rig_motor_harness_test motor_harness_test.cpp)
 target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_motor_harness_test PRIVATE
@@ -69,3 +74,21 @@ add_test(NAME trial.sigkill_leaves_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
 set_tests_properties(trial.sigkill_leaves_nothing PROPERTIES LABELS trial TIMEOUT 300)
+# The radio link's faults reach the radio and are counted (or reported when
+# they never struck); radio fields an nRF24 has no use for are refused.
+add_test(NAME trial.radio_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/radio_faults)
+set_tests_properties(trial.radio_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Every sensor fault at its physical face, applied and counted in a whole trial.
+add_test(NAME trial.sensor_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sensor_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sensor_faults)
+set_tests_properties(trial.sensor_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Camera image faults in whole trials: counted, and a blinded camera escapes nothing.
+add_test(NAME trial.camera_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/camera_faults)
+set_tests_properties(trial.camera_faults PROPERTIES LABELS trial TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "protocols/escape_command.hpp"
+#include "rig/scenario/sensor_faults.hpp"
 
 namespace rig::scenario {
 
@@ -64,6 +65,7 @@ struct CameraSpec {
   double horizontal_fov_deg = 60.0;
   double fps = 30.0;
   Vec3 mount_offset_m{0.10, 0.0, 0.0};  // from the vehicle's centre, body frame
+  CameraFaults faults;                  // image faults (sensor_faults.hpp)
 };
 
 struct LinkFaults {
@@ -120,6 +122,7 @@ struct Scenario {
   std::string can_interface = "vcan0";
   LgmdSpec lgmd;
   PassCriteria pass;
+  SensorFaults sensors;      // faults at the sensors' physical faces (sensor_faults.hpp)
 };
 
 }  // namespace rig::scenario
