@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "scenario/load.hpp"
+#include "rig/scenario/load.hpp"
 
 #define FUZZ_CHECK(cond)             \
   do {                               \
