@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rig/campaign/campaign_cli.hpp"
+#include "rig/process/child_guard.hpp"
 #include "rig/scenario/load.hpp"
 #include "rig/scenario/yaml_fields.hpp"
 #include "rig/trial/trial_runner.hpp"
@@ -360,8 +361,16 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
   if (o.fc_board) t.fc_board_image = o.fc_board_image;
+  // A first Ctrl-C (or SIGTERM) ends the trial at the next quantum with its
+  // logs flushed and a verdict that says so; a second one ends the rig.
+  static volatile sig_atomic_t interrupted = 0;
+  interrupted = 0;
+  rig::process::install_termination_handlers();
+  rig::process::set_interrupt_sink(&interrupted);
+  t.interrupt = &interrupted;
   std::string error;
   const auto report = rig::trial::run_trial(sc, t, error);
+  rig::process::set_interrupt_sink(nullptr);
   if (!report) {
     std::fprintf(stderr, "lgmd-rig run %s: %s\n", scenario->name.c_str(), error.c_str());
     return 1;
@@ -385,6 +394,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               report->detector_cpu_s, report->other_s);
   std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
               report->out_dir.c_str());
+  if (out.interrupted_by_signal != 0) return 128 + out.interrupted_by_signal;
   return report->verdict.passed ? 0 : 1;
 }
 

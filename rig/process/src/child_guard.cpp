@@ -21,7 +21,13 @@ std::atomic<bool> g_installed{false};
 struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
 
+std::atomic<volatile sig_atomic_t*> g_interrupt_sink{nullptr};
+
 void on_termination(int sig) {
+  if (volatile sig_atomic_t* sink = g_interrupt_sink.load(); sink != nullptr && *sink == 0) {
+    *sink = sig;  // the owner winds down; a second signal ends it at once
+    return;
+  }
   kill_all_child_groups();
   const struct sigaction& prev = sig == SIGINT ? g_previous_int : g_previous_term;
   if (prev.sa_handler != SIG_DFL && prev.sa_handler != SIG_IGN && !(prev.sa_flags & SA_SIGINFO)) {
@@ -122,6 +128,8 @@ void install_termination_handlers() {
   sigaction(SIGINT, &sa, &g_previous_int);
   sigaction(SIGTERM, &sa, &g_previous_term);
 }
+
+void set_interrupt_sink(volatile sig_atomic_t* sink) { g_interrupt_sink.store(sink); }
 
 void register_child_group(pid_t pgid) {
   std::call_once(g_reaper_once, start_reaper);

@@ -38,12 +38,13 @@ std::string describe_failure(endpoint::FirmwareEndpoint& fw, const endpoint::Qua
 }
 
 QuantumLoop::QuantumLoop(TrialParts parts, lockstep::QuantumClock clock, double stop_after_collision_s,
-                         TimeUs timeline_period_us)
+                         TimeUs timeline_period_us, volatile sig_atomic_t* interrupt)
     : p_(parts),
       clock_(clock),
       stop_after_collision_s_(stop_after_collision_s),
       console_(parts.outputs.console()),
-      timeline_(parts.outputs.timeline(), timeline_period_us) {
+      timeline_(parts.outputs.timeline(), timeline_period_us),
+      interrupt_(interrupt) {
   lockstep_.add(p_.fc);
   lockstep_.add(p_.detector);
 }
@@ -52,6 +53,10 @@ bool QuantumLoop::run(TrialOutcome& o) {
   std::string error;
   std::vector<endpoint::QuantumResult> results;
   while (clock_.running()) {
+    if (interrupt_ != nullptr && *interrupt_ != 0) {
+      o.interrupted_by_signal = *interrupt_;
+      return true;
+    }
     const auto phase0 = Clock::now();
     if (!sense_and_camera(p_.world.true_state(), error) || !link_to_fc(error)) {
       o.firmware_failure = error;

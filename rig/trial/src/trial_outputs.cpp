@@ -22,6 +22,22 @@ std::unique_ptr<TrialOutputs> TrialOutputs::open(const std::string& dir, uint32_
     error = "cannot create the output folder " + dir + ": " + ec.message();
     return nullptr;
   }
+  // What an earlier trial left here would sit beside this one's logs and be
+  // read as this trial's (a PASS of another scenario): it goes first. Only
+  // the files a trial writes are removed, nothing else in the folder.
+  for (const char* stale : {"verdict.json", "trajectory.png", "potentials.png", "fc-firmware.stderr",
+                            "lgmd-detector.stderr"}) {
+    fs::remove(fs::path(dir) / stale, ec);
+    if (ec) {
+      error = "cannot remove the earlier " + (fs::path(dir) / stale).string() + ": " + ec.message();
+      return nullptr;
+    }
+  }
+  fs::remove_all(fs::path(dir) / "camera", ec);
+  if (ec) {
+    error = "cannot remove the earlier camera frames in " + (fs::path(dir) / "camera").string() + ": " + ec.message();
+    return nullptr;
+  }
   std::unique_ptr<TrialOutputs> o(new TrialOutputs(dir, save_camera_every));
   const struct {
     std::ofstream* stream;

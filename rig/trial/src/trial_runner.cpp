@@ -203,12 +203,12 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   o.seed = sc.seed;
   o.firmwares = {fc_run, FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
   QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs}, *clock,
-                   options.stop_after_collision_s, options.timeline_period_us);
+                   options.stop_after_collision_s, options.timeline_period_us, options.interrupt);
   const bool failed = !loop.run(o);
 
   // --- the finish ----------------------------------------------------------
   o.sim_time_s = static_cast<double>(loop.clock().now_us()) * 1e-6;
-  o.completed = !failed && (loop.clock().reached_end() || !o.collisions.empty());
+  o.completed = !failed && o.interrupted_by_signal == 0 && (loop.clock().reached_end() || !o.collisions.empty());
   record_clearance(*world, o);
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();

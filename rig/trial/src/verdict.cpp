@@ -1,6 +1,7 @@
 #include "rig/trial/verdict.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 
 #include "rig/json/json_writer.hpp"
@@ -8,6 +9,14 @@
 namespace rig::trial {
 
 namespace {
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    default: return "a signal";
+  }
+}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -22,7 +31,11 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   auto fail = [&](std::string why) { v.reasons.push_back(std::move(why)); };
 
   if (!o.firmware_failure.empty()) fail("firmware failure: " + o.firmware_failure);
-  if (!o.completed) fail("trial stopped at t=" + fixed(o.sim_time_s, 3) + " s before its end");
+  if (o.interrupted_by_signal != 0)
+    fail(std::string("interrupted by ") + signal_name(o.interrupted_by_signal) + " at t=" + fixed(o.sim_time_s, 3) +
+         " s: the flight did not finish");
+  else if (!o.completed)
+    fail("trial stopped at t=" + fixed(o.sim_time_s, 3) + " s before its end");
 
   const bool collided = !o.collisions.empty();
   switch (pass.collision) {
@@ -99,6 +112,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("firmwares", firmwares.value())
       .add("firmware_failure", string(o.firmware_failure))
       .add("completed", boolean(o.completed))
+      .add("interrupted_by", o.interrupted_by_signal != 0 ? string(signal_name(o.interrupted_by_signal)) : null())
       .add("sim_time_s", number(o.sim_time_s, 4))
       .add("wall_time_s", number(o.wall_time_s, 3))
       .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))

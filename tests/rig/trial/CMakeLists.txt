@@ -74,6 +74,13 @@ add_test(NAME trial.sigkill_leaves_nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
 set_tests_properties(trial.sigkill_leaves_nothing PROPERTIES LABELS trial TIMEOUT 300)
+
+# SIGINT/SIGTERM mid-trial: a verdict that says so, every log flushed, nothing
+# of an earlier trial left beside it, no shared memory, no firmware process.
+add_test(NAME trial.interrupted_says_so
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(trial.interrupted_says_so PROPERTIES LABELS trial TIMEOUT 300)
 # The radio link's faults reach the radio and are counted (or reported when
 # they never struck); radio fields an nRF24 has no use for are refused.
 add_test(NAME trial.radio_faults

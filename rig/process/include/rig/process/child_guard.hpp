@@ -14,6 +14,7 @@
 //
 // The registry is process-global because a signal handler can reach nothing
 // else; it is a fixed array of atomics, safe to touch from the handler.
+#include <signal.h>
 #include <sys/types.h>
 
 namespace rig::process {
@@ -23,5 +24,12 @@ void register_child_group(pid_t pgid);
 void unregister_child_group(pid_t pgid);
 // Kills every registered group (SIGKILL); for the rig's own error paths.
 void kill_all_child_groups();
+
+// While an interrupt sink is set, a first SIGINT or SIGTERM only stores its
+// number there (the owner ends its firmware itself, after writing what it
+// has); a second one, or any while no sink is set, kills every group and
+// takes the previous handler or the default action as above. nullptr
+// clears it. The sink must outlive its registration.
+void set_interrupt_sink(volatile sig_atomic_t* sink);
 
 }  // namespace rig::process

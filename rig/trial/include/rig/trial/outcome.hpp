@@ -42,6 +42,7 @@ struct TrialOutcome {
   double sim_time_s = 0;
   double wall_time_s = 0;
   bool completed = false;             // ran to duration_s
+  int interrupted_by_signal = 0;      // SIGINT/SIGTERM stopped it (the signal), or 0
   std::string firmware_failure;       // which firmware hung/crashed/exited, and how
   std::vector<FirmwareRun> firmwares;  // fc, then detector
   std::vector<CollisionEvent> collisions;

@@ -12,6 +12,7 @@
 //   observe      collisions (they bring the stop forward), the timeline
 // The loop knows its firmwares only as endpoints; a phase that fails names
 // the reason in the outcome and ends the loop.
+#include <csignal>
 #include <string>
 
 #include "rig/endpoint/firmware_endpoint.hpp"
@@ -48,9 +49,10 @@ struct TrialParts {
 class QuantumLoop {
  public:
   QuantumLoop(TrialParts parts, lockstep::QuantumClock clock, double stop_after_collision_s,
-              TimeUs timeline_period_us);
+              TimeUs timeline_period_us, volatile sig_atomic_t* interrupt = nullptr);
 
-  // Runs until the clock stops or a phase fails; false when one failed
+  // Runs until the clock stops, a phase fails or an interrupt arrives
+  // (outcome.interrupted_by_signal); false when a phase failed
   // (outcome.firmware_failure says why).
   bool run(TrialOutcome& outcome);
 
@@ -79,6 +81,7 @@ class QuantumLoop {
   TimelineRecorder timeline_;
   LoopTiming timing_;
   size_t collisions_seen_ = 0;
+  volatile sig_atomic_t* interrupt_;
 };
 
 // The endpoint's failure message with the end of its stderr.

@@ -15,8 +15,10 @@ namespace rig::trial {
 
 class TrialOutputs {
  public:
-  // Creates `dir` if missing; nullptr with `error` when it cannot, or when a
-  // log cannot be opened there. save_camera_every 0: no camera frames.
+  // Creates `dir` if missing and removes what an earlier trial wrote there
+  // (verdict, plots, stderr files, camera frames; logs are rewritten);
+  // nullptr with `error` when it cannot, or when a log cannot be opened
+  // there. save_camera_every 0: no camera frames.
   static std::unique_ptr<TrialOutputs> open(const std::string& dir, uint32_t save_camera_every,
                                             std::string& error);
 

@@ -16,6 +16,7 @@
 //      and the world steps to t + q.
 // A firmware that hangs, crashes or exits ends the trial with a verdict that
 // names it; so does a collision (after stop_after_collision_s more).
+#include <csignal>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -47,6 +48,10 @@ struct TrialOptions {
   // Every n-th camera frame is saved as out/camera/frame_NNNNN.png (what the
   // detector's sensor saw); 0: none.
   uint32_t save_camera_every = 30;
+  // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's
+  // interrupt sink): the loop stops at the next quantum, and the trial ends
+  // with every log flushed and a verdict saying it did not complete and why.
+  volatile sig_atomic_t* interrupt = nullptr;
 };
 
 struct TrialReport {
