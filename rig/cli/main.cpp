@@ -5,6 +5,7 @@
 //   lgmd-rig run [SCENARIO] [--seed N] [--out DIR]   one whole-system trial
 //   lgmd-rig sweep SCENARIO... --seeds N [--min-pass K] [--max-collisions K] [-j N]  N seeds of each
 //   lgmd-rig campaign PLAN.yaml --out DIR [-j N] [--shard I/N]   a fault campaign (rig/campaign)
+//   lgmd-rig monitor|probe|replay-link ...   board bring-up (rig/bringup, docs/boards.md)
 //   lgmd-rig --help
 //
 // Exit status: 0 success (run: the trial passed); 1 a check or the trial
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "rig/campaign/campaign_cli.hpp"
+#include "rig/bringup/commands.hpp"
 #include "rig/scenario/load.hpp"
 #include "rig/scenario/yaml_fields.hpp"
 #include "rig/trial/trial_runner.hpp"
@@ -425,6 +427,8 @@ int sweep(const Options& o, const char* argv0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The bring-up tools parse their own options (rig/bringup/commands.hpp).
+  if (argc > 1 && rig::bringup::is_bringup_command(argv[1])) return rig::bringup::run_bringup_command(argc - 1, argv + 1);
   Options o;
   std::string error;
   if (argc > 1 && std::string(argv[1]) == "campaign") {  // its own options (-j, --shard): rig/campaign
@@ -433,17 +437,19 @@ int main(int argc, char** argv) {
     return rig::campaign::campaign_command(std::vector<std::string>(argv + 2, argv + argc), c);
   }
   if (!parse(argc, argv, o, error)) {
-    std::fprintf(stderr, "lgmd-rig: %s\n\n%s", error.c_str(), kUsage);
+    std::fprintf(stderr, "lgmd-rig: %s\n\n%s%s", error.c_str(), kUsage, rig::bringup::bringup_usage());
     return 2;
   }
   if (o.command == "help") {
-    std::printf("%s", usage_of(o.help_for).c_str());
+    const std::string help = usage_of(o.help_for);
+    std::printf("%s%s", help.c_str(), help == kUsage ? rig::bringup::bringup_usage() : "");
     return 0;
   }
   if (o.command == "list") return list_scenarios(o);
   if (o.command == "check") return check_scenarios(o);
   if (o.command == "run") return run(o, argv[0]);
   if (o.command == "sweep") return sweep(o, argv[0]);
-  std::fprintf(stderr, "lgmd-rig: unknown command '%s'\n\n%s", o.command.c_str(), kUsage);
+  std::fprintf(stderr, "lgmd-rig: unknown command '%s'\n\n%s%s", o.command.c_str(), kUsage,
+               rig::bringup::bringup_usage());
   return 2;
 }
