@@ -13,6 +13,7 @@ packages=(
   can-utils iproute2 user-mode-linux kmod
   qemu-system-arm libunicorn-dev libssl-dev
   slurm-wlm munge
+  nodejs npm
 )
 
 missing=()
