@@ -93,8 +93,8 @@ int monitor_command(const std::vector<std::string>& args, const CommandIo& io) {
       lost = true;
       break;
     }
-    ++hang_ups;
     if (port->kind() == device::PortKind::fifo) break;  // the writer closed: end of the stream
+    ++hang_ups;
     std::fprintf(io.err, "lgmd-rig monitor: %s\n", r.error.c_str());
     if (*reconnect_s <= 0 || !port->wait_reconnect(static_cast<int>(*reconnect_s * 1000), 200, error)) {
       if (*reconnect_s > 0) std::fprintf(io.err, "lgmd-rig monitor: %s\n", error.c_str());

@@ -3,6 +3,7 @@
 #include "rig/bringup/commands.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
@@ -157,6 +158,61 @@ TEST(MonitorCommand, HangUpWithoutReconnectExitsFourAfterPrintingCounts) {
   EXPECT_NE(c.stdout_text().find("# detector: 1 good, 0 bad frames"), std::string::npos) << c.stdout_text();
   EXPECT_NE(c.stdout_text().find("1 hang-ups"), std::string::npos) << c.stdout_text();
   EXPECT_NE(c.stderr_text().find("hung up"), std::string::npos) << c.stderr_text();
+}
+
+// An adapter unplugged and plugged back in under the same by-id link:
+// with --reconnect-s the monitor reopens it and goes on counting.
+TEST(MonitorCommand, ReconnectsUnderTheSamePathWhenAsked) {
+  const auto link = std::filesystem::temp_directory_path() / ("monitor-by-id-" + std::to_string(::getpid()));
+  std::filesystem::remove(link);
+  auto first = std::make_unique<Pty>();
+  std::filesystem::create_symlink(first->slave, link);
+  std::unique_ptr<Pty> second;
+  std::thread board([&] {
+    wait_until_raw(first->master);
+    write_all(first->master, test::result_frame(1));
+    std::this_thread::sleep_for(100ms);
+    ::close(first->slave_fd);
+    first->slave_fd = -1;
+    first->close_master();  // unplugged
+    std::this_thread::sleep_for(300ms);
+    second = std::make_unique<Pty>();
+    std::filesystem::remove(link);
+    std::filesystem::create_symlink(second->slave, link);  // plugged back in
+    wait_until_raw(second->master);
+    write_all(second->master, test::result_frame(2));
+  });
+  Captured c;
+  const int rc = monitor_command({link.string(), "--as", "detector", "--count", "2", "--seconds", "20",
+                                  "--reconnect-s", "10"},
+                                 c.io());
+  board.join();
+  EXPECT_EQ(rc, exit_code::ok) << c.stdout_text() << c.stderr_text();
+  EXPECT_NE(c.stdout_text().find("# detector: 2 good, 0 bad frames"), std::string::npos) << c.stdout_text();
+  EXPECT_NE(c.stdout_text().find(" 1 hang-ups"), std::string::npos) << c.stdout_text();
+  EXPECT_NE(c.stderr_text().find("reopened after a hang-up"), std::string::npos) << c.stderr_text();
+  std::filesystem::remove(link);
+}
+
+// A recorded stream fed through a FIFO (cat capture.bin > fifo): the
+// writer closing is the end of the stream, not a lost device.
+TEST(MonitorCommand, AFifoIsReadToItsEnd) {
+  const auto fifo = std::filesystem::temp_directory_path() / ("monitor-" + std::to_string(::getpid()) + ".fifo");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    const int fd = ::open(fifo.c_str(), O_WRONLY | O_CLOEXEC);  // waits for the monitor to open it
+    if (fd < 0) return;
+    write_all(fd, detector_stream(5, true));
+    ::close(fd);
+  });
+  Captured c;
+  const int rc = monitor_command({fifo.string(), "--as", "detector", "--seconds", "20"}, c.io());
+  writer.join();
+  EXPECT_EQ(rc, exit_code::bad_frames) << c.stdout_text() << c.stderr_text();
+  EXPECT_NE(c.stdout_text().find("# detector: 5 good, 1 bad frames"), std::string::npos) << c.stdout_text();
+  EXPECT_NE(c.stdout_text().find(" 0 hang-ups"), std::string::npos) << c.stdout_text();
+  std::filesystem::remove(fifo);
 }
 
 TEST(MonitorCommand, StopsOnTheInterruptFlagWithCounts) {

@@ -9,7 +9,8 @@
 // Exit status:
 //   monitor      0 stopped (count, seconds, end of a FIFO, SIGINT) with no
 //                bad frames; 3 bad frames were counted; 4 the device hung up
-//                and did not come back within --reconnect-s; 1 the device
+//                (or failed) and did not come back within --reconnect-s (a
+//                FIFO's writer closing is its end, not a hang-up); 1 the device
 //                could not be opened; 2 bad command line
 //   probe        10 a detector link (results/heartbeats) found; 11 FC
 //                telemetry frames; 12 FC console text; 3 nothing recognised
