@@ -1,6 +1,11 @@
 // The MAVLink encoder and stream in C++: frame layout, sequence numbers,
 // truncation, CRC_EXTRA, and the ENU/FLU -> NED/FRD conversion checked
 // against rotation matrices built from first principles.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -160,10 +165,38 @@ TEST(MavlinkStream, EachTelemetryMessageBecomesItsFrames) {
   EXPECT_EQ(s.stats().dropped, 0u);
 }
 
-TEST(MavlinkStream, UdpGoesTo127001AndCountsDropsWithoutAListener) {
+TEST(MavlinkStream, UdpReaches127001AndCountsDropsWithoutAListener) {
   std::string error;
   EXPECT_FALSE(MavlinkStream::open(0, error));
   EXPECT_NE(error.find("port 0"), std::string::npos) << error;
+
+  const int rx = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(rx, 0);
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&at), sizeof at), 0);
+  socklen_t len = sizeof at;
+  ASSERT_EQ(::getsockname(rx, reinterpret_cast<sockaddr*>(&at), &len), 0);
+  const uint16_t port = ntohs(at.sin_port);
+  auto stream = MavlinkStream::open(port, error);
+  ASSERT_TRUE(stream) << error;
+  protocols::TelemetryMessage m;
+  m.id = protocols::TelemetryId::status;
+  stream->on_telemetry(0.0, m);  // HEARTBEAT + SYS_STATUS
+  uint8_t buf[300];
+  sockaddr_in from{};
+  socklen_t from_len = sizeof from;
+  const ssize_t n = ::recvfrom(rx, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &from_len);
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(buf[0], 0xFD);
+  EXPECT_EQ(buf[7], 0);  // HEARTBEAT first
+  EXPECT_EQ(ntohl(from.sin_addr.s_addr), INADDR_LOOPBACK);
+  EXPECT_EQ(stream->stats().dropped, 0u);
+  ::close(rx);  // the ground station goes away: sends are refused, counted, never fatal
+  for (int i = 0; i < 5; ++i) stream->on_telemetry(0.1 * i, m);
+  EXPECT_EQ(stream->stats().frames, 12u);
+  EXPECT_GE(stream->stats().dropped, 1u);
 }
 
 }  // namespace
