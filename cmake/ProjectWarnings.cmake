@@ -1,12 +1,20 @@
 # Warning and code-generation flags, applied per target so that third-party
 # code (GTest, OpenCV headers) is never held to them.
 
-# Warnings are errors for the project's own code.
+# Warnings are errors for the project's own code. A sanitizer build turns
+# RIG_WERROR off: GCC 12 under -fsanitize=address warns falsely inside the
+# standard library (std::regex), and the normal build already holds the code
+# to the warnings.
+option(RIG_WERROR "Treat the project's warnings as errors" ON)
 function(rig_warnings target)
+  set(_werror "")
+  if(RIG_WERROR)
+    set(_werror -Werror)
+  endif()
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                              -Wcast-align -Wunused -Woverloaded-virtual -Werror>
-    $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Wpedantic -Wshadow -Werror>)
+                              -Wcast-align -Wunused -Woverloaded-virtual ${_werror}>
+    $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Wpedantic -Wshadow ${_werror}>)
 endfunction()
 
 # Code that also runs on the board (protocols, lgmd, hal interfaces, both
