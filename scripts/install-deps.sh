@@ -13,7 +13,6 @@ packages=(
   can-utils iproute2 user-mode-linux kmod
   qemu-system-arm libunicorn-dev libssl-dev
   slurm-wlm munge
-  nodejs npm
 )
 
 missing=()
@@ -22,6 +21,12 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# Node.js and npm (the MAVLink test's independent decoder comes from the npm
+# registry) count as present when the commands are, whoever installed them:
+# an image's own Node.js conflicts with Debian's npm package.
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
