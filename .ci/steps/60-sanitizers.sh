@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # The host tree under sanitizers, each in its own build folder:
-#   build-asan: everything with AddressSanitizer + UndefinedBehaviorSanitizer,
-#               and the whole CTest suite that scripts/test.sh runs (unit
-#               tests and trials: the rig, both firmware processes and every
-#               tool are instrumented);
+#   build-asan: everything with AddressSanitizer + UndefinedBehaviorSanitizer
+#               (the rig, both firmware processes and every tool are
+#               instrumented), every unit test and one trial of each kind;
 #   build-tsan: ThreadSanitizer on the threaded parts: the renderer's row
 #               threads, the shared-memory rings and channels, and the
 #               process supervision (firmware processes, the child guard).
@@ -36,11 +35,14 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:exitcode=86
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   t1=$SECONDS
-  # The hovering sweep (40 trials of the paths single trials already cover)
-  # and the board-image tests (the emulator's, run by 50-board) are left out
-  # to keep the step inside CI's time.
+  # Every unit test, and the trials that reach every part of the rig once
+  # (both firmware processes, the world, renderer, links, sensor bus, faults,
+  # signals, the open-loop tool, the CLI); the many-seed sweeps and arena
+  # flights repeat those paths and are left out to keep the step inside
+  # CI's time, as are the board images (50-board) and the npm decoder.
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -LE 'stimuli|socketcan|board|mavlink' || status=1
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board|mavlink' \
-    -E '^trial\.hovering_sweep$' || status=1
+    -R '^(trial[.](determinism|control_collides|arena-static-left|link_faults|radio_faults|sensor_faults|camera_faults|json_strict|sigkill_leaves_nothing|interrupted_says_so|campaign_smoke)|cli[.].*|OpenloopTrial[.].*)$' || status=1
   echo "sanitizers: ASan+UBSan: build ${t_build} s, whole suite $((SECONDS - t1)) s"
   unset ASAN_OPTIONS UBSAN_OPTIONS
 fi
