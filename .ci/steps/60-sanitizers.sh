@@ -34,6 +34,11 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   # Leaks are reported too; a report ends the process with an error.
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:exitcode=86
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # OpenCV's gphoto2 backend, tried for a file no other backend opens,
+  # probes USB cameras through libgphoto2/libusb and leaks what it found
+  # (LeakSanitizer: libusb_get_device_list, gp_port_usb_find_device). Not
+  # this project's memory, and no camera is wanted: the backend is left out.
+  export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
   t1=$SECONDS
   # Every unit test, and the trials that reach every part of the rig once
   # (both firmware processes, the world, renderer, links, sensor bus, faults,
@@ -44,7 +49,7 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board|mavlink' \
     -R '^(trial[.](determinism|control_collides|arena-static-left|link_faults|radio_faults|sensor_faults|camera_faults|json_strict|sigkill_leaves_nothing|interrupted_says_so|campaign_smoke)|cli[.].*|OpenloopTrial[.].*)$' || status=1
   echo "sanitizers: ASan+UBSan: build ${t_build} s, whole suite $((SECONDS - t1)) s"
-  unset ASAN_OPTIONS UBSAN_OPTIONS
+  unset ASAN_OPTIONS UBSAN_OPTIONS OPENCV_VIDEOIO_PRIORITY_GPHOTO2
 fi
 
 if [ -z "$only" ] || [ "$only" = tsan ]; then
