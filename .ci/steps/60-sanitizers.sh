@@ -59,7 +59,8 @@ if [ -z "$only" ] || [ "$only" = tsan ]; then
             rig_process_guard_test)
   cmake --build build-tsan -j "$jobs" --target "${threaded[@]}"
   t_build=$((SECONDS - t0))
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:exitcode=66
+  # handle_segv=0: the crash tests' firmware must die by its signal, not TSan's report.
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:exitcode=66:handle_segv=0
   t1=$SECONDS
   for t in "${threaded[@]}"; do
     echo "== TSan: $t"
