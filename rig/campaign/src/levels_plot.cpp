@@ -16,40 +16,25 @@ bool write_levels_png(const Summary& s, const std::string& path, std::string& er
   std::vector<std::string> axes = s.matrix_keys;
   axes.push_back("scenario");
   for (const auto& key : axes) {
-    std::vector<std::string> order;
-    std::map<std::string, std::vector<const TrialRecord*>> groups;
-    for (const auto& t : s.trials) {
-      std::string value = t.scenario;
-      for (const auto& [k, v] : t.parameters)
-        if (k == key) value = v;
-      if (!groups.count(value)) order.push_back(value);
-      groups[value].push_back(&t);
-    }
+    const std::vector<Level> levels = levels_of(s, key);
     plot::Series pass{"pass rate", {}, {}, {0, 140, 0}, 2};
     plot::Series worst{"worst", {}, {}, {200, 0, 0}, 2};
     plot::Series median{"median", {}, {}, {0, 0, 200}, 1, true};
     std::string values;
-    for (size_t i = 0; i < order.size(); ++i) {
-      const auto& g = groups[order[i]];
-      size_t passed = 0;
-      std::vector<double> clear;
-      for (const auto* t : g) {
-        passed += t->result == "pass";
-        if (t->min_clearance_m != "null") clear.push_back(std::strtod(t->min_clearance_m.c_str(), nullptr));
-      }
-      std::sort(clear.begin(), clear.end());
+    for (size_t i = 0; i < levels.size(); ++i) {
+      const std::vector<double>& clear = levels[i].clearances_m;
       const double x = static_cast<double>(i);
       pass.x.push_back(x);
-      pass.y.push_back(static_cast<double>(passed) / static_cast<double>(g.size()));
+      pass.y.push_back(static_cast<double>(levels[i].passed) / static_cast<double>(levels[i].trials));
       if (!clear.empty()) {
         worst.x.push_back(x);
         worst.y.push_back(clear.front());
         median.x.push_back(x);
         median.y.push_back(clear[clear.size() / 2]);
       }
-      values += (i ? ", " : "") + std::to_string(i) + "=" + order[i];
+      values += (i ? ", " : "") + std::to_string(i) + "=" + levels[i].value;
     }
-    if (order.size() == 1) {  // a single level: draw it as a point, not a line of no length
+    if (levels.size() == 1) {  // a single level: draw it as a point, not a line of no length
       pass.points_only = worst.points_only = median.points_only = true;
     }
     double top_m = 0.05;

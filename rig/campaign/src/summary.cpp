@@ -130,6 +130,24 @@ TrialRecord read_trial(const Plan& plan, const TrialSpec& spec, const std::strin
   return r;
 }
 
+std::vector<Level> levels_of(const Summary& s, const std::string& key) {
+  std::vector<Level> levels;
+  std::map<std::string, size_t> at;
+  for (const auto& t : s.trials) {
+    std::string value = t.scenario;
+    for (const auto& [k, v] : t.parameters)
+      if (k == key) value = v;
+    const auto [it, added] = at.emplace(value, levels.size());
+    if (added) levels.push_back(Level{value, 0, 0, {}});
+    Level& level = levels[it->second];
+    ++level.trials;
+    level.passed += t.result == "pass";
+    if (t.min_clearance_m != "null") level.clearances_m.push_back(std::strtod(t.min_clearance_m.c_str(), nullptr));
+  }
+  for (Level& level : levels) std::sort(level.clearances_m.begin(), level.clearances_m.end());
+  return levels;
+}
+
 std::string summary_json(const Summary& s) {
   size_t passed = 0, failed = 0, errors = 0;
   for (const auto& t : s.trials) (t.result == "pass" ? passed : t.result == "fail" ? failed : errors)++;
@@ -151,28 +169,14 @@ std::string summary_json(const Summary& s) {
   axes.push_back("scenario");
   bool first = true;
   for (const auto& key : axes) {
-    std::vector<std::string> order;
-    std::map<std::string, std::vector<const TrialRecord*>> groups;
-    for (const auto& t : s.trials) {
-      std::string value = t.scenario;
-      for (const auto& [k, v] : t.parameters)
-        if (k == key) value = v;
-      if (!groups.count(value)) order.push_back(value);
-      groups[value].push_back(&t);
-    }
-    for (const auto& value : order) {
-      const auto& g = groups[value];
-      size_t pass = 0;
-      std::vector<double> clear;
-      for (const auto* t : g) {
-        pass += t->result == "pass";
-        if (t->min_clearance_m != "null") clear.push_back(std::strtod(t->min_clearance_m.c_str(), nullptr));
-      }
-      std::sort(clear.begin(), clear.end());
+    for (const Level& level : levels_of(s, key)) {
+      const std::string& value = level.value;
+      const size_t pass = level.passed;
+      const std::vector<double>& clear = level.clearances_m;
       j += std::string(first ? "\n" : ",\n") + "    {\"key\": " + json_string(key) +
            ", \"value\": " + (key == "scenario" ? json_string(value) : value_json(value)) +
-           ", \"trials\": " + std::to_string(g.size()) + ", \"passed\": " + std::to_string(pass) +
-           ", \"pass_rate\": " + fixed(static_cast<double>(pass) / static_cast<double>(g.size()), 4) +
+           ", \"trials\": " + std::to_string(level.trials) + ", \"passed\": " + std::to_string(pass) +
+           ", \"pass_rate\": " + fixed(static_cast<double>(pass) / static_cast<double>(level.trials), 4) +
            ", \"min_clearance_m\": " + (clear.empty() ? "null" : fixed(clear.front(), 4)) +
            ", \"median_clearance_m\": " + (clear.empty() ? "null" : fixed(clear[clear.size() / 2], 4)) + "}";
       first = false;

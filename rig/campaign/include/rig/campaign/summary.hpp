@@ -58,6 +58,17 @@ struct Summary {
 TrialRecord read_trial(const Plan& plan, const TrialSpec& spec, const std::string& dir,
                        const std::string& failure);
 
+// The trials of each level of one matrix key ("scenario": of each scenario),
+// in the order the levels first appear: how many, how many passed, and the
+// clearances they kept (sorted; trials with nothing to keep clear of have none).
+struct Level {
+  std::string value;
+  size_t trials = 0;
+  size_t passed = 0;
+  std::vector<double> clearances_m;
+};
+std::vector<Level> levels_of(const Summary& s, const std::string& key);
+
 std::string summary_json(const Summary& s);
 // Reads a summary.json back; nullopt with `error` naming the file and what is wrong.
 std::optional<Summary> parse_summary(const std::string& path, std::string& error);
