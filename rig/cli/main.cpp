@@ -384,6 +384,8 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   for (const auto& why : report->verdict.reasons) std::printf("  - %s\n", why.c_str());
   for (const auto& f : out.faults_not_applied)
     std::printf("  WARNING: fault configured but never applied: %s (verdict.json faults_not_applied)\n", f.c_str());
+  for (const auto& p : out.process_faults)
+    std::printf("  PROCESS FAULT %s %s (at_s %.3f): %s\n", p.firmware.c_str(), p.fault.c_str(), p.at_s, p.what.c_str());
   std::printf("  collided: %s, min clearance %.3f m (%s), escapes:", out.collisions.empty() ? "no" : "yes",
               out.min_clearance_m, out.min_clearance_to.c_str());
   if (out.escapes.empty()) std::printf(" none");

@@ -122,6 +122,9 @@ ParseResult parse_command_line(const std::vector<std::string_view>& args) {
         return fail(arg, "speed factor must be a number > 0");
     } else if (arg.substr(0, 10) == "--node-id=") {
       if (!parse_uint<uint16_t>(value, c.node_id)) return fail(arg, "node id must be 0..65535");
+    } else if (arg.substr(0, 11) == "--start-us=") {
+      if (!parse_uint<uint64_t>(value, c.start_us) || c.start_us > (uint64_t{1} << 52))
+        return fail(arg, "start time must be 0..2^52 us");
     } else if (arg.substr(0, 7) == "--seed=") {
       if (!parse_uint<uint64_t>(value, c.seed)) return fail(arg, "seed must be an unsigned integer");
     } else {
@@ -136,6 +139,8 @@ ParseResult parse_command_line(const std::vector<std::string_view>& args) {
                         std::to_string(bus) + "=...)");
     }
   }
+  if (c.start_us != 0 && c.lockstep_fd < 0)
+    return fail("--start-us=" + std::to_string(c.start_us), "a start time needs --lockstep-fd (free-running time is the wall clock's)");
   if (c.gpio_can != 0 && c.can[c.gpio_can - 1].kind == CanConfig::Kind::none)
     return fail("--gpio=can" + std::to_string(c.gpio_can), "that CAN bus is not configured");
   r.ok = true;

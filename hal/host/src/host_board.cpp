@@ -41,7 +41,7 @@ std::unique_ptr<HostBoard> HostBoard::create(const HostConfig& config, std::stri
   }
   RingArea* rings = b->rings_.area;
   b->clock_ = std::make_unique<HostClock>(config.lockstep_fd, config.speed, config.node_id,
-                                          rings != nullptr ? &rings->slot[0] : nullptr);
+                                          rings != nullptr ? &rings->slot[0] : nullptr, config.start_us);
   HostClock& clock = *b->clock_;
   b->cycles_ = std::make_unique<SimCycleCounter>(clock);
 

@@ -11,8 +11,9 @@ namespace hal::host {
 
 namespace ls = protocols::lockstep;
 
-HostClock::HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings)
-    : fd_(lockstep_fd), channel_(lockstep_fd, rings, false), speed_(speed), node_id_(node_id), wall_start_ns_(wall_now_ns()), packet_(ls::kMaxPacketBytes) {}
+HostClock::HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings, TimeUs start_us)
+    : fd_(lockstep_fd), channel_(lockstep_fd, rings, false), speed_(speed), node_id_(node_id), wall_start_ns_(wall_now_ns()),
+      now_us_(start_us), end_us_(start_us), packet_(ls::kMaxPacketBytes) {}
 
 TimeUs HostClock::now_us() const {
   if (lockstep()) return now_us_;

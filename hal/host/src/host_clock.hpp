@@ -18,8 +18,9 @@ namespace hal::host {
 class HostClock final : public hal::Clock {
  public:
   // lockstep_fd < 0: free-running. rings: the lockstep channel's rings
-  // (--rings-fd), or nullptr for plain packets.
-  HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings = nullptr);
+  // (--rings-fd), or nullptr for plain packets. start_us: where lockstep
+  // time starts (--start-us; the first grant must end after it).
+  HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRings* rings = nullptr, TimeUs start_us = 0);
 
   void add_participant(QuantumParticipant& p) { participants_.push_back(&p); }
 

@@ -33,6 +33,10 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
   uint32_t timeout_ms = 0;
   for (size_t i = 0; i < endpoints_.size(); ++i) {
     FirmwareEndpoint& p = *endpoints_[i];
+    if (!active_[i]) {
+      results[i].done.now_us = end_us;
+      continue;
+    }
     if (p.granted_ahead()) {
       if (!p.collect_ahead(end_us, results[i])) continue;
     } else if (!p.begin_quantum(end_us, results[i])) {
@@ -52,9 +56,10 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
     fds.clear();
     first.clear();
     bool all_ringed = true;
-    for (FirmwareEndpoint* p : endpoints_) {
+    for (size_t i = 0; i < endpoints_.size(); ++i) {
+      FirmwareEndpoint* p = endpoints_[i];
       first.push_back(fds.size());
-      if (!p->waiting()) continue;
+      if (!active_[i] || !p->waiting()) continue;
       p->poll_fds(fds);
       all_ringed = all_ringed && p->ringed();
     }
@@ -108,7 +113,7 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
       if (endpoints_[i]->waiting()) endpoints_[i]->service(pr > 0 ? &fds[first[i]] : nullptr);
   }
   for (size_t i = 0; i < endpoints_.size(); ++i)
-    if (results[i].message.empty() && results[i].outcome == Outcome::done)
+    if (active_[i] && results[i].message.empty() && results[i].outcome == Outcome::done)
       results[i] = endpoints_[i]->take_result();
   return results;
 }

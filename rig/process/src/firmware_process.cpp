@@ -187,9 +187,12 @@ bool FirmwareProcess::start(std::string& error) {
   if (!spec_.camera_shm.empty()) argv.push_back("--camera-shm=" + spec_.camera_shm);
   argv.push_back("--node-id=" + std::to_string(spec_.node_id));
   argv.push_back("--seed=" + std::to_string(spec_.seed));
+  if (start_us_ > 0) argv.push_back("--start-us=" + std::to_string(start_us_));
   for (const std::string& a : spec_.extra_args) argv.push_back(a);
 
-  stderr_fd_ = memfd_create("firmware-stderr", MFD_CLOEXEC);
+  // A restarted firmware writes on after what the first one wrote.
+  if (stderr_fd_ < 0) stderr_fd_ = memfd_create("firmware-stderr", MFD_CLOEXEC);
+  ++launches_;
   pid_ = spawn_in_own_group(argv, fds, stderr_fd_, error);
   close_child_ends();
   if (pid_ < 0) {
@@ -226,7 +229,7 @@ bool FirmwareProcess::deliver_usart(uint8_t usart, const uint8_t* data, size_t n
     error = who() + ": has no USART " + std::to_string(usart);
     return false;
   }
-  if (n == 0) return true;
+  if (n == 0 || pid_ <= 0) return true;  // nobody to receive them (crashed, or rebooting)
   if (!ptys_[usart - 1]->write(data, n, spec_.reply_timeout_ms)) {
     error = who() + ": usart" + std::to_string(usart) + " PTY refused " + std::to_string(n) + " bytes";
     return false;
@@ -598,6 +601,70 @@ void FirmwareProcess::on_deadline() {
   waitpid(pid_, nullptr, 0);
   unregister_child_group(pid_);
   pid_ = -1;
+}
+
+void FirmwareProcess::reap_group() {
+  if (pid_ <= 0) return;
+  kill(-pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+  unregister_child_group(pid_);
+  pid_ = -1;
+}
+
+bool FirmwareProcess::crash(std::string& how, std::string& error) {
+  if (pid_ <= 0 || waiting_) {
+    error = who() + (pid_ <= 0 ? " is not running" : " has a grant open") + ": cannot crash it now";
+    return false;
+  }
+  // SIGKILL: no handler (a sanitizer's, the firmware's) can turn it into
+  // something else, and it leaves no core file behind.
+  kill(-pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  unregister_child_group(pid_);
+  how = WIFSIGNALED(status) ? std::string("ended by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                                  strsignal(WTERMSIG(status)) + ")"
+                            : "exited with status " + std::to_string(WEXITSTATUS(status));
+  pid_ = -1;
+  ledger_.reset();
+  return true;
+}
+
+bool FirmwareProcess::stop_answering(std::string& error) {
+  if (pid_ <= 0 || waiting_) {
+    error = who() + (pid_ <= 0 ? " is not running" : " has a grant open") + ": cannot stop it now";
+    return false;
+  }
+  if (kill(-pid_, SIGSTOP) != 0) {
+    error = who() + ": SIGSTOP: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+bool FirmwareProcess::restart(TimeUs start_us, std::string& error) {
+  if (waiting_) {
+    error = who() + " has a grant open: cannot restart it now";
+    return false;
+  }
+  reap_group();
+  // Everything of the old process goes: its channels (before the rings they
+  // may point into), PTYs, and whatever was delivered for it.
+  buses_.clear();
+  lockstep_.reset();
+  if (lockstep_fd_ >= 0) close(lockstep_fd_);
+  lockstep_fd_ = -1;
+  if (rings_ != nullptr) munmap(rings_, sizeof(hal::host::RingArea));
+  rings_ = nullptr;
+  for (auto& pty : ptys_) pty.reset();
+  runs_.clear();
+  frames_.clear();
+  pins_.clear();
+  ledger_ = rig::lockstep::GrantLedger{};
+  have_done_ = false;
+  result_ = QuantumResult{};
+  start_us_ = start_us;
+  return start(error);
 }
 
 QuantumResult FirmwareProcess::run_until(TimeUs end_us) { return rig::endpoint::run_until(*this, end_us); }

@@ -28,6 +28,13 @@ const std::vector<std::string> kCommands = {
     protocols::to_string(protocols::EscapeCommand::up), protocols::to_string(protocols::EscapeCommand::down),
     protocols::to_string(protocols::EscapeCommand::left), protocols::to_string(protocols::EscapeCommand::right)};
 
+// The FC's flight modes a scenario may name (protocols/telemetry.hpp).
+const std::vector<std::string> kModes = [] {
+  std::vector<std::string> v;
+  for (uint8_t k = 0; k <= 6; ++k) v.emplace_back(protocols::to_string(static_cast<protocols::FlightMode>(k)));
+  return v;
+}();
+
 ObstacleShape read_shape(Fields& f) {
   return f.choice_or("shape", "box", {"box", "cylinder"}) == "cylinder" ? ObstacleShape::cylinder
                                                                        : ObstacleShape::box;
@@ -257,6 +264,7 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
     lgmd->finish();
   }
   if (auto sensors = top.opt_map("sensors")) s.sensors = read_sensor_faults(*sensors);
+  if (auto processes = top.opt_map("processes")) s.processes = read_process_faults(*processes);
   if (auto pass = top.opt_map("pass")) {
     const std::string rule =
         pass->choice_or("collision", "forbidden", {"forbidden", "required", "ignored"});
@@ -265,6 +273,17 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
                                            : CollisionRule::forbidden;
     s.pass.min_clearance_m = pass->number_or("min_clearance_m", 0.0, 0.0, 10.0);
     s.pass.escape_required = pass->bool_or("escape_required", false);
+    if (pass->has("failsafe_within_s")) s.pass.failsafe_within_s = pass->number_or("failsafe_within_s", 0.0, 0.001, 60.0);
+    if (pass->has("mode_after_fault")) {
+      const std::string m = pass->choice_or("mode_after_fault", "hover", kModes);
+      for (uint8_t k = 0; k <= 6; ++k)
+        if (m == protocols::to_string(static_cast<protocols::FlightMode>(k)))
+          s.pass.mode_after_fault = static_cast<protocols::FlightMode>(k);
+    }
+    // Judged against a process fault: without one they would judge nothing.
+    for (const char* key : {"failsafe_within_s", "mode_after_fault"})
+      if (pass->has(key) && !top.has("processes"))
+        pass->error(key, "needs a process fault to be judged against (processes: {at_s, fc, detector})");
     for (const std::string& name : pass->string_list("escape_allowed", kCommands)) {
       protocols::EscapeCommand c{};
       protocols::escape_command_from_string(name, c);  // string_list accepted only kCommands

@@ -58,6 +58,11 @@ bool QuantumLoop::run(TrialOutcome& o) {
       return true;
     }
     const auto phase0 = Clock::now();
+    if (p_.process_faults != nullptr &&
+        !p_.process_faults->apply_due(clock_.now_us(), {&p_.fc, &p_.detector}, lockstep_, p_.motors, error)) {
+      o.firmware_failure = error;
+      return false;
+    }
     if (!sense_and_camera(p_.world.true_state(), error) || !link_to_fc(error)) {
       o.firmware_failure = error;
       return false;
@@ -124,6 +129,13 @@ bool QuantumLoop::run_firmware(std::vector<endpoint::QuantumResult>& results, st
   endpoint::FirmwareEndpoint* endpoints[2] = {&p_.fc, &p_.detector};
   bool ok = true;
   for (size_t k = 0; k < results.size(); ++k) {
+    if (!results[k].ok() && p_.process_faults != nullptr &&
+        p_.process_faults->hang_detected(k, results[k], clock_.next_us(), endpoints[k]->reply_timeout_ms(),
+                                         lockstep_)) {
+      results[k] = endpoint::QuantumResult{};  // it put nothing out
+      results[k].done.now_us = clock_.next_us();
+      continue;
+    }
     if (!results[k].ok()) {
       error = describe_failure(*endpoints[k], results[k]);  // the last one named, as before
       ok = false;
@@ -149,6 +161,16 @@ void QuantumLoop::take_outputs(const std::vector<endpoint::QuantumResult>& resul
   console_.push(results[0].tx[FcBench::kConsoleUsart - 1], t_next);
   p_.fc_bench.io().collect_telemetry(t_next);
   escapes_.update(p_.fc_bench.io().estimate(), t_next, o.escapes);
+  watch_mode(o);
+}
+
+void QuantumLoop::watch_mode(TrialOutcome& o) {
+  const FcEstimate& e = p_.fc_bench.io().estimate();
+  if (e.status_reports == status_reports_seen_) return;
+  status_reports_seen_ = e.status_reports;
+  const double t = static_cast<double>(clock_.next_us()) * 1e-6;
+  o.last_fc_status_t_s = t;
+  if (o.fc_modes.empty() || o.fc_modes.back().mode != e.status.mode) o.fc_modes.push_back({t, e.status.mode});
 }
 
 bool QuantumLoop::grant_ahead(std::string& error) {
@@ -156,6 +178,11 @@ bool QuantumLoop::grant_ahead(std::string& error) {
   // frame is due in it: grant it that quantum now, so that it runs while
   // the world steps (the same grant as it would get next, only sooner).
   const DetectorPeripherals& cam = p_.detector_bench.io();
+  // Not past a process fault's boundary: it must find the detector between quanta.
+  if (!lockstep_.active(ProcessFaultInjector::kDetector) ||
+      (p_.process_faults != nullptr &&
+       p_.process_faults->pending_by(ProcessFaultInjector::kDetector, clock_.next_us())))
+    return true;
   if (!lockstep::may_grant_ahead(clock_, cam.streaming(), cam.streaming() ? cam.next_frame_us() : 0)) return true;
   endpoint::QuantumResult ahead;
   if (p_.detector.grant_ahead(clock_.next_us() + clock_.quantum_us(), ahead)) return true;

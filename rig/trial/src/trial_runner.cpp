@@ -16,6 +16,7 @@
 #include "rig/trial/link_faults.hpp"
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/plots.hpp"
+#include "rig/trial/process_fault_injector.hpp"
 #include "rig/trial/quantum_loop.hpp"
 #include "rig/trial/radio_air_path.hpp"
 #include "rig/trial/trial_outputs.hpp"
@@ -51,8 +52,8 @@ links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t qu
 }
 
 // Both firmwares asked to end; what they said goes to their .stderr files.
-void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, TrialOutcome& o, TrialOutputs& out) {
-  if (!failed) {
+void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutcome& o, TrialOutputs& out) {
+  if (!failed && !gone) {
     const auto last = fw.shutdown();
     if ((last.outcome != endpoint::Outcome::exited || last.exit_status != 0) && o.firmware_failure.empty())
       o.firmware_failure = fw.name() + " did not end cleanly at shutdown: " + last.message;
@@ -61,7 +62,8 @@ void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, TrialOutcome& o, Tri
 }
 
 void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
-           const RadioAirPath& radio, const scenario::Scenario& sc, TrialOutcome& o) {
+           const RadioAirPath& radio, const ProcessFaultInjector& processes, const scenario::Scenario& sc,
+           TrialOutcome& o) {
   const auto link_stats = loop.detector_tap().stats();
   const auto& lcnt = link.counts(links::Direction::a_to_b);
   o.counters = {
@@ -88,6 +90,9 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (auto& f : fc.io().sensor_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
   for (auto& c : det.io().faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : det.io().faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
+  for (auto& c : processes.counters()) o.counters.push_back(std::move(c));
+  for (auto& f : processes.not_applied()) o.faults_not_applied.push_back(std::move(f));
+  o.process_faults = processes.records();
 }
 
 void record_clearance(const world::World& world, TrialOutcome& o) {
@@ -190,7 +195,16 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   auto det = rig::process::FirmwareProcess::launch(
       det_bench->firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
   if (!det) return std::nullopt;
-  det_bench->io().unlink_shm();  // mapped by both sides now: a crash cannot leak it
+  // Mapped by both sides now: a crash cannot leak it. A detector that will
+  // reboot maps it again by name, so then it lives until the trial ends.
+  if (sc.processes.detector != scenario::ProcessFaultKind::reboot) det_bench->io().unlink_shm();
+  if (sc.processes.fc != scenario::ProcessFaultKind::none && !options.fc_board_image.empty()) {
+    error = std::string("processes.fc: ") + scenario::to_string(sc.processes.fc) +
+            " is not supported with a board image (--fc-board): only a host firmware process can be crashed, "
+            "stopped or restarted by the rig";
+    return std::nullopt;
+  }
+  ProcessFaultInjector process_faults(sc.processes);
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench->io().bus_handler());
   if (!fc_bench.deliver_mission(*fc, error, options.fc_board_image.empty() ? 0 : FcBench::kBoardMissionAtUs))
@@ -202,7 +216,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   o.scenario = sc.name;
   o.seed = sc.seed;
   o.firmwares = {fc_run, FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
-  QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs}, *clock,
+  QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs,
+                              sc.processes.any() ? &process_faults : nullptr},
+                   *clock,
                    options.stop_after_collision_s, options.timeline_period_us, options.interrupt);
   const bool failed = !loop.run(o);
 
@@ -212,10 +228,10 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   record_clearance(*world, o);
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();
-  shut_down(*fc, failed, o, *outputs);
-  shut_down(*det, failed, o, *outputs);
+  shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs);
+  shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs);
   loop.console().finish();
-  count(loop, fc_bench, *det_bench, *link, *radio_air, sc, o);
+  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, o);
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;

@@ -24,7 +24,31 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+bool failsafe_like(protocols::FlightMode m) {
+  return m == protocols::FlightMode::failsafe || m == protocols::FlightMode::land;
+}
+
 }  // namespace
+
+double first_process_fault_s(const TrialOutcome& o) {
+  double first = -1;
+  for (const auto& r : o.process_faults)
+    if (r.applied_s >= 0 && (first < 0 || r.applied_s < first)) first = r.applied_s;
+  return first;
+}
+
+double failsafe_after_fault_s(const TrialOutcome& o) {
+  const double fault_s = first_process_fault_s(o);
+  if (fault_s < 0) return -1;
+  // The mode in force at the fault (the last report before it), then every change after it.
+  for (size_t i = 0; i < o.fc_modes.size(); ++i) {
+    const auto& c = o.fc_modes[i];
+    const bool in_force_at_fault = c.t_s <= fault_s && (i + 1 == o.fc_modes.size() || o.fc_modes[i + 1].t_s > fault_s);
+    if (in_force_at_fault && failsafe_like(c.mode)) return 0.0;
+    if (c.t_s > fault_s && failsafe_like(c.mode)) return c.t_s - fault_s;
+  }
+  return -1;
+}
 
 Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   Verdict v;
@@ -67,6 +91,31 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
       }
     }
   }
+  const double fault_s = first_process_fault_s(o);
+  const std::string at_fault = "the process fault at t=" + fixed(fault_s, 3) + " s";
+  if (pass.failsafe_within_s) {
+    const double after = failsafe_after_fault_s(o);
+    if (fault_s < 0)
+      fail("pass.failsafe_within_s: no process fault struck to judge it against");
+    else if (after < 0)
+      fail("the FC reported neither failsafe nor land after " + at_fault + " (pass.failsafe_within_s " +
+           fixed(*pass.failsafe_within_s, 3) + " s)");
+    else if (after > *pass.failsafe_within_s)
+      fail("the FC reported failsafe/land " + fixed(after, 3) + " s after " + at_fault + ", later than " +
+           fixed(*pass.failsafe_within_s, 3) + " s (pass.failsafe_within_s)");
+  }
+  if (pass.mode_after_fault) {
+    const std::string want = protocols::to_string(*pass.mode_after_fault);
+    if (fault_s < 0)
+      fail("pass.mode_after_fault: no process fault struck to judge it against");
+    else if (o.last_fc_status_t_s <= fault_s || o.fc_modes.empty())
+      fail("no FC status telemetry after " + at_fault + ": its mode (pass.mode_after_fault " + want +
+           ") cannot be judged");
+    else if (o.fc_modes.back().mode != *pass.mode_after_fault)
+      fail(std::string("the FC's mode after ") + at_fault + " was " + protocols::to_string(o.fc_modes.back().mode) +
+           " (its last status report, t=" + fixed(o.last_fc_status_t_s, 3) + " s), not " + want +
+           " (pass.mode_after_fault)");
+  }
   v.passed = v.reasons.empty();
   return v;
 }
@@ -97,6 +146,20 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
   for (const auto& r : v.reasons) reasons.add(string(r));
   Array not_applied;
   for (const auto& f : o.faults_not_applied) not_applied.add(string(f));
+  Array process_faults;
+  for (const auto& r : o.process_faults)
+    process_faults.add(Object()
+                           .add("firmware", string(r.firmware))
+                           .add("fault", string(r.fault))
+                           .add("at_s", number(r.at_s, 4))
+                           .add("applied_s", r.applied_s >= 0 ? number(r.applied_s, 4) : null())
+                           .add("restarted_s", r.restarted_s >= 0 ? number(r.restarted_s, 4) : null())
+                           .add("what", string(r.what))
+                           .value());
+  Array modes;
+  for (const auto& m : o.fc_modes)
+    modes.add(Object().add("t_s", number(m.t_s, 4)).add("mode", string(protocols::to_string(m.mode))).value());
+  const double failsafe_after = failsafe_after_fault_s(o);
   // min_clearance_m is infinite when there was nothing to keep clear of (no
   // obstacle, no intruder): null then, as for every non-finite number.
   return Object()
@@ -118,6 +181,9 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))
       .add("counters", counters.value())
       .add("faults_not_applied", not_applied.value())
+      .add("process_faults", process_faults.value())
+      .add("fc_failsafe_after_fault_s", failsafe_after >= 0 ? number(failsafe_after, 4) : null())
+      .add("fc_modes", modes.value())
       .add("reasons", reasons.value())
       .document();
 }

@@ -39,6 +39,9 @@ struct HostConfig {
   double speed = 1.0;                 // free-running: simulated s per wall s
   uint16_t node_id = 0;
   uint64_t seed = 0;
+  // Lockstep: the simulated time the clock starts at (a firmware restarted
+  // in the middle of a trial, where the rig's time already is).
+  uint64_t start_us = 0;
 };
 
 struct ParseResult {

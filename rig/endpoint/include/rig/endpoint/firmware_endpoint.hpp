@@ -106,6 +106,28 @@ class FirmwareEndpoint {
   // Ends the firmware (bounded): outcome exited with its status, or
   // crashed/hung.
   virtual QuantumResult shutdown() = 0;
+
+  // Process faults (scenario field `processes`), applied between quanta,
+  // never while a grant is open. An endpoint that cannot do one says so
+  // (false, `error`). crash: the firmware ends at once; `how` says how it
+  // ended. stop_answering: it stops (SIGSTOP for a process): the next grant
+  // goes unanswered and the hang detector names it. restart: ended if still
+  // running, then started again with its clock at start_us (a reboot); it
+  // answers Hello before this returns.
+  virtual bool crash(std::string& how, std::string& error) {
+    (void)how;
+    error = name() + " (" + kind() + "): cannot be crashed by the rig";
+    return false;
+  }
+  virtual bool stop_answering(std::string& error) {
+    error = name() + " (" + kind() + "): cannot be made to hang by the rig";
+    return false;
+  }
+  virtual bool restart(TimeUs start_us, std::string& error) {
+    (void)start_us;
+    error = name() + " (" + kind() + "): cannot be rebooted by the rig";
+    return false;
+  }
 };
 
 }  // namespace rig::endpoint

@@ -95,7 +95,9 @@ class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
                      uint32_t spacing_ns, std::string& error) override;
   bool deliver_can(uint8_t bus, const protocols::CanFrame& frame, std::string& error);
-  void deliver_frame(const protocols::lockstep::FrameEvent& frame) override { frames_.push_back(frame); }
+  void deliver_frame(const protocols::lockstep::FrameEvent& frame) override {
+    if (pid_ > 0) frames_.push_back(frame);
+  }
   void deliver_pin(const protocols::lockstep::PinEvent& edge) { pins_.push_back(edge); }
   // Bytes on that USART's PTY master beyond what Dones have named (should
   // be 0: anything else is an echo or a stray write).
@@ -116,6 +118,17 @@ class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
   // exited with its status, or crashed/hung.
   QuantumResult shutdown() override;
   TimeUs granted_us() const { return ledger_.granted_to_us(); }
+
+  // Process faults (FirmwareEndpoint): crash SIGKILLs the group and reaps
+  // it; stop_answering SIGSTOPs it; restart kills it if it still runs and
+  // starts the same spec again on fresh PTYs, sockets and rings, with
+  // --start-us=start_us (its stderr capture goes on in the same file).
+  // While it is not running, what is delivered to it is lost, as bytes
+  // sent to a board without power are.
+  bool crash(std::string& how, std::string& error) override;
+  bool stop_answering(std::string& error) override;
+  bool restart(TimeUs start_us, std::string& error) override;
+  uint32_t launches() const { return launches_; }
 
   // The two halves of run_until, for Lockstep (several processes at once).
   bool begin_quantum(TimeUs end_us, QuantumResult& failure) override;
@@ -138,6 +151,7 @@ class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
  private:
   explicit FirmwareProcess(FirmwareSpec spec);
   bool start(std::string& error);
+  void reap_group();
   bool grant(TimeUs end_us, bool ahead, QuantumResult& failure);
   bool handle_lockstep_packet();
   void serve_bus(size_t index);
@@ -171,6 +185,8 @@ class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
   std::vector<protocols::lockstep::PinEvent> pins_;
   rig::lockstep::GrantLedger ledger_;  // sequences, grant-ahead and Done checks
   TimeUs bus_now_us_ = 0;
+  TimeUs start_us_ = 0;     // --start-us of the running process
+  uint32_t launches_ = 0;
   bool waiting_ = false;
   bool have_done_ = false;
   QuantumResult result_;

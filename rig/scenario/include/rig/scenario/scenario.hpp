@@ -11,6 +11,10 @@
 #include <vector>
 
 #include "protocols/escape_command.hpp"
+#include <optional>
+
+#include "protocols/telemetry.hpp"
+#include "rig/scenario/process_faults.hpp"
 #include "rig/scenario/sensor_faults.hpp"
 
 namespace rig::scenario {
@@ -102,6 +106,12 @@ struct PassCriteria {
   double min_clearance_m = 0.0;               // clearance must stay above this
   std::vector<protocols::EscapeCommand> escape_allowed;  // commands that count as away from the threat
   bool escape_required = false;               // at least one escape command must occur
+  // Judged against the first process fault that struck (processes.at_s):
+  // the FC's telemetry reports failsafe or land within this many seconds
+  // of it (the FC's status report rate, 10 Hz, bounds the resolution).
+  std::optional<double> failsafe_within_s;
+  // The mode of the FC's last status report, which must come after the fault.
+  std::optional<protocols::FlightMode> mode_after_fault;
 };
 
 struct Scenario {
@@ -123,6 +133,7 @@ struct Scenario {
   LgmdSpec lgmd;
   PassCriteria pass;
   SensorFaults sensors;      // faults at the sensors' physical faces (sensor_faults.hpp)
+  ProcessFaults processes;   // a firmware crashing, hanging, rebooting (process_faults.hpp)
 };
 
 }  // namespace rig::scenario

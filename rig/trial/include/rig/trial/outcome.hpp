@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "protocols/escape_command.hpp"
+#include "protocols/telemetry.hpp"
 
 namespace rig::trial {
 
@@ -36,6 +37,23 @@ struct FirmwareRun {
   std::string image_sha256;  // board only
 };
 
+// One process fault of the scenario (processes.*) and what came of it.
+struct ProcessFaultRecord {
+  std::string firmware;     // "fc" or "detector"
+  std::string fault;        // crash, hang, reboot
+  double at_s = 0;          // as scheduled
+  double applied_s = -1;    // the boundary it struck at; < 0: never
+  double restarted_s = -1;  // reboot: when the firmware started again; < 0: not (yet)
+  std::string what;         // what happened, in words (deterministic: no pids, no wall times)
+};
+
+// The FC's flight mode as its status telemetry reported it, when it changed
+// (the rig's time of the report).
+struct ModeChange {
+  double t_s = 0;
+  protocols::FlightMode mode = protocols::FlightMode::disarmed;
+};
+
 struct TrialOutcome {
   std::string scenario;
   uint64_t seed = 0;
@@ -55,6 +73,9 @@ struct TrialOutcome {
   // Scenario fault fields that were set but struck nothing (e.g.
   // "links.radio.faults.silent_windows"): listed in verdict.json and printed.
   std::vector<std::string> faults_not_applied;
+  std::vector<ProcessFaultRecord> process_faults;
+  std::vector<ModeChange> fc_modes;
+  double last_fc_status_t_s = -1;  // the last status report, or < 0: none
 };
 
 }  // namespace rig::trial

@@ -10,6 +10,8 @@
 //   grant_ahead  the detector's next quantum, when it needs nothing new
 //   step_world   physics to t + q, the FC's PWM changes at their steps
 //   observe      collisions (they bring the stop forward), the timeline
+// Process faults (processes.*) strike at the boundary before sense, while
+// no grant is open (process_fault_injector.hpp).
 // The loop knows its firmwares only as endpoints; a phase that fails names
 // the reason in the outcome and ends the loop.
 #include <csignal>
@@ -24,6 +26,7 @@
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/observers.hpp"
 #include "rig/trial/outcome.hpp"
+#include "rig/trial/process_fault_injector.hpp"
 #include "rig/trial/trial_outputs.hpp"
 #include "rig/world/world.hpp"
 
@@ -44,6 +47,7 @@ struct TrialParts {
   endpoint::FirmwareEndpoint& fc;
   endpoint::FirmwareEndpoint& detector;
   TrialOutputs& outputs;
+  ProcessFaultInjector* process_faults = nullptr;  // the scenario's processes.*, if any
 };
 
 class QuantumLoop {
@@ -70,6 +74,7 @@ class QuantumLoop {
   bool grant_ahead(std::string& error);
   void step_world(const protocols::lockstep::Done& fc_done);
   void observe(TrialOutcome& o);
+  void watch_mode(TrialOutcome& o);
 
   TrialParts p_;
   lockstep::QuantumClock clock_;
@@ -81,6 +86,7 @@ class QuantumLoop {
   TimelineRecorder timeline_;
   LoopTiming timing_;
   size_t collisions_seen_ = 0;
+  uint64_t status_reports_seen_ = 0;
   volatile sig_atomic_t* interrupt_;
 };
 

@@ -17,6 +17,12 @@ struct Verdict {
 
 Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& outcome);
 
+// The first process fault that struck (outcome.process_faults), or < 0.
+double first_process_fault_s(const TrialOutcome& outcome);
+// How long after it the FC's telemetry first reported failsafe or land (0:
+// already in it), or < 0: never (pass.failsafe_within_s judges this).
+double failsafe_after_fault_s(const TrialOutcome& outcome);
+
 // The verdict as a JSON document (keys in a fixed order; numbers with fixed
 // precision) with at least: result, collided, min_clearance_m, escapes
 // [{t_s, command}], sim_time_s, wall_time_s.
