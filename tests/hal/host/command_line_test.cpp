@@ -74,6 +74,8 @@ TEST(HostCommandLine, BadArgumentsAreNamed) {
       {"--speed=0", "> 0"},
       {"--node-id=70000", "0..65535"},
       {"--seed=-1", "unsigned"},
+      {"--start-us=x", "0..2^52"},
+      {"--start-us=5000", "needs --lockstep-fd"},
       {"--lockstep-fd=", "descriptor"},
       {"--rings-fd=x", "descriptor"},
       {"--camera-shm=/a/b", "'/'"},

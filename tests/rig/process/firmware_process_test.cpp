@@ -525,3 +525,75 @@ TEST(FirmwareProcess, AQuantumGrantedAheadIsCollectedByTheNextRun) {
   EXPECT_EQ(r.outcome, rp::Outcome::protocol_error);
   EXPECT_NE(r.message.find("granted ahead to 3000 us but run to 4000 us"), std::string::npos) << r.message;
 }
+
+// Process faults (FirmwareEndpoint::crash, stop_answering, restart), as the
+// trial applies them between quanta.
+TEST(FirmwareProcess, ACrashEndsItAndARestartRejoinsWithItsClockAtTheStartTime) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  const pid_t first_pid = fw->pid();
+  ASSERT_TRUE(fw->run_until(1000).ok());
+  std::string how, error;
+  ASSERT_TRUE(fw->crash(how, error)) << error;
+  EXPECT_NE(how.find("signal 9"), std::string::npos) << how;
+  EXPECT_FALSE(fw->alive());
+  EXPECT_NE(kill(first_pid, 0), 0);  // killed and reaped
+  const uint8_t lost = 'x';
+  EXPECT_TRUE(fw->deliver_usart(1, &lost, 1, 1500, kSpacingNs, error)) << "bytes to a dead board are lost: " << error;
+  EXPECT_FALSE(fw->crash(how, error));
+  EXPECT_NE(error.find("is not running"), std::string::npos) << error;
+
+  ASSERT_TRUE(fw->restart(5000, error)) << error;
+  EXPECT_TRUE(fw->alive());
+  EXPECT_NE(fw->pid(), first_pid);
+  EXPECT_EQ(fw->launches(), 2u);
+  const uint8_t msg = 'k';
+  ASSERT_TRUE(fw->deliver_usart(1, &msg, 1, 5100, kSpacingNs, error)) << error;
+  std::vector<TimedByte> echoed, log;
+  for (uint64_t end = 6000; end <= 7000; end += 1000) {
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.done.now_us, end);
+    for (const TimedByte& b : timed_tx(r, 1)) echoed.push_back(b);
+    for (const TimedByte& b : timed_tx(r, 2)) log.push_back(b);
+  }
+  ASSERT_EQ(echoed.size(), 1u) << "only the byte sent after the restart comes back";
+  EXPECT_EQ(echoed[0].value, msg);
+  ASSERT_EQ(log.size(), 8u);
+  std::vector<uint8_t> stamp;
+  for (const TimedByte& b : log) stamp.push_back(b.value);
+  const uint64_t read_us = le64(stamp.data());
+  EXPECT_GE(read_us, 5100u);  // the new process's clock is the trial's, from 5000 us on
+  EXPECT_LT(read_us, 5110u);
+}
+
+TEST(FirmwareProcess, AStoppedFirmwareIsNamedByTheHangDetector) {
+  rp::FirmwareSpec spec = echo_spec();
+  spec.reply_timeout_ms = 300;
+  auto fw = launch(spec);
+  ASSERT_NE(fw, nullptr);
+  const pid_t pid = fw->pid();
+  ASSERT_TRUE(fw->run_until(1000).ok());
+  std::string error;
+  ASSERT_TRUE(fw->stop_answering(error)) << error;
+  const rp::QuantumResult r = fw->run_until(2000);
+  EXPECT_EQ(r.outcome, rp::Outcome::hung);
+  EXPECT_NE(r.message.find("grant #2"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("300 ms"), std::string::npos) << r.message;
+  EXPECT_FALSE(fw->alive());
+  EXPECT_NE(kill(pid, 0), 0);
+}
+
+TEST(FirmwareProcess, NoProcessFaultWhileAGrantIsOpen) {
+  auto fw = launch(echo_spec());
+  ASSERT_NE(fw, nullptr);
+  rp::QuantumResult failure;
+  ASSERT_TRUE(fw->grant_ahead(1000, failure)) << failure.message;
+  // Granted ahead: the process may be running its quantum; a fault now would
+  // land at a wall-clock moment, not a simulated one.
+  std::string how, error;
+  EXPECT_FALSE(fw->crash(how, error));
+  EXPECT_NE(error.find("grant open"), std::string::npos) << error;
+  EXPECT_TRUE(fw->run_until(1000).ok());
+  EXPECT_TRUE(fw->crash(how, error)) << error;
+}

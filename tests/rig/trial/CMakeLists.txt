@@ -99,3 +99,11 @@ add_test(NAME trial.camera_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/camera_faults)
 set_tests_properties(trial.camera_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Process faults (processes.*): the detector crashing, hanging (named by the
+# hang detector) and rebooting, the FC rebooting; the FC's reaction judged by
+# pass.failsafe_within_s and pass.mode_after_fault; logs the same across a reboot.
+add_test(NAME trial.process_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/process_faults)
+set_tests_properties(trial.process_faults PROPERTIES LABELS trial TIMEOUT 600)

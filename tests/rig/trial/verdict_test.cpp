@@ -136,3 +136,67 @@ TEST(Verdict, JsonNamesWhatRanEachFirmware) {
 }
 
 }  // namespace
+
+namespace {
+
+using protocols::FlightMode;
+
+// A detector crash at 5 s; the FC's status reports: hover, then failsafe at `failsafe_s`.
+TrialOutcome faulted_run(double failsafe_s) {
+  TrialOutcome o = clean_run();
+  o.process_faults.push_back({"detector", "crash", 5.0, 5.0, -1, "crashed"});
+  o.fc_modes = {{0.25, FlightMode::disarmed}, {2.3, FlightMode::takeoff}, {4.8, FlightMode::hover}};
+  if (failsafe_s > 0) o.fc_modes.push_back({failsafe_s, FlightMode::failsafe});
+  o.last_fc_status_t_s = 9.95;
+  return o;
+}
+
+TEST(Verdict, FailsafeWithinIsJudgedFromTheFirstProcessFault) {
+  PassCriteria p;
+  p.failsafe_within_s = 0.6;
+  EXPECT_TRUE(judge(p, faulted_run(5.556)).passed);
+  EXPECT_NEAR(rig::trial::failsafe_after_fault_s(faulted_run(5.556)), 0.556, 1e-9);
+  const auto late = judge(p, faulted_run(5.9));
+  ASSERT_FALSE(late.passed);
+  EXPECT_NE(late.reasons[0].find("0.900 s after the process fault at t=5.000 s"), std::string::npos) << late.reasons[0];
+  const auto never = judge(p, faulted_run(-1));
+  ASSERT_FALSE(never.passed);
+  EXPECT_NE(never.reasons[0].find("neither failsafe nor land"), std::string::npos) << never.reasons[0];
+  // Already in failsafe when the fault struck: at once.
+  TrialOutcome already = faulted_run(4.9);
+  EXPECT_EQ(rig::trial::failsafe_after_fault_s(already), 0.0);
+  EXPECT_TRUE(judge(p, already).passed);
+}
+
+TEST(Verdict, ModeAfterFaultIsTheLastStatusReportAfterIt) {
+  PassCriteria p;
+  p.mode_after_fault = FlightMode::failsafe;
+  EXPECT_TRUE(judge(p, faulted_run(5.556)).passed);
+  p.mode_after_fault = FlightMode::hover;
+  const auto v = judge(p, faulted_run(5.556));
+  ASSERT_FALSE(v.passed);
+  EXPECT_NE(v.reasons[0].find("was failsafe"), std::string::npos) << v.reasons[0];
+  // No report after the fault (an FC that crashed): cannot be judged, fails.
+  TrialOutcome silent = faulted_run(-1);
+  silent.last_fc_status_t_s = 4.9;
+  const auto s = judge(p, silent);
+  ASSERT_FALSE(s.passed);
+  EXPECT_NE(s.reasons[0].find("no FC status telemetry after"), std::string::npos) << s.reasons[0];
+}
+
+TEST(Verdict, FaultCriteriaWithoutAStruckFaultFail) {
+  PassCriteria p;
+  p.failsafe_within_s = 1.0;
+  p.mode_after_fault = FlightMode::failsafe;
+  TrialOutcome o = faulted_run(5.5);
+  o.process_faults[0].applied_s = -1;  // scheduled after the end
+  const auto v = judge(p, o);
+  ASSERT_EQ(v.reasons.size(), 2u);
+  EXPECT_NE(v.reasons[0].find("no process fault struck"), std::string::npos);
+  EXPECT_NE(v.reasons[1].find("no process fault struck"), std::string::npos);
+  const std::string json = rig::trial::verdict_json(v, faulted_run(5.556));
+  EXPECT_NE(json.find("\"process_faults\": [{\"firmware\": \"detector\", \"fault\": \"crash\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"fc_failsafe_after_fault_s\": 0.5560"), std::string::npos) << json;
+}
+
+}  // namespace
