@@ -200,7 +200,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   if (sc.processes.detector != scenario::ProcessFaultKind::reboot) det_bench->io().unlink_shm();
   if (sc.processes.fc != scenario::ProcessFaultKind::none && !options.fc_board_image.empty()) {
     error = std::string("processes.fc: ") + scenario::to_string(sc.processes.fc) +
-            " is not supported with a board image (--fc-board): only a host firmware process can be crashed, "
+            " is not supported with a board image (--firmware fc=board): only a host firmware process can be crashed, "
             "stopped or restarted by the rig";
     return std::nullopt;
   }
