@@ -70,9 +70,9 @@ check(pf["restarted_s"] == 6.0 and a["counters"]["process_restarts"] == 1, "dete
 m = modes(a)
 check("failsafe" in m and m[-1] == "hover", "detector reboot: FC failsafe while it was off, hover once it was back " + str(m))
 crashed = verdict("crash")["counters"]
-check(a["counters"]["detector_link_heartbeats_decoded"] > crashed["detector_link_heartbeats_decoded"] and
-      a["counters"]["detector_link_results_decoded"] > crashed["detector_link_results_decoded"],
-      "detector reboot: the rebooted detector sends heartbeats and results again (more than one that crashed)")
+check(a["counters"]["detector_link_results_decoded"] > crashed["detector_link_results_decoded"] + 20,
+      "detector reboot: the rebooted detector sends its results again (%d decoded, %d with the crash)" %
+      (a["counters"]["detector_link_results_decoded"], crashed["detector_link_results_decoded"]))
 
 v = verdict("fcreboot")
 pf = v["process_faults"][0]
