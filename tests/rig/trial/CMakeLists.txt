@@ -3,8 +3,10 @@ target_link_libraries(rig_trial_test PRIVATE rig_trial_report ${OpenCV_LIBS} GTe
 rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
-add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp)
+add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp
+  process_fault_injector_test.cpp)
 target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
+target_compile_definitions(rig_trial_faults_test PRIVATE RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_trial_faults_test)
 gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
 
@@ -99,3 +101,11 @@ add_test(NAME trial.camera_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/camera_faults)
 set_tests_properties(trial.camera_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Process faults (processes.*): the detector crashing, hanging (named by the
+# hang detector) and rebooting, the FC rebooting; the FC's reaction judged by
+# pass.failsafe_within_s and pass.mode_after_fault; logs the same across a reboot.
+add_test(NAME trial.process_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/process_faults)
+set_tests_properties(trial.process_faults PROPERTIES LABELS trial TIMEOUT 600)
