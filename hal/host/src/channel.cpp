@@ -156,11 +156,12 @@ long Channel::recv_ringed(uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* 
   // now and then for a process that is runnable on this core.
   if (spin != nullptr) {
     if (const uint64_t budget = spin->budget_ns(); budget > 0) {
-      const uint64_t until = wall_now_ns() + budget;
+      const uint64_t start_ns = wall_now_ns();
+      const uint64_t until = start_ns + budget;
       for (unsigned i = 1;; ++i) {
         r = take(out, cap, true);
         if (r != kEmpty) {
-          spin->hit();
+          spin->record(true, wall_now_ns() - start_ns);
           return r;
         }
         if ((i & 63) == 0) {
@@ -169,7 +170,7 @@ long Channel::recv_ringed(uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* 
         }
         cpu_relax();
       }
-      spin->miss();
+      spin->record(false, budget);
     }
   }
   const uint64_t deadline = timeout_ms < 0 ? 0 : wall_now_ns() + uint64_t(timeout_ms) * 1'000'000ull;

@@ -28,12 +28,10 @@ long recv_packet(int fd, uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* s
   bool try_blocking = timeout_ms < 0;
   if (spin != nullptr && timeout_ms != 0) {
     if (const uint64_t budget = spin->budget_ns(); budget > 0) {
+      const uint64_t start_ns = wall_now_ns();
       const long r = spin_recv_packet(fd, out, cap, budget);
-      if (r != -2) {
-        spin->hit();
-        return r;
-      }
-      spin->miss();
+      spin->record(r != -2, wall_now_ns() - start_ns);
+      if (r != -2) return r;
     }
   }
   for (;;) {

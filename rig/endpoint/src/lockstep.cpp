@@ -75,7 +75,8 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
     // rings the spin reads memory; on sockets it polls them.
     int pr = 0;
     if (const uint64_t budget = spin_.budget_ns(); budget > 0) {
-      const uint64_t until = now_ns() + budget;
+      const uint64_t start_ns = now_ns();
+      const uint64_t until = start_ns + budget;
       bool got = false;
       for (unsigned k = 1; !got; ++k) {
         if (all_ringed) {
@@ -91,8 +92,7 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
         }
         __builtin_ia32_pause();
       }
-      if (got) spin_.hit();
-      else spin_.miss();
+      spin_.record(got, now_ns() - start_ns);
       if (got && all_ringed) continue;
     }
     if (pr == 0) {

@@ -30,3 +30,8 @@ target_link_libraries(hal_host_clock_test PRIVATE hal_host_port protocols GTest:
 target_include_directories(hal_host_clock_test PRIVATE ${PROJECT_SOURCE_DIR}/hal/host/src)
 rig_warnings(hal_host_clock_test)
 gtest_discover_tests(hal_host_clock_test PROPERTIES LABELS unit TIMEOUT 30)
+
+add_executable(hal_host_spin_policy_test spin_policy_test.cpp)
+target_link_libraries(hal_host_spin_policy_test PRIVATE hal_host_port GTest::gtest_main)
+rig_warnings(hal_host_spin_policy_test)
+gtest_discover_tests(hal_host_spin_policy_test PROPERTIES LABELS unit)

@@ -28,6 +28,13 @@ class SpinPolicy {
     if (misses_ > 0) --misses_;
   }
   void miss() { ++misses_; }
+  // The outcome of one spin: caught its reply or not, after spent_ns of wall time.
+  void record(bool caught, uint64_t spent_ns) {
+    if (caught && spent_ns <= kLateAfterNs) hit();
+    else miss();
+  }
+  // A catch later than this was not the spin's doing (see above).
+  static constexpr uint64_t kLateAfterNs = 2 * kReplySpinNs;
 
  private:
   int misses_ = 0;
