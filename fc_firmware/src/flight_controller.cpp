@@ -144,7 +144,8 @@ void FlightController::step() {
   if (armed_) {
     const control::AttitudeTarget target = position_ctrl_.update(setpoint_, estimator_.state(), dt);
     const math::Vec3 torque =
-        attitude_ctrl_.update(target.attitude, estimator_.state().attitude, estimator_.state().rate_radps, dt);
+        attitude_ctrl_.update(target.attitude, estimator_.state().attitude, estimator_.state().rate_radps, dt,
+                              target.att_kp_per_s, target.rate_max_radps);
     motors_ = mixer_.mix(target.thrust_n, torque);
     last_thrust_n_ = target.thrust_n;
     if (motors_.saturated) ++saturations_;

@@ -76,11 +76,25 @@ struct Params {
   float escape_refractory_ms = 1000.0f;   // [0, 10000] escapes are ignored this long after the flight phase starts
                                           //           and after an escape ends: the vehicle's own climb-out and
                                           //           escape manoeuvre loom in the camera (a self-induced escape)
-  float escape_accel_max_mps2 = 6.0f;     // [0.5, 15] horizontal accel limit while escaping (cruise: accel_max_mps2)
-  float escape_tilt_max_rad = 0.6f;       // [0.05, 0.8] 34 deg while escaping: 12 N of the 24 N the motors give
+  float escape_accel_max_mps2 = 8.0f;     // [0.5, 15] horizontal accel limit while escaping (cruise: accel_max_mps2)
+  float escape_tilt_max_rad = 0.7f;       // [0.05, 0.8] 40 deg while escaping: 12.8 N of the vehicle's 21 N
   float escape_vel_kp = 4.0f;             // [0, 10]   1/s, velocity loop gain while escaping: the object
                                           //           is confirmed ~0.8 s before contact (docs/fc_firmware.md),
                                           //           vel_kp's 0.67 s time constant would use it all up
+  float escape_att_kp = 10.0f;            // [0, 30]   1/s, attitude loop gain while escaping: att_kp's 0.2 s
+                                          //           time constant was most of the lag from command to tilt
+  float escape_rate_max_radps = 6.0f;     // [0.5, 20] body rate limit while escaping (cruise: rate_max_radps)
+  float escape_climb_kp = 16.0f;          // [0, 40]   1/s, climb-rate loop gain while escaping up or down
+                                          //           (climb_kp's 0.2 s time constant: the hovering test's
+                                          //           vertical escapes have ~0.35 s from command to contact)
+  float escape_alt_kp = 4.0f;             // [0, 20]   1/s, height error -> climb rate while escaping up or down:
+                                          //           alt_kp slowed the descent to 0.75 m/s 0.1 m into it
+  float escape_climb_accel_max_mps2 = 10.0f; // [0.5, 15] vertical accel limit while escaping: 19.8 N by the FC's
+                                          //           thrust model, 17 N of the vehicle's 21 N
+  float escape_climb_rate_mps = 1.5f;     // [0.1, 3]  climb/descent speed of an escape up or down (speed0 is the
+                                          //           side-step's): vertical escapes get the least warning
+                                          //           (0.25-0.35 s in the hovering test) and 1.5 m/s sideways
+                                          //           braked into self-induced escapes
   float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
   float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale
   // --- failsafe ------------------------------------------------------------

@@ -6,11 +6,12 @@ using math::clamp;
 using math::Vec3;
 
 Vec3 AttitudeController::update(const math::Quat& target, const math::Quat& attitude, const Vec3& rate,
-                                float dt) {
+                                float dt, float att_kp_per_s, float rate_max_radps) {
   math::Quat e = attitude.conjugate() * target;  // rotation from current to target, body frame
   if (e.w < 0.0f) e = {-e.w, -e.x, -e.y, -e.z};
-  const float rmax = p_.rate_max_radps;
-  rate_sp_ = {clamp(2.0f * p_.att_kp * e.x, -rmax, rmax), clamp(2.0f * p_.att_kp * e.y, -rmax, rmax),
+  const float rmax = rate_max_radps > 0.0f ? rate_max_radps : p_.rate_max_radps;
+  const float kp = att_kp_per_s > 0.0f ? att_kp_per_s : p_.att_kp;
+  rate_sp_ = {clamp(2.0f * kp * e.x, -rmax, rmax), clamp(2.0f * kp * e.y, -rmax, rmax),
               clamp(2.0f * p_.yaw_att_kp * e.z, -rmax, rmax)};
   const Vec3 err = rate_sp_ - rate;
   const float lim = p_.integrator_limit;

@@ -12,12 +12,15 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
   const float lim = p_.integrator_limit;
   // --- vertical ---
   float climb_sp = sp.velocity_mps.z;
-  if (sp.vertical == VerticalMode::height) climb_sp = p_.alt_kp * (sp.position_m.z - est.height_m);
-  const float climb_max = sp.max_climb_mps < p_.climb_rate_max_mps ? sp.max_climb_mps : p_.climb_rate_max_mps;
+  if (sp.vertical == VerticalMode::height)
+    climb_sp = (sp.alt_kp_per_s > 0.0f ? sp.alt_kp_per_s : p_.alt_kp) * (sp.position_m.z - est.height_m);
+  const float climb_cap = sp.climb_rate_max_mps > 0.0f ? sp.climb_rate_max_mps : p_.climb_rate_max_mps;
+  const float climb_max = sp.max_climb_mps < climb_cap ? sp.max_climb_mps : climb_cap;
   climb_sp = clamp(climb_sp, -climb_max, climb_max);
   const float climb_err = climb_sp - est.climb_rate_mps;
   climb_integral_ = clamp(climb_integral_ + p_.climb_ki * climb_err * dt, -lim, lim);
-  const float az = p_.climb_kp * climb_err + climb_integral_;
+  float az = (sp.climb_kp_per_s > 0.0f ? sp.climb_kp_per_s : p_.climb_kp) * climb_err + climb_integral_;
+  if (sp.climb_accel_max_mps2 > 0.0f) az = clamp(az, -sp.climb_accel_max_mps2, sp.climb_accel_max_mps2);
 
   // --- horizontal ---
   Vec3 a{};
@@ -37,6 +40,8 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
     vel_integral_.x = clamp(vel_integral_.x + p_.vel_ki * err.x * dt, -lim, lim);
     vel_integral_.y = clamp(vel_integral_.y + p_.vel_ki * err.y * dt, -lim, lim);
     a = (sp.vel_kp_per_s > 0.0f ? sp.vel_kp_per_s : p_.vel_kp) * err + vel_integral_;
+    a.x += sp.accel_ff_mps2.x;
+    a.y += sp.accel_ff_mps2.y;
     const float a_h = std::sqrt(a.x * a.x + a.y * a.y);
     const float a_max = sp.accel_max_mps2 > 0.0f ? sp.accel_max_mps2 : p_.accel_max_mps2;
     if (a_h > a_max) a *= a_max / a_h;
@@ -51,6 +56,8 @@ AttitudeTarget PositionController::update(const Setpoint& sp, const estimation::
 
   AttitudeTarget out;
   out.attitude = math::attitude_from_thrust_and_yaw(f, sp.yaw_rad);
+  out.att_kp_per_s = sp.att_kp_per_s;
+  out.rate_max_radps = sp.rate_max_radps;
   // thrust along the *current* body z that gives the wanted vertical accel
   const float cos_tilt = est.attitude.rotate({0.0f, 0.0f, 1.0f}).z;
   out.thrust_n = p_.mass_kg * f.z / (cos_tilt > 0.7f ? cos_tilt : 0.7f);

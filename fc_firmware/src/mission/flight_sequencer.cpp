@@ -176,6 +176,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
       sp = leg_setpoint();
     }
   }
+  const bool escape_started = escaping && !was_escaping_;
   was_escaping_ = escaping;
   if (escaping) {
     out.mode = FlightMode::escape;
@@ -184,19 +185,39 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     sp.vel_kp_per_s = p_.escape_vel_kp;
     sp.accel_max_mps2 = p_.escape_accel_max_mps2;
     sp.tilt_max_rad = p_.escape_tilt_max_rad;
+    sp.att_kp_per_s = p_.escape_att_kp;
+    sp.rate_max_radps = p_.escape_rate_max_radps;
+    sp.climb_kp_per_s = p_.escape_climb_kp;
+    sp.climb_accel_max_mps2 = p_.escape_climb_accel_max_mps2;
+    sp.climb_rate_max_mps = p_.escape_climb_rate_mps;
     sp.horizontal = HorizontalMode::velocity;
-    sp.velocity_mps = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
+    // Feed-forward: the velocity reference ramps from the vehicle's velocity
+    // to Algorithm 1's at escape_accel_max_mps2, and that ramp's acceleration
+    // goes straight to the thrust direction. The velocity loop then only
+    // corrects, so its gain can stay low (a gain high enough to saturate the
+    // acceleration from the error alone made the rig's escapes oscillate).
+    const math::Vec3 target = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
+    if (escape_started) escape_ref_vel_ = {est.velocity_mps.x, est.velocity_mps.y, 0.0f};
+    math::Vec3 step{target.x - escape_ref_vel_.x, target.y - escape_ref_vel_.y, 0.0f};
+    const float step_len = std::sqrt(step.x * step.x + step.y * step.y);
+    const float step_max = p_.escape_accel_max_mps2 * dt;
+    if (step_len > step_max) step *= step_max / step_len;
+    escape_ref_vel_ += step;
+    sp.velocity_mps = {escape_ref_vel_.x, escape_ref_vel_.y, target.z};
+    sp.accel_ff_mps2 = dt > 0.0f ? (1.0f / dt) * step : math::Vec3{};
     if (escape.body_velocity_mps.z > 0.0f) {
-      // Up at speed0 toward escape_max_height_m, as "down" stops above the floor.
+      // Up at escape_climb_rate_mps toward escape_max_height_m, as "down" stops above the floor.
       sp.vertical = VerticalMode::height;
       sp.position_m.z = p_.escape_max_height_m;
-      sp.max_climb_mps = escape.body_velocity_mps.z;
+      sp.max_climb_mps = p_.escape_climb_rate_mps;
+      sp.alt_kp_per_s = p_.escape_alt_kp;
     } else if (escape.body_velocity_mps.z < 0.0f) {
-      // Down at speed0, but toward escape_min_height_m rather than the floor:
-      // height mode with the descent capped at speed0 slows down before it.
+      // Down at escape_climb_rate_mps, but toward escape_min_height_m rather than the floor:
+      // height mode with the descent capped slows down before it.
       sp.vertical = VerticalMode::height;
       sp.position_m.z = p_.escape_min_height_m;
-      sp.max_climb_mps = -escape.body_velocity_mps.z;
+      sp.max_climb_mps = p_.escape_climb_rate_mps;
+      sp.alt_kp_per_s = p_.escape_alt_kp;
     }
   }
   // Any failsafe hold pauses the mission where the vehicle is; the escape

@@ -204,3 +204,72 @@ TEST(ClosedLoopEscapeCeiling, EscapingUpStopsBelowTheMaxHeight) {
 }
 
 }  // namespace
+
+// How fast the first tenths of a second of an escape go: the detector
+// confirms 0.5-0.9 s before contact, and the vehicle needs its half-width plus
+// the object's overlap plus a margin sideways in that time. The escape's own
+// attitude gain and rate limit (escape_att_kp, escape_rate_max_radps) tilt the
+// vehicle in about a tenth of a second; att_kp's 0.2 s time constant took most
+// of the warning time.
+TEST(ClosedLoopEscapeResponse, SideStepWithinTheWarningTime) {
+  fc::Params p;
+  fc::mission::Mission m;
+  m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+  SimVehicle v(p, m);
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  v.run_for_s(2.0);
+  const double y0 = v.quad.position.y, z0 = v.quad.position.z;
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::right;
+  const double t0 = v.t_s();
+  double at[3] = {0, 0, 0};
+  const double marks[3] = {0.3, 0.5, 0.7};
+  double peak_rate = 0.0, worst_z = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    while (v.t_s() < t0 + marks[i]) {
+      v.run_for_s(0.002);
+      peak_rate = std::fmax(peak_rate, std::fabs(v.quad.rate.x));
+      worst_z = std::fmax(worst_z, std::fabs(v.quad.position.z - z0));
+    }
+    at[i] = y0 - v.quad.position.y;
+  }
+  std::printf("side-step: %.3f m at 0.3 s, %.3f m at 0.5 s, %.3f m at 0.7 s; peak roll rate %.2f rad/s, "
+              "height within %.3f m\n",
+              at[0], at[1], at[2], peak_rate, worst_z);
+  // Measured 0.32 m at 0.5 s (0.135 m with the cruise's attitude loop and no
+  // feed-forward); at 0.7 s no more than speed0 allows after the ramp.
+  EXPECT_GT(at[1], 0.25) << "too slow off the mark";
+  EXPECT_GT(at[2], 0.45);
+  EXPECT_LT(at[2], 0.75) << "overshot Algorithm 1's speed";
+  EXPECT_LE(peak_rate, p.escape_rate_max_radps * 1.2);
+  EXPECT_LT(worst_z, 0.05) << "lost height while tilting";
+}
+
+// The vertical escapes of the hovering test get the least warning (0.25-0.35 s
+// from the command to the closest approach): the climb loop's own gain, limit
+// and speed (escape_climb_kp, escape_climb_accel_max_mps2, escape_climb_rate_mps).
+TEST(ClosedLoopEscapeResponse, DropAndClimbWithinTheWarningTime) {
+  for (const EscapeCommand cmd : {EscapeCommand::down, EscapeCommand::up}) {
+    fc::Params p;
+    fc::mission::Mission m;
+    m.add({LegKind::hover, 0.0f, 0.0f, 40.0f});
+    SimVehicle v(p, m);
+    ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+    v.run_for_s(2.0);
+    const double z0 = v.quad.position.z;
+    v.detector.collision = true;
+    v.detector.escape = cmd;
+    v.run_for_s(0.3);
+    const double at_03 = std::fabs(v.quad.position.z - z0);
+    double peak_v = 0.0;
+    const double t0 = v.t_s();
+    while (v.t_s() < t0 + 0.5) {
+      v.run_for_s(0.002);
+      peak_v = std::fmax(peak_v, std::fabs(v.quad.velocity.z));
+    }
+    std::printf("escape %s: %.3f m in 0.3 s, peak vertical speed %.2f m/s\n",
+                cmd == EscapeCommand::down ? "down" : "up", at_03, peak_v);
+    EXPECT_GT(at_03, 0.16);  // measured 0.20 (down), 0.21 (up)
+    EXPECT_LT(peak_v, p.escape_climb_rate_mps * 1.25) << "overshot the escape's climb rate";
+  }
+}

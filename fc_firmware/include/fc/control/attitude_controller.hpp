@@ -12,9 +12,10 @@ class AttitudeController {
  public:
   explicit AttitudeController(const Params& p) : p_(p) {}
   void reset() { rate_integral_ = {}; }
-  // torque in N m, body frame
+  // torque in N m, body frame. att_kp_per_s, rate_max_radps > 0 replace
+  // Params::att_kp (roll and pitch) and Params::rate_max_radps for this cycle.
   math::Vec3 update(const math::Quat& target, const math::Quat& attitude, const math::Vec3& rate_radps,
-                    float dt_s);
+                    float dt_s, float att_kp_per_s = 0.0f, float rate_max_radps = 0.0f);
   const math::Vec3& rate_setpoint() const { return rate_sp_; }
 
  private:

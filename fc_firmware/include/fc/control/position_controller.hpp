@@ -14,6 +14,8 @@ namespace fc::control {
 struct AttitudeTarget {
   math::Quat attitude;
   float thrust_n = 0.0f;
+  float att_kp_per_s = 0.0f;    // > 0: overrides Params::att_kp (from the setpoint)
+  float rate_max_radps = 0.0f;  // > 0: overrides Params::rate_max_radps (from the setpoint)
 };
 
 class PositionController {

@@ -77,6 +77,7 @@ class FlightSequencer {
   float height_sp_ = 0.0f;
   float escaped_height_m_ = 0.0f;  // > 0: the height an escape ended at, held by the legs
   bool was_escaping_ = false;
+  math::Vec3 escape_ref_vel_{};  // world, horizontal: the escape's velocity reference, ramped (see step())
   hal::TimeUs escapes_from_us_ = 0;  // refractory: escape demands before this are ignored
   bool ignoring_ = false;            // an escape demand is being ignored (refractory)
   uint32_t escapes_ignored_ = 0;
