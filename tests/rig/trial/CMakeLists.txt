@@ -37,24 +37,32 @@ add_test(NAME trial.control_collides
                  --save-camera-every 0)
 set_tests_properties(trial.control_collides PROPERTIES LABELS trial TIMEOUT 600)
 
-# The paper's arena flights (seed 1 of each; `lgmd-rig sweep` runs other
-# seeds): the vehicle must not collide, and every escape the FC acts on must
-# go to the free side (pass.escape_allowed in each scenario).
-foreach(scenario arena-static-left arena-static-right arena-static-above arena-static-below
+# The main job on its own (seed 1), also run under the sanitizers
+# (.ci/steps/60-sanitizers.sh names it).
+add_test(NAME trial.arena-static-left
+         COMMAND lgmd-rig run arena-static-left --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/arena-static-left
+                 --save-camera-every 0)
+set_tests_properties(trial.arena-static-left PROPERTIES LABELS trial TIMEOUT 600)
+
+# The paper's arena flights (seeds 1-2 of each; scripts/margin-table.py on a
+# `lgmd-rig sweep --seeds 10` gives the full table, docs/scenarios.md): the
+# vehicle must not collide, every escape the FC acts on must go to the free
+# side (pass.escape_allowed in each scenario), and every trial must keep at
+# least 0.15 m to the obstacle.
+add_test(NAME trial.arena_margin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/margin_sweep.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/arena_margin 0.15 2
+                 arena-static-left arena-static-right arena-static-above arena-static-below
                  arena-intruder-headon arena-intruder-side)
-  add_test(NAME trial.${scenario}
-           COMMAND lgmd-rig run ${scenario} --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/${scenario}
-                   --save-camera-every 0)
-  set_tests_properties(trial.${scenario} PROPERTIES LABELS trial TIMEOUT 600)
-endforeach()
+set_tests_properties(trial.arena_margin PROPERTIES LABELS trial TIMEOUT 900)
 
 # The paper's hovering test: an object pushed toward the hovering vehicle from
-# each of four directions, 10 seeds each. Every escape the FC acts on must go
-# away from the object in at least 39 of the 40 trials, and none may collide.
+# each of four directions, 10 seeds each. Every trial must pass (escapes away
+# from the object, no collision) with at least 0.15 m of clearance.
 add_test(NAME trial.hovering_sweep
-         COMMAND lgmd-rig sweep hover-push-left hover-push-right hover-push-up hover-push-down
-                 --seeds 10 --min-pass 39 --max-collisions 0 --save-camera-every 0
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/margin_sweep.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep 0.15 10
+                 hover-push-left hover-push-right hover-push-up hover-push-down)
 set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
 
 # The escape survives a bad detector link, and the FC counts what it dropped.
