@@ -19,6 +19,7 @@ size_t reencode(const TelemetryMessage& m, uint8_t* out, size_t cap) {
     case TelemetryId::status: return encode_telemetry(m.status, out, cap);
     case TelemetryId::lgmd: return encode_telemetry(m.lgmd, out, cap);
     case TelemetryId::faults: return encode_telemetry(m.faults, out, cap);
+    case TelemetryId::escape_decision: return encode_telemetry(m.escape_decision, out, cap);
   }
   return 0;
 }

@@ -14,6 +14,7 @@ int telemetry_payload_length(uint8_t id) {
     case TelemetryId::status: return static_cast<int>(kStatusPayloadBytes);
     case TelemetryId::lgmd: return static_cast<int>(kLgmdTelemetryPayloadBytes);
     case TelemetryId::faults: return static_cast<int>(kFaultPayloadBytes);
+    case TelemetryId::escape_decision: return static_cast<int>(kEscapeDecisionPayloadBytes);
   }
   return -1;
 }
@@ -125,6 +126,22 @@ size_t encode_telemetry(const FaultTelemetry& m, uint8_t* out, size_t cap) {
   return emit(TelemetryId::faults, p, sizeof p, out, cap);
 }
 
+size_t encode_telemetry(const EscapeDecisionTelemetry& m, uint8_t* out, size_t cap) {
+  using namespace bytes;
+  if (!is_valid(m.command) || !is_valid(m.decision)) return 0;
+  uint8_t p[kEscapeDecisionPayloadBytes];
+  put_u32(p + 0, m.time_ms);
+  put_u16(p + 4, m.decision_index);
+  put_u8(p + 6, static_cast<uint8_t>(m.command));
+  put_u8(p + 7, static_cast<uint8_t>(m.decision));
+  put_u32(p + 8, m.first_seq);
+  put_u32(p + 12, m.last_seq);
+  put_u32(p + 16, m.capture_time_us);
+  put_u16(p + 20, m.results);
+  put_u16(p + 22, m.decided_age_ms);
+  return emit(TelemetryId::escape_decision, p, sizeof p, out, cap);
+}
+
 bool decode_telemetry_payload(TelemetryId id, const uint8_t* p, size_t n, TelemetryMessage& out) {
   using namespace bytes;
   const int expected = telemetry_payload_length(static_cast<uint8_t>(id));
@@ -195,6 +212,22 @@ bool decode_telemetry_payload(TelemetryId id, const uint8_t* p, size_t n, Teleme
                                 &m.radio_tx_failures, &m.bus_timeouts,      &m.control_overruns,
                                 &m.escape_commands};
       for (int i = 0; i < 10; ++i) *counters[i] = get_u16(p + 4 + 2 * i);
+      break;
+    }
+    case TelemetryId::escape_decision: {
+      const auto command = static_cast<EscapeCommand>(get_u8(p + 6));
+      const auto decision = static_cast<EscapeDecision>(get_u8(p + 7));
+      if (!is_valid(command) || !is_valid(decision)) return false;
+      EscapeDecisionTelemetry& m = out.escape_decision;
+      m.time_ms = get_u32(p + 0);
+      m.decision_index = get_u16(p + 4);
+      m.command = command;
+      m.decision = decision;
+      m.first_seq = get_u32(p + 8);
+      m.last_seq = get_u32(p + 12);
+      m.capture_time_us = get_u32(p + 16);
+      m.results = get_u16(p + 20);
+      m.decided_age_ms = get_u16(p + 22);
       break;
     }
   }

@@ -26,6 +26,24 @@
 //                           link_timeouts, imu_errors, flow_errors, ranger_errors,
 //                           radio_tx_failures, bus_timeouts, control_overruns,
 //                           escape_commands u16 (saturating counters)
+//   escape_decision (0x16, 24 B): what the FC decided about the escape
+//                           commands it received, one run of results per entry:
+//      0  u32 time_ms           FC time this frame was sent
+//      4  u16 decision_index    serial number of the entry (wraps); a resend of
+//                               an entry still growing has the same index
+//      6  u8  command           EscapeCommand of the results (the detector's)
+//      7  u8  decision          EscapeDecision (below)
+//      8  u32 first_seq         detector seq of the entry's first result
+//     12  u32 last_seq          detector seq of its last result so far
+//     16  u32 capture_time_us   detector capture time of first_seq (low 32 bits)
+//     20  u16 results           results in the entry (saturating)
+//     22  u16 decided_age_ms    time_ms minus the FC time of the first result's
+//                               decision (saturating at 65535)
+//   An entry holds consecutive received results (in arrival order) with the
+//   same command and decision; a result that differs in either starts the
+//   next entry. Only results that ask for an escape (a direction, or the
+//   collision flag) are entered; results lost or corrupted on the link never
+//   reach the FC and appear in no entry.
 #include <cstddef>
 #include <cstdint>
 
@@ -47,7 +65,40 @@ enum class TelemetryId : uint8_t {
   status = 0x13,
   lgmd = 0x14,
   faults = 0x15,
+  escape_decision = 0x16,
 };
+
+// Why the FC flew, or did not fly, an escape command it received. The first
+// four are the detector link's own checks (fc/command/detector_commands.hpp),
+// the next four the flight sequencer's (fc/mission/flight_sequencer.hpp).
+enum class EscapeDecision : uint8_t {
+  accepted = 0,                 // flown: started, or confirmed the escape being flown
+  ignored_duplicate = 1,        // same seq as the last accepted result
+  ignored_stale_seq = 2,        // seq before the last accepted result
+  ignored_stale_age = 3,        // arrived more than frame_max_age_ms late
+  ignored_inconsistent = 4,     // collision flag without a direction, or a direction without it
+  ignored_not_flying = 5,       // not in the mission's legs (ground, take-off, landing)
+  ignored_failsafe = 6,         // disarmed by the failsafe
+  ignored_avoidance_off = 7,    // the console's "avoid off"
+  ignored_refractory = 8,       // within escape_refractory_ms of the legs' start or of the last escape
+  ignored_other_direction = 9,  // an escape in another direction is being flown (it keeps its first)
+};
+constexpr bool is_valid(EscapeDecision d) { return static_cast<uint8_t>(d) <= 9; }
+constexpr const char* to_string(EscapeDecision d) {
+  switch (d) {
+    case EscapeDecision::accepted: return "accepted";
+    case EscapeDecision::ignored_duplicate: return "ignored_duplicate";
+    case EscapeDecision::ignored_stale_seq: return "ignored_stale_seq";
+    case EscapeDecision::ignored_stale_age: return "ignored_stale_age";
+    case EscapeDecision::ignored_inconsistent: return "ignored_inconsistent";
+    case EscapeDecision::ignored_not_flying: return "ignored_not_flying";
+    case EscapeDecision::ignored_failsafe: return "ignored_failsafe";
+    case EscapeDecision::ignored_avoidance_off: return "ignored_avoidance_off";
+    case EscapeDecision::ignored_refractory: return "ignored_refractory";
+    case EscapeDecision::ignored_other_direction: return "ignored_other_direction";
+  }
+  return "?";
+}
 
 enum class FlightMode : uint8_t {
   disarmed = 0,
@@ -132,18 +183,33 @@ struct FaultTelemetry {
   uint16_t escape_commands = 0;
 };
 
+struct EscapeDecisionTelemetry {
+  uint32_t time_ms = 0;
+  uint16_t decision_index = 0;
+  EscapeCommand command = EscapeCommand::none;
+  EscapeDecision decision = EscapeDecision::accepted;
+  uint32_t first_seq = 0;
+  uint32_t last_seq = 0;
+  uint32_t capture_time_us = 0;  // low 32 bits of the detector's capture time
+  uint16_t results = 0;
+  uint16_t decided_age_ms = 0;
+};
+
 constexpr size_t kAttitudePayloadBytes = 16;
 constexpr size_t kPositionPayloadBytes = 22;
 constexpr size_t kMotorPayloadBytes = 14;
 constexpr size_t kStatusPayloadBytes = 12;
 constexpr size_t kLgmdTelemetryPayloadBytes = 24;
 constexpr size_t kFaultPayloadBytes = 24;
+constexpr size_t kEscapeDecisionPayloadBytes = 24;
 static_assert(frame_bytes(kAttitudePayloadBytes) <= kNrf24MaxPayloadBytes);
 static_assert(frame_bytes(kPositionPayloadBytes) <= kNrf24MaxPayloadBytes);
 static_assert(frame_bytes(kMotorPayloadBytes) <= kNrf24MaxPayloadBytes);
 static_assert(frame_bytes(kStatusPayloadBytes) <= kNrf24MaxPayloadBytes);
 static_assert(frame_bytes(kLgmdTelemetryPayloadBytes) <= kNrf24MaxPayloadBytes);
 static_assert(frame_bytes(kFaultPayloadBytes) <= kNrf24MaxPayloadBytes);
+static_assert(frame_bytes(kEscapeDecisionPayloadBytes) <= kNrf24MaxPayloadBytes);
+static_assert(4 + 2 + 1 + 1 + 4 + 4 + 4 + 2 + 2 == kEscapeDecisionPayloadBytes, "escape_decision layout above");
 
 // Saturating conversions for the FC's encoders (value in the field's unit).
 int16_t saturate_i16(float value);
@@ -159,6 +225,7 @@ size_t encode_telemetry(const MotorTelemetry& m, uint8_t* out, size_t cap);
 size_t encode_telemetry(const StatusTelemetry& m, uint8_t* out, size_t cap);
 size_t encode_telemetry(const LgmdTelemetry& m, uint8_t* out, size_t cap);
 size_t encode_telemetry(const FaultTelemetry& m, uint8_t* out, size_t cap);
+size_t encode_telemetry(const EscapeDecisionTelemetry& m, uint8_t* out, size_t cap);
 
 // One decoded message: id says which member is valid.
 struct TelemetryMessage {
@@ -169,10 +236,12 @@ struct TelemetryMessage {
   StatusTelemetry status;
   LgmdTelemetry lgmd;
   FaultTelemetry faults;
+  EscapeDecisionTelemetry escape_decision;
 };
 
 // Decodes the payload of a frame whose framing already checked out. False
-// when a field is out of range (mode > 6, armed > 1, command > 4, flag bits).
+// when a field is out of range (mode > 6, armed > 1, command > 4, decision > 9,
+// flag bits).
 bool decode_telemetry_payload(TelemetryId id, const uint8_t* p, size_t n, TelemetryMessage& out);
 
 // Decodes one radio packet (frame at the start; the radio may pad the rest

@@ -250,6 +250,20 @@ void StreamMonitor::take_telemetry(double t_s, std::vector<Record>& out) {
                   {"escape_commands", i(f.escape_commands)}};
       break;
     }
+    case TelemetryId::escape_decision: {
+      const auto& d = m.escape_decision;
+      r.message = "escape_decision";
+      r.fields = {{"time_ms", i(d.time_ms)},
+                  {"decision_index", i(d.decision_index)},
+                  {"command", protocols::to_string(d.command)},
+                  {"decision", protocols::to_string(d.decision)},
+                  {"first_seq", i(d.first_seq)},
+                  {"last_seq", i(d.last_seq)},
+                  {"capture_time_us", i(d.capture_time_us)},
+                  {"results", i(d.results)},
+                  {"decided_age_ms", i(d.decided_age_ms)}};
+      break;
+    }
   }
   out.push_back(std::move(r));
 }

@@ -74,6 +74,23 @@ void MavlinkStream::on_telemetry(double t_s, const protocols::TelemetryMessage& 
     }
     case TelemetryId::faults: faults_ = m.faults; break;
     case TelemetryId::motors: break;
+    case TelemetryId::escape_decision: {
+      // The FC's decision code (protocols::EscapeDecision, 0 = accepted) and
+      // the detector seq it refers to, both stamped with the decision's time.
+      const auto& d = m.escape_decision;
+      const uint32_t decided_ms = d.time_ms - d.decided_age_ms;
+      mav::NamedValueFloat code;
+      code.time_boot_ms = decided_ms;
+      code.value = static_cast<float>(static_cast<uint8_t>(d.decision));
+      mav::set_name(code, "escape_dec");
+      emit(code);
+      mav::NamedValueFloat seq;
+      seq.time_boot_ms = decided_ms;
+      seq.value = static_cast<float>(d.first_seq);  // exact below 2^24 (155 h at 30 frames/s)
+      mav::set_name(seq, "escape_seq");
+      emit(seq);
+      break;
+    }
   }
   if (!last_heartbeat_s_ || t_s - *last_heartbeat_s_ >= kHeartbeatPeriod_s) heartbeat(t_s);
 }

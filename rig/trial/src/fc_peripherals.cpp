@@ -68,6 +68,20 @@ void FcPeripherals::set_sensor_faults(const scenario::SensorFaults& faults, uint
   sensor_faults_.emplace(faults, seed, quantum_us);
 }
 
+namespace {
+
+// decision_index is 16 bits on the wire: the nearest unwrapped value to the
+// highest one seen so far (entries arrive at most a log's length apart).
+uint64_t unwrap_index(const FcEstimate& e, uint16_t index) {
+  if (e.escape_decisions.empty()) return index;
+  const uint64_t top = e.escape_decisions.rbegin()->first;
+  const auto ahead = static_cast<int16_t>(static_cast<uint16_t>(index - static_cast<uint16_t>(top)));
+  const int64_t unwrapped = static_cast<int64_t>(top) + ahead;
+  return unwrapped < 0 ? index : static_cast<uint64_t>(unwrapped);
+}
+
+}  // namespace
+
 void FcPeripherals::collect_telemetry(uint64_t now_us) {
   radio_.advance_to(now_us);
   const auto& got = radio_.received();
@@ -142,6 +156,25 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
                       t, x.link_crc_errors, x.link_framing_errors, x.link_timeouts, x.imu_errors,
                       x.flow_errors, x.ranger_errors, x.radio_tx_failures, x.bus_timeouts,
                       x.control_overruns, x.escape_commands);
+        break;
+      }
+      case protocols::TelemetryId::escape_decision: {
+        const auto& x = m.escape_decision;
+        auto& kept = estimate_.escape_decisions[unwrap_index(estimate_, x.decision_index)];
+        // decided_age_ms saturates after 65.5 s: the first frames of the entry dated it.
+        const bool undated = x.decided_age_ms == 0xFFFF && kept.time_ms != 0;
+        const uint32_t time_ms = undated ? kept.time_ms : x.time_ms;
+        const uint16_t age_ms = undated ? kept.decided_age_ms : x.decided_age_ms;
+        kept = x;
+        kept.time_ms = time_ms;
+        kept.decided_age_ms = age_ms;
+        ++estimate_.escape_decision_reports;
+        std::snprintf(line, sizeof line,
+                      "%.6f,escape_decision,index=%u command=%s decision=%s first_seq=%u last_seq=%u "
+                      "capture_time_us=%u results=%u decided_age_ms=%u\n",
+                      t, x.decision_index, protocols::to_string(x.command), protocols::to_string(x.decision),
+                      static_cast<unsigned>(x.first_seq), static_cast<unsigned>(x.last_seq),
+                      static_cast<unsigned>(x.capture_time_us), x.results, x.decided_age_ms);
         break;
       }
     }

@@ -83,6 +83,20 @@ FaultTelemetry faults() {
   return m;
 }
 
+EscapeDecisionTelemetry escape_decision() {
+  EscapeDecisionTelemetry m;
+  m.time_ms = 123500;
+  m.decision_index = 65534;
+  m.command = EscapeCommand::up;
+  m.decision = EscapeDecision::ignored_refractory;
+  m.first_seq = 0xFFFFFFFFu;  // the entry spans the detector's seq wrap
+  m.last_seq = 17;
+  m.capture_time_us = 0xDEADBEEFu;
+  m.results = 65535;
+  m.decided_age_ms = 300;
+  return m;
+}
+
 template <class M>
 std::vector<uint8_t> encode(const M& m) {
   std::vector<uint8_t> out(kNrf24MaxPayloadBytes);
@@ -94,7 +108,8 @@ TEST(Telemetry, EncodersMatchGoldenVectorsAndFitTheRadio) {
   const auto golden = golden::load_hex("telemetry.hex");
   const std::vector<std::pair<const char*, std::vector<uint8_t>>> encoded = {
       {"attitude", encode(attitude())}, {"position", encode(position())}, {"motors", encode(motors())},
-      {"status", encode(status())},     {"lgmd", encode(lgmd())},         {"faults", encode(faults())}};
+      {"status", encode(status())},     {"lgmd", encode(lgmd())},         {"faults", encode(faults())},
+      {"escape_decision", encode(escape_decision())}};
   for (const auto& [name, bytes] : encoded) {
     EXPECT_EQ(bytes, golden::get(golden, name)) << name;
     EXPECT_LE(bytes.size(), kNrf24MaxPayloadBytes) << name;
@@ -145,6 +160,50 @@ TEST(Telemetry, PacketDecoderRoundTripsEveryMessage) {
   EXPECT_EQ(m.faults.link_crc_errors, 1);
   EXPECT_EQ(m.faults.control_overruns, 9);
   EXPECT_EQ(m.faults.escape_commands, 65535);
+
+  packet = golden::get(golden, "escape_decision");
+  packet.resize(kNrf24MaxPayloadBytes, 0);
+  ASSERT_EQ(decode_telemetry_packet(packet.data(), packet.size(), m), FrameError::ok);
+  EXPECT_EQ(m.id, TelemetryId::escape_decision);
+  EXPECT_EQ(m.escape_decision.time_ms, 123500u);
+  EXPECT_EQ(m.escape_decision.decision_index, 65534);
+  EXPECT_EQ(m.escape_decision.command, EscapeCommand::up);
+  EXPECT_EQ(m.escape_decision.decision, EscapeDecision::ignored_refractory);
+  EXPECT_EQ(m.escape_decision.first_seq, 0xFFFFFFFFu);
+  EXPECT_EQ(m.escape_decision.last_seq, 17u);
+  EXPECT_EQ(m.escape_decision.capture_time_us, 0xDEADBEEFu);
+  EXPECT_EQ(m.escape_decision.results, 65535);
+  EXPECT_EQ(m.escape_decision.decided_age_ms, 300);
+}
+
+std::vector<uint8_t> recrc(std::vector<uint8_t> f);  // below: a frame's CRC made right again
+
+TEST(Telemetry, EveryEscapeDecisionRoundTripsAndUnknownOnesAreRefused) {
+  for (uint8_t d = 0; d <= 9; ++d) {
+    EscapeDecisionTelemetry e = escape_decision();
+    e.decision = static_cast<EscapeDecision>(d);
+    ASSERT_TRUE(is_valid(e.decision));
+    EXPECT_STRNE(to_string(e.decision), "?");
+    const auto f = encode(e);
+    ASSERT_EQ(f.size(), frame_bytes(kEscapeDecisionPayloadBytes));
+    TelemetryMessage m;
+    ASSERT_EQ(decode_telemetry_packet(f.data(), f.size(), m), FrameError::ok);
+    EXPECT_EQ(m.escape_decision.decision, e.decision);
+  }
+  auto bad = encode(escape_decision());
+  bad[kFrameHeaderBytes + 7] = 10;  // no decision 10
+  TelemetryMessage m;
+  EXPECT_EQ(decode_telemetry_packet(recrc(bad).data(), bad.size(), m), FrameError::bad_field);
+  bad = encode(escape_decision());
+  bad[kFrameHeaderBytes + 6] = 5;  // no command 5
+  EXPECT_EQ(decode_telemetry_packet(recrc(bad).data(), bad.size(), m), FrameError::bad_field);
+  uint8_t out[32];
+  EscapeDecisionTelemetry e = escape_decision();
+  e.decision = static_cast<EscapeDecision>(42);
+  EXPECT_EQ(encode_telemetry(e, out, sizeof out), 0u);
+  e = escape_decision();
+  e.command = static_cast<EscapeCommand>(9);
+  EXPECT_EQ(encode_telemetry(e, out, sizeof out), 0u);
 }
 
 std::vector<uint8_t> recrc(std::vector<uint8_t> f) {
@@ -173,7 +232,7 @@ TEST(Telemetry, PacketDecoderNamesEachError) {
   EXPECT_EQ(decode_telemetry_packet(recrc(bad).data(), bad.size(), m), FrameError::bad_field);
   EXPECT_EQ(m.id, TelemetryId::faults) << "out is unchanged on error";
   bad = good;
-  bad[3] = 0x16;
+  bad[3] = 0x17;
   EXPECT_EQ(decode_telemetry_packet(bad.data(), bad.size(), m), FrameError::unknown_id);
 }
 
@@ -205,7 +264,8 @@ TEST(Telemetry, SaturatingConversionsNeverWrap) {
 TEST(TelemetryDecoder, StreamOfAllMessagesWithGarbageAndErrors) {
   std::vector<uint8_t> stream = {0x3C, 0xC3, 0x00};  // garbage before
   const std::vector<std::vector<uint8_t>> frames = {encode(attitude()), encode(position()), encode(motors()),
-                                                    encode(status()),   encode(lgmd()),     encode(faults())};
+                                                    encode(status()),   encode(lgmd()),     encode(faults()),
+                                                    encode(escape_decision())};
   for (const auto& f : frames) stream.insert(stream.end(), f.begin(), f.end());
   auto corrupt = encode(attitude());
   corrupt[8] ^= 0x10;
@@ -224,10 +284,10 @@ TEST(TelemetryDecoder, StreamOfAllMessagesWithGarbageAndErrors) {
   }
   const std::vector<TelemetryId> expected = {TelemetryId::attitude, TelemetryId::position, TelemetryId::motors,
                                              TelemetryId::status,   TelemetryId::lgmd,     TelemetryId::faults,
-                                             TelemetryId::attitude};
+                                             TelemetryId::escape_decision, TelemetryId::attitude};
   EXPECT_EQ(ids, expected);
   const auto s = d.stats();
-  EXPECT_EQ(s.messages, 7u);
+  EXPECT_EQ(s.messages, 8u);
   EXPECT_EQ(s.bad_field, 1u);
   EXPECT_EQ(s.framing.bad_crc, 1u);
   EXPECT_EQ(s.framing.garbage_bytes, 3u + corrupt.size());

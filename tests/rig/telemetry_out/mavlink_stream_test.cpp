@@ -10,7 +10,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "protocols/mavlink.hpp"
@@ -163,6 +165,25 @@ TEST(MavlinkStream, EachTelemetryMessageBecomesItsFrames) {
   for (size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(frames[i][4], i);  // consecutive sequence numbers
   EXPECT_EQ(s.stats().frames, 10u);
   EXPECT_EQ(s.stats().dropped, 0u);
+
+  m.id = protocols::TelemetryId::escape_decision;  // two named values: the decision and its seq
+  m.escape_decision.time_ms = 1300;
+  m.escape_decision.decided_age_ms = 100;
+  m.escape_decision.decision = protocols::EscapeDecision::ignored_refractory;
+  m.escape_decision.first_seq = 4321;
+  s.on_telemetry(1.3, m);
+  ASSERT_EQ(frames.size(), 12u);
+  for (size_t i : {10u, 11u}) {
+    EXPECT_EQ(frames[i][7], 251);
+    const uint8_t* p = frames[i].data() + mav::kHeaderBytes;
+    uint32_t t = 0;
+    float v = 0;
+    std::memcpy(&t, p, 4);
+    std::memcpy(&v, p + 4, 4);
+    EXPECT_EQ(t, 1200u) << "the decision's time";
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(p + 8), 10), i == 10 ? "escape_dec" : "escape_seq");
+    EXPECT_FLOAT_EQ(v, i == 10 ? 8.0f : 4321.0f);
+  }
 }
 
 TEST(MavlinkStream, UdpReaches127001AndCountsDropsWithoutAListener) {

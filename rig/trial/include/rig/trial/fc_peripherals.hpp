@@ -5,6 +5,7 @@
 // faces are set from the world's true state at the start of every quantum;
 // the radio's payloads are decoded as telemetry for the ground-station log.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -34,6 +35,10 @@ struct FcEstimate {
   protocols::LgmdTelemetry lgmd;  // the escape the FC is flying (last_command)
   uint64_t status_reports = 0;  // status frames received so far
   uint64_t lgmd_reports = 0;    // lgmd frames received so far
+  // The FC's escape decisions as received, by decision_index unwrapped past
+  // its 16 bits (a later frame of an entry replaces the earlier: it has grown).
+  std::map<uint64_t, protocols::EscapeDecisionTelemetry> escape_decisions;
+  uint64_t escape_decision_reports = 0;  // escape_decision frames received so far
 };
 
 class FcPeripherals {
