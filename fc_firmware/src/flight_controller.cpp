@@ -141,6 +141,9 @@ void FlightController::step() {
   armed_ = out.armed;
   mode_ = out.mode;
   setpoint_ = out.setpoint;
+  escape_log_.record(commands_.received(), commands_.received_count(), sequencer_.escape_gate(),
+                     commands_.demand(), out.mode == protocols::FlightMode::escape, now);
+  commands_.clear_received();
   if (armed_) {
     const control::AttitudeTarget target = position_ctrl_.update(setpoint_, estimator_.state(), dt);
     const math::Vec3 torque =
@@ -209,7 +212,13 @@ telemetry::Snapshot FlightController::snapshot() const {
 
 void FlightController::send_telemetry(hal::TimeUs) {
   uint8_t frame[protocols::kNrf24MaxPayloadBytes];
-  const size_t n = telemetry_.next(snapshot(), frame, sizeof frame);
+  telemetry::Snapshot s = snapshot();
+  command::EscapeDecisionEntry e;
+  if (telemetry_.next_is_escape_decision() && escape_log_.next(e)) {
+    s.have_escape_decision = true;
+    s.escape_decision = command::EscapeDecisionLog::to_telemetry(e, s.time_ms);
+  }
+  const size_t n = telemetry_.next(s, frame, sizeof frame);
   if (n > 0 && radio_.send(frame, n)) ++telemetry_sent_;
 }
 

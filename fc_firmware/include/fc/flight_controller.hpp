@@ -7,6 +7,8 @@
 //                 SRF02 state machine (a range every 70 ms) -> height correction
 //                 detector link: drain USART2, decode, accept/reject, timeouts
 //                 failsafe decision -> flight sequencer -> setpoint
+//                 escape decisions: what the link and the sequencer made of
+//                 each escape command received (fc/command/escape_decisions.hpp)
 //                 position/velocity/height loops -> attitude/rate loops ->
 //                 mixer -> four ESC pulses
 //   every 5th     PX4Flow integral frame (100 Hz) -> velocity correction
@@ -19,6 +21,7 @@
 #include <cstdint>
 
 #include "fc/command/detector_commands.hpp"
+#include "fc/command/escape_decisions.hpp"
 #include "fc/console/command_parser.hpp"
 #include "fc/console/console.hpp"
 #include "fc/control/attitude_controller.hpp"
@@ -55,6 +58,7 @@ class FlightController {
   const estimation::StateEstimate& estimate() const { return estimator_.state(); }
   const mission::FlightSequencer& sequencer() const { return sequencer_; }
   const command::DetectorCommands& commands() const { return commands_; }
+  const command::EscapeDecisionLog& escape_decisions() const { return escape_log_; }
   const failsafe::Decision& failsafe() const { return decision_; }
   const control::MotorOutput& motors() const { return motors_; }
   const control::Setpoint& setpoint() const { return setpoint_; }
@@ -96,6 +100,7 @@ class FlightController {
   drivers::Nrf24l01 radio_;
   estimation::Estimator estimator_;
   command::DetectorCommands commands_;
+  command::EscapeDecisionLog escape_log_;
   mission::FlightSequencer sequencer_;
   control::PositionController position_ctrl_;
   control::AttitudeController attitude_ctrl_;

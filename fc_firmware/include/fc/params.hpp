@@ -88,7 +88,7 @@ struct Params {
   float ranger_timeout_ms = 300.0f;       // [100, 2000] no valid range this long -> ranger lost
   float flow_timeout_ms = 200.0f;         // [50, 2000] no valid flow this long -> flow lost
   // --- telemetry -----------------------------------------------------------
-  float telemetry_rate_hz = 60.0f;        // [6, 300]  radio packets per second (6 messages in turn: 10 Hz each)
+  float telemetry_rate_hz = 60.0f;        // [6, 300]  radio packets per second (7 messages in turn: 8.6 Hz each)
 };
 
 struct ParamInfo {

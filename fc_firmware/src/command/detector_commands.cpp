@@ -27,19 +27,27 @@ void DetectorCommands::feed(const uint8_t* data, size_t n, hal::TimeUs now_us) {
   }
 }
 
+void DetectorCommands::keep(const protocols::LgmdResult& r, protocols::EscapeDecision d, hal::TimeUs now_us) {
+  if (r.escape == EscapeCommand::none && !r.collision) return;  // no escape asked for
+  if (received_count_ >= kMaxReceived) { ++stats_.received_overflows; return; }
+  received_[received_count_++] = {r.seq, r.capture_time_us, r.escape, d, now_us};
+}
+
 void DetectorCommands::on_result(const protocols::LgmdResult& r, hal::TimeUs now_us) {
+  using protocols::EscapeDecision;
   if (have_last_) {
     const auto ahead = static_cast<int32_t>(r.seq - last_.seq);
-    if (ahead == 0) { ++stats_.duplicates; return; }
-    if (ahead < 0) { ++stats_.stale; return; }
+    if (ahead == 0) { ++stats_.duplicates; keep(r, EscapeDecision::ignored_duplicate, now_us); return; }
+    if (ahead < 0) { ++stats_.stale; keep(r, EscapeDecision::ignored_stale_seq, now_us); return; }
   }
   const int64_t offset = static_cast<int64_t>(now_us) - static_cast<int64_t>(r.capture_time_us);
   if (have_offset_ && offset - min_offset_us_ > static_cast<int64_t>(p_.frame_max_age_ms * 1000.0f)) {
     ++stats_.stale;
+    keep(r, EscapeDecision::ignored_stale_age, now_us);
     return;
   }
   const bool wants_escape = r.escape != EscapeCommand::none;
-  if (r.collision != wants_escape) { ++stats_.inconsistent; return; }
+  if (r.collision != wants_escape) { ++stats_.inconsistent; keep(r, EscapeDecision::ignored_inconsistent, now_us); return; }
 
   if (!have_offset_ || offset < min_offset_us_) min_offset_us_ = offset;
   have_offset_ = true;
@@ -65,6 +73,12 @@ void DetectorCommands::on_result(const protocols::LgmdResult& r, hal::TimeUs now
     demand_.command = r.escape;
     demand_.body_velocity_mps = v;
   }
+  const bool same_direction = r.escape == demand_.command;
+  if (same_direction) {
+    demand_.seq = r.seq;
+    demand_.capture_time_us = r.capture_time_us;
+  }
+  keep(r, same_direction ? EscapeDecision::accepted : EscapeDecision::ignored_other_direction, now_us);
   hold_until_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_min_hold_ms * 1000.0f);
 }
 

@@ -83,6 +83,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   };
 
   if (fs.disarm && phase_ != Phase::idle && phase_ != Phase::landed) enter(Phase::failsafe_disarmed);
+  gate_ = protocols::EscapeDecision::ignored_not_flying;  // every phase but the legs, below
 
   switch (phase_) {
     case Phase::idle:
@@ -103,6 +104,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     }
     case Phase::landed:
     case Phase::failsafe_disarmed:
+      if (phase_ == Phase::failsafe_disarmed) gate_ = protocols::EscapeDecision::ignored_failsafe;
       out.mode = phase_ == Phase::landed ? FlightMode::disarmed : FlightMode::failsafe;
       return out;
     default: break;
@@ -161,6 +163,11 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   if (wanted && refractory && !ignoring_) ++escapes_ignored_;
   ignoring_ = wanted && refractory;
   const bool escaping = wanted && !refractory;
+  if (flying) {
+    gate_ = !avoidance_ ? protocols::EscapeDecision::ignored_avoidance_off
+            : refractory ? protocols::EscapeDecision::ignored_refractory
+                         : protocols::EscapeDecision::accepted;
+  }
   if (was_escaping_ && !escaping && flying) {
     escapes_from_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_refractory_ms * 1000.0f);
     // The escape is over: the leg goes on from here (see the header).

@@ -11,6 +11,7 @@ constexpr float kCdegPerRad = 18000.0f / 3.14159265f;
 }
 
 size_t TelemetryCycle::next(const Snapshot& s, uint8_t* out, size_t cap) {
+  if (index_ == kEscapeDecisionSlot && !s.have_escape_decision) index_ = 0;  // nothing decided yet
   const uint8_t which = index_;
   index_ = static_cast<uint8_t>((index_ + 1) % kMessages);
   const auto& e = s.estimate;
@@ -64,6 +65,11 @@ size_t TelemetryCycle::next(const Snapshot& s, uint8_t* out, size_t cap) {
       m.d_potential = s.potentials[1];
       m.l_potential = s.potentials[2];
       m.r_potential = s.potentials[3];
+      return protocols::encode_telemetry(m, out, cap);
+    }
+    case kEscapeDecisionSlot: {
+      protocols::EscapeDecisionTelemetry m = s.escape_decision;
+      m.time_ms = s.time_ms;
       return protocols::encode_telemetry(m, out, cap);
     }
     default: {

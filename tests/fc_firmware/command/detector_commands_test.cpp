@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <vector>
 
 namespace {
@@ -198,3 +199,52 @@ TEST(DetectorCommands, GarbageBetweenFramesDoesNotHideThem) {
 }
 
 }  // namespace
+
+// received(): every result that asked for an escape, with the link's verdict
+// on it, for the FC's escape decision report. Results asking for nothing are
+// not kept.
+TEST(DetectorCommands, EveryEscapeResultIsKeptWithWhatTheLinkMadeOfIt) {
+  using protocols::EscapeDecision;
+  Link l;
+  l.deliver(frame(1, l.now - 5000, false, EscapeCommand::none));       // nothing asked: not kept
+  l.deliver(frame(2, l.now - 5000, true, EscapeCommand::up));          // starts the demand
+  l.deliver(frame(3, l.now - 5000, true, EscapeCommand::up));          // confirms it
+  l.deliver(frame(4, l.now - 5000, true, EscapeCommand::left));        // the demand keeps "up"
+  l.deliver(frame(4, l.now - 5000, true, EscapeCommand::up));          // duplicate
+  l.deliver(frame(3, l.now - 5000, true, EscapeCommand::up));          // out of order
+  l.deliver(frame(5, l.now - 400000, true, EscapeCommand::up));        // 400 ms late
+  l.deliver(frame(6, l.now - 5000, false, EscapeCommand::right));      // direction without the flag
+  l.deliver(frame(7, l.now - 5000, true, EscapeCommand::none));        // the flag without a direction
+  struct Want { uint32_t seq; EscapeCommand c; EscapeDecision d; };
+  const Want want[] = {{2, EscapeCommand::up, EscapeDecision::accepted},
+                       {3, EscapeCommand::up, EscapeDecision::accepted},
+                       {4, EscapeCommand::left, EscapeDecision::ignored_other_direction},
+                       {4, EscapeCommand::up, EscapeDecision::ignored_duplicate},
+                       {3, EscapeCommand::up, EscapeDecision::ignored_stale_seq},
+                       {5, EscapeCommand::up, EscapeDecision::ignored_stale_age},
+                       {6, EscapeCommand::right, EscapeDecision::ignored_inconsistent},
+                       {7, EscapeCommand::none, EscapeDecision::ignored_inconsistent}};
+  ASSERT_EQ(l.cmd.received_count(), std::size(want));
+  for (size_t i = 0; i < std::size(want); ++i) {
+    const auto& r = l.cmd.received()[i];
+    EXPECT_EQ(r.seq, want[i].seq) << i;
+    EXPECT_EQ(r.command, want[i].c) << i;
+    EXPECT_EQ(r.link_decision, want[i].d) << i << ": " << protocols::to_string(r.link_decision);
+    EXPECT_EQ(r.received_us, l.now) << i;
+  }
+  // The demand remembers the latest result in its own direction (seq 3, not the turn at 4).
+  EXPECT_EQ(l.cmd.demand().command, EscapeCommand::up);
+  EXPECT_EQ(l.cmd.demand().seq, 3u);
+  EXPECT_EQ(l.cmd.demand().capture_time_us, l.now - 5000);
+  l.cmd.clear_received();
+  EXPECT_EQ(l.cmd.received_count(), 0u);
+}
+
+TEST(DetectorCommands, MoreEscapeResultsThanTheListHoldsAreCounted) {
+  Link l;
+  for (uint32_t s = 1; s <= DetectorCommands::kMaxReceived + 3; ++s)
+    l.deliver(frame(s, l.now - 5000, true, EscapeCommand::down));
+  EXPECT_EQ(l.cmd.received_count(), DetectorCommands::kMaxReceived);
+  EXPECT_EQ(l.cmd.stats().received_overflows, 3u);
+  EXPECT_EQ(l.cmd.stats().accepted, DetectorCommands::kMaxReceived + 3) << "the list changes no decision";
+}

@@ -23,6 +23,12 @@
 // the others (seen in the rig: right, up, down, up in 0.2 s), which would
 // make the vehicle dither instead of escape.
 //
+// Every received result that asks for an escape (a direction, or the
+// collision flag) is also kept, with what these checks made of it, in
+// received() until clear_received(): the flight controller turns them into
+// the FC's escape decisions (escape_decisions.hpp) once the sequencer has
+// run. Nothing here depends on that list.
+//
 // The link counts as alive while accepted results keep coming within
 // link_timeout_ms (heartbeats alone do not carry detections, so they do not
 // keep it alive). A partial frame left hanging for kIdleAbortUs is dropped
@@ -34,6 +40,7 @@
 #include "hal/clock.hpp"
 #include "hal/uart.hpp"
 #include "protocols/detector_link.hpp"
+#include "protocols/telemetry.hpp"
 
 namespace fc::command {
 
@@ -41,6 +48,21 @@ struct EscapeDemand {
   bool active = false;
   protocols::EscapeCommand command = protocols::EscapeCommand::none;
   math::Vec3 body_velocity_mps;  // body frame: x forward, y left, z up
+  // The latest result in the demand's own direction (it holds the demand).
+  uint32_t seq = 0;
+  uint64_t capture_time_us = 0;
+};
+
+// A received result that asked for an escape and what the link's checks made
+// of it: accepted into the demand in its direction, ignored_other_direction
+// (accepted, but the demand keeps an earlier direction), or one of the
+// link's rejections (ignored_duplicate, _stale_seq, _stale_age, _inconsistent).
+struct ReceivedEscape {
+  uint32_t seq = 0;
+  uint64_t capture_time_us = 0;
+  protocols::EscapeCommand command = protocols::EscapeCommand::none;
+  protocols::EscapeDecision link_decision = protocols::EscapeDecision::accepted;
+  hal::TimeUs received_us = 0;
 };
 
 struct CommandStats {
@@ -53,11 +75,15 @@ struct CommandStats {
   uint32_t direction_changes_ignored = 0;  // confirmations in another direction during an escape
   uint32_t link_timeouts = 0;   // times the link went silent
   uint32_t rx_overruns = 0;     // from the USART
+  uint32_t received_overflows = 0;  // escape results not kept in received() (list full)
 };
 
 class DetectorCommands {
  public:
   static constexpr hal::TimeUs kIdleAbortUs = 10000;  // > one 51-byte frame (4.4 ms) + one loop period
+  // At 11520 bytes/s a 2 ms cycle brings half a frame; 8 covers a burst a
+  // delayed link releases at once.
+  static constexpr size_t kMaxReceived = 8;
 
   explicit DetectorCommands(const Params& p) : p_(p) {}
 
@@ -77,9 +103,14 @@ class DetectorCommands {
   // Errors of every kind, for telemetry: CRC, and everything else rejected.
   uint32_t crc_errors() const;
   uint32_t framing_errors() const;
+  // The escape results received since the last clear_received(), in order.
+  const ReceivedEscape* received() const { return received_; }
+  size_t received_count() const { return received_count_; }
+  void clear_received() { received_count_ = 0; }
 
  private:
   void on_result(const protocols::LgmdResult& r, hal::TimeUs now_us);
+  void keep(const protocols::LgmdResult& r, protocols::EscapeDecision d, hal::TimeUs now_us);
 
   Params p_;
   protocols::DetectorLinkDecoder decoder_;
@@ -94,6 +125,8 @@ class DetectorCommands {
   hal::TimeUs last_byte_us_ = 0;
   hal::TimeUs hold_until_us_ = 0;
   uint16_t detector_status_ = 0;
+  ReceivedEscape received_[kMaxReceived] = {};
+  size_t received_count_ = 0;
 };
 
 }  // namespace fc::command

@@ -56,6 +56,10 @@ class FlightSequencer {
   Phase phase() const { return phase_; }
   // Escape demands that came while the sequencer ignored them (refractory time).
   uint32_t escapes_ignored() const { return escapes_ignored_; }
+  // What the last step() made, or would have made, of an escape demand:
+  // accepted (flown), or ignored_not_flying / _failsafe / _avoidance_off /
+  // _refractory. The same test that decides escape mode; for the FC's report.
+  protocols::EscapeDecision escape_gate() const { return gate_; }
   uint8_t leg_index() const { return leg_; }
   float leg_elapsed_s() const { return leg_elapsed_s_; }
 
@@ -80,6 +84,7 @@ class FlightSequencer {
   hal::TimeUs escapes_from_us_ = 0;  // refractory: escape demands before this are ignored
   bool ignoring_ = false;            // an escape demand is being ignored (refractory)
   uint32_t escapes_ignored_ = 0;
+  protocols::EscapeDecision gate_ = protocols::EscapeDecision::ignored_not_flying;
   float landed_for_s_ = 0.0f;
   bool arm_requested_ = false;
   bool avoidance_ = true;

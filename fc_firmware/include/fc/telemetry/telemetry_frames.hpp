@@ -1,8 +1,11 @@
 #pragma once
 // Telemetry to the ground station (protocols/telemetry.hpp): one frame per
-// nRF24L01 packet, the six messages in turn (attitude, position, motors,
-// status, lgmd, faults), so each goes out at telemetry_rate_hz / 6.
-// Every fault the FC counts appears in the faults or status message.
+// nRF24L01 packet, the seven messages in turn (attitude, position, motors,
+// status, lgmd, faults, escape_decision), so each goes out at
+// telemetry_rate_hz / 7. Until the FC has decided on an escape command there
+// is no escape_decision to send and its slot goes to the next message.
+// Every fault the FC counts appears in the faults or status message (the
+// escape decision log's lost entries as gaps in decision_index).
 #include <cstddef>
 #include <cstdint>
 
@@ -37,13 +40,19 @@ struct Snapshot {
   uint32_t bus_timeouts = 0;
   uint32_t control_overruns = 0;
   uint32_t escape_commands = 0;
+  // the escape decision log's entry for this packet, if next_is_escape_decision()
+  bool have_escape_decision = false;
+  protocols::EscapeDecisionTelemetry escape_decision;
 };
 
 class TelemetryCycle {
  public:
-  static constexpr uint8_t kMessages = 6;
+  static constexpr uint8_t kMessages = 7;
+  static constexpr uint8_t kEscapeDecisionSlot = 6;
   // Encodes the next message of the cycle into out; its length, 0 on error.
   size_t next(const Snapshot& s, uint8_t* out, size_t cap);
+  // The next message is the escape decision's: fill the snapshot's entry.
+  bool next_is_escape_decision() const { return index_ == kEscapeDecisionSlot; }
 
  private:
   uint8_t index_ = 0;
