@@ -30,11 +30,12 @@ void DetectorCommands::feed(const uint8_t* data, size_t n, hal::TimeUs now_us) {
 void DetectorCommands::keep(const protocols::LgmdResult& r, protocols::EscapeDecision d, hal::TimeUs now_us) {
   if (r.escape == EscapeCommand::none && !r.collision) return;  // no escape asked for
   if (received_count_ >= kMaxReceived) { ++stats_.received_overflows; return; }
-  received_[received_count_++] = {r.seq, r.capture_time_us, r.escape, d, now_us};
+  received_[received_count_++] = {r.seq, r.capture_time_us, r.escape, d, now_us, arrivals_ - 1u};
 }
 
 void DetectorCommands::on_result(const protocols::LgmdResult& r, hal::TimeUs now_us) {
   using protocols::EscapeDecision;
+  ++arrivals_;
   if (have_last_) {
     const auto ahead = static_cast<int32_t>(r.seq - last_.seq);
     if (ahead == 0) { ++stats_.duplicates; keep(r, EscapeDecision::ignored_duplicate, now_us); return; }

@@ -13,23 +13,25 @@ void EscapeDecisionLog::record(const ReceivedEscape* received, size_t count, Esc
     const bool link_rejected = d != EscapeDecision::accepted && d != EscapeDecision::ignored_other_direction;
     if (!link_rejected && gate != EscapeDecision::accepted) d = gate;
     if (d == EscapeDecision::accepted) accepted_now = true;
-    add(r.seq, r.capture_time_us, r.command, d, r.received_us);
+    add(r.seq, r.capture_time_us, r.command, d, r.received_us, r.arrival, true);
   }
   // The gate opened on a demand held from an earlier cycle (the refractory
   // time ended): that result is flown now.
   if (escaping && !was_escaping_ && !accepted_now && demand.active)
-    add(demand.seq, demand.capture_time_us, demand.command, EscapeDecision::accepted, now_us);
+    add(demand.seq, demand.capture_time_us, demand.command, EscapeDecision::accepted, now_us, last_arrival_, false);
   was_escaping_ = escaping;
 }
 
 void EscapeDecisionLog::add(uint32_t seq, uint64_t capture_time_us, protocols::EscapeCommand command,
-                            EscapeDecision decision, hal::TimeUs now_us) {
+                            EscapeDecision decision, hal::TimeUs now_us, uint32_t arrival, bool has_arrival) {
   ++stats_.decisions;
   if (decision == EscapeDecision::accepted) ++stats_.accepted;
+  if (has_arrival) last_arrival_ = arrival;
   if (count_ > 0) {
     EscapeDecisionEntry& last = entries_[(head_ + count_ - 1) % kEntries];
-    if (last.command == command && last.decision == decision) {
+    if (has_arrival && arrival == last.last_arrival + 1u && last.command == command && last.decision == decision) {
       last.last_seq = seq;
+      last.last_arrival = arrival;
       if (last.results < 0xFFFFFFFFu) ++last.results;
       last.sends = 0;  // changed: the ground station has not seen this yet
       return;
@@ -50,6 +52,7 @@ void EscapeDecisionLog::add(uint32_t seq, uint64_t capture_time_us, protocols::E
   e.capture_time_us = capture_time_us;
   e.results = 1;
   e.decided_us = now_us;
+  e.last_arrival = arrival;
   ++count_;
   ++stats_.entries;
 }

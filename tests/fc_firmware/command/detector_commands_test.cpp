@@ -231,6 +231,7 @@ TEST(DetectorCommands, EveryEscapeResultIsKeptWithWhatTheLinkMadeOfIt) {
     EXPECT_EQ(r.command, want[i].c) << i;
     EXPECT_EQ(r.link_decision, want[i].d) << i << ": " << protocols::to_string(r.link_decision);
     EXPECT_EQ(r.received_us, l.now) << i;
+    EXPECT_EQ(r.arrival, i + 1) << "one result (seq 1) arrived before the first kept";
   }
   // The demand remembers the latest result in its own direction (seq 3, not the turn at 4).
   EXPECT_EQ(l.cmd.demand().command, EscapeCommand::up);

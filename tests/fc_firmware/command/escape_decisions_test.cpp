@@ -16,9 +16,10 @@ using fc::command::ReceivedEscape;
 using protocols::EscapeCommand;
 using protocols::EscapeDecision;
 
+// A result that arrived right after the one with the seq before it.
 ReceivedEscape got(uint32_t seq, EscapeCommand c, EscapeDecision link = EscapeDecision::accepted,
                    uint64_t t_us = 1000000) {
-  return {seq, 5000u + seq, c, link, t_us};
+  return {seq, 5000u + seq, c, link, t_us, seq};
 }
 
 TEST(EscapeDecisionLog, TheLinksRejectionComesFirstThenTheSequencerThenTheDirection) {
@@ -74,6 +75,21 @@ TEST(EscapeDecisionLog, ConsecutiveResultsWithOneDecisionAreOneEntry) {
   EXPECT_EQ(log.entry(3).decision, EscapeDecision::ignored_stale_age);
   EXPECT_EQ(log.stats().decisions, 6u);
   EXPECT_EQ(log.stats().accepted, 4u);
+}
+
+// A result that asked for nothing in between (the detector's command ended
+// and came back) ends the entry: each entry is one stretch of the command.
+TEST(EscapeDecisionLog, AResultAskingForNothingInBetweenStartsTheNextEntry) {
+  EscapeDecisionLog log;
+  const EscapeDemand none{};
+  const ReceivedEscape a = got(10, EscapeCommand::up, EscapeDecision::accepted, 1000000);
+  const ReceivedEscape b = got(12, EscapeCommand::up, EscapeDecision::accepted, 1066000);  // 11 said nothing
+  log.record(&a, 1, EscapeDecision::accepted, none, true, 1000000);
+  log.record(&b, 1, EscapeDecision::accepted, none, true, 1066000);
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log.entry(0).last_seq, 10u);
+  EXPECT_EQ(log.entry(1).first_seq, 12u);
+  EXPECT_EQ(log.entry(1).decided_us, 1066000u) << "dated by its own first decision";
 }
 
 TEST(EscapeDecisionLog, AnEscapeThatStartsWhenTheGateOpensIsAcceptedForTheResultHoldingIt) {

@@ -63,6 +63,7 @@ struct ReceivedEscape {
   protocols::EscapeCommand command = protocols::EscapeCommand::none;
   protocols::EscapeDecision link_decision = protocols::EscapeDecision::accepted;
   hal::TimeUs received_us = 0;
+  uint32_t arrival = 0;  // results decoded before it (any kind): consecutive ones differ by 1
 };
 
 struct CommandStats {
@@ -127,6 +128,7 @@ class DetectorCommands {
   uint16_t detector_status_ = 0;
   ReceivedEscape received_[kMaxReceived] = {};
   size_t received_count_ = 0;
+  uint32_t arrivals_ = 0;  // results decoded so far
 };
 
 }  // namespace fc::command

@@ -17,9 +17,11 @@
 // through the refractory time and the gate opened) is entered as accepted,
 // for the result that holds the demand.
 //
-// Consecutive decisions with the same command and decision make one entry
-// (first and last seq, count); anything else starts the next one, with the
-// next decision_index. The last kEntries entries are kept; next() gives the
+// Consecutive results (one right after the other on the link, with no
+// result between them that asked for nothing) with the same command and
+// decision make one entry (first and last seq, count); anything else starts
+// the next one, with the next decision_index. So an entry is one stretch of
+// the detector's command as the FC saw it, dated by its first decision. The last kEntries entries are kept; next() gives the
 // one sent least often (the oldest of those), so every entry goes out again
 // and again while the log is quiet and a lost radio packet costs nothing. An
 // entry that grows counts as unsent again. An entry pushed out before it was
@@ -43,6 +45,7 @@ struct EscapeDecisionEntry {
   uint64_t capture_time_us = 0;  // of first_seq
   uint32_t results = 0;
   hal::TimeUs decided_us = 0;    // FC time of the first result's decision
+  uint32_t last_arrival = 0;     // ReceivedEscape::arrival of the last result
   uint8_t sends = 0;             // times next() gave it since it last changed (saturating)
 };
 
@@ -75,13 +78,14 @@ class EscapeDecisionLog {
 
  private:
   void add(uint32_t seq, uint64_t capture_time_us, protocols::EscapeCommand command,
-           protocols::EscapeDecision decision, hal::TimeUs now_us);
+           protocols::EscapeDecision decision, hal::TimeUs now_us, uint32_t arrival, bool has_arrival);
 
   EscapeDecisionEntry entries_[kEntries] = {};
   size_t head_ = 0;   // oldest
   size_t count_ = 0;
   uint16_t next_index_ = 0;
   bool was_escaping_ = false;
+  uint32_t last_arrival_ = 0;  // of the last result recorded
   EscapeDecisionStats stats_{};
 };
 
