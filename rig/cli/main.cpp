@@ -387,8 +387,13 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   std::printf("  collided: %s, min clearance %.3f m (%s), escapes:", out.collisions.empty() ? "no" : "yes",
               out.min_clearance_m, out.min_clearance_to.c_str());
   if (out.escapes.empty()) std::printf(" none");
-  for (const auto& e : out.escapes)
-    std::printf(" %s@%.2fs%s", protocols::to_string(e.command), e.t_s, e.acted ? "" : "(not acted on)");
+  for (const auto& e : out.escapes) {
+    // acted on: the FC reported it flew it; else the FC's reason, or no report at all
+    const std::string why = e.acted      ? ""
+                            : e.reported ? std::string("(not acted on: ") + protocols::to_string(e.fc_decision) + ")"
+                                         : "(unknown: no report received)";
+    std::printf(" %s@%.2fs%s", protocols::to_string(e.command), e.t_s, why.c_str());
+  }
   std::printf("\n  %.1f s simulated in %.1f s (%.1fx real time; physics %.2f s, render %.2f s, "
               "firmware quanta %.2f s [fc cpu %.2f s, detector cpu %.2f s], links+logs %.2f s)\n",
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,

@@ -76,7 +76,13 @@ TextPairs pairs(const YAML::Node& n) {
 std::vector<EscapeRecord> escapes(const YAML::Node& n) {
   std::vector<EscapeRecord> out;
   if (n && n.IsSequence())
-    for (const auto& e : n) out.push_back({number_text(e["t_s"], "0"), text(e["command"]), flag(e["acted"])});
+    for (const auto& e : n) {
+      const YAML::Node acted = e["acted"];
+      const std::string acted_text = acted && acted.IsScalar() && (acted.Scalar() == "true" || acted.Scalar() == "false")
+                                         ? acted.Scalar()
+                                         : "null";
+      out.push_back({number_text(e["t_s"], "0"), text(e["command"]), acted_text, text(e["fc_decision"])});
+    }
   return out;
 }
 
@@ -197,7 +203,7 @@ std::string summary_json(const Summary& s) {
          ", \"sim_time_s\": " + t.sim_time_s +
          ",\n     \"escapes\": " + json_list(t.escapes, [](const EscapeRecord& e) {
            return "{\"t_s\": " + e.t_s + ", \"command\": " + json_string(e.command) +
-                  ", \"acted\": " + (e.acted ? "true" : "false") + "}";
+                  ", \"acted\": " + e.acted + ", \"fc_decision\": " + json_string(e.fc_decision) + "}";
          }) +
          ",\n     \"faults_not_applied\": " + json_list(t.faults_not_applied, json_string) +
          ",\n     \"reasons\": " + json_list(t.reasons, json_string) +

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <utility>
 
 namespace rig::trial {
 
@@ -57,13 +59,33 @@ void ConsoleLog::finish() {
   line_.clear();
 }
 
-void EscapeJudge::update(const FcEstimate& fc, TimeUs t_us, std::vector<EscapeEvent>& escapes) {
-  if (fc.lgmd_reports == reports_seen_) return;
-  reports_seen_ = fc.lgmd_reports;
-  if (!fc.have_status || fc.status.mode != protocols::FlightMode::escape) return;
-  const double now_s = static_cast<double>(t_us) * 1e-6;
-  for (auto& e : escapes)
-    if (e.command == fc.lgmd.last_command && e.t_s <= now_s && now_s - e.t_s <= kEscapeActWindow_s) e.acted = true;
+void EscapeJudge::update(const FcEstimate& fc, TimeUs, std::vector<EscapeEvent>& escapes) {
+  if (fc.escape_decision_reports == reports_seen_ && escapes.size() == escapes_seen_) return;
+  reports_seen_ = fc.escape_decision_reports;
+  escapes_seen_ = escapes.size();
+  for (size_t i = 0; i < escapes.size(); ++i) {
+    EscapeEvent& e = escapes[i];
+    // The command's results: from its seq up to the next command's (serial
+    // arithmetic relative to its first seq; the last one is open-ended).
+    const bool last = i + 1 == escapes.size();
+    const int64_t end = last ? INT64_MAX : static_cast<int32_t>(escapes[i + 1].detector_seq - e.detector_seq);
+    e.reported = false;
+    e.acted = false;
+    for (const auto& [index, d] : fc.escape_decisions) {
+      if (d.command != e.command) continue;
+      int64_t lo = static_cast<int32_t>(d.first_seq - e.detector_seq);
+      int64_t hi = static_cast<int32_t>(d.last_seq - e.detector_seq);
+      if (lo > hi) std::swap(lo, hi);  // an entry of stale results can run backwards
+      if (hi < 0 || lo >= end) continue;
+      const uint32_t decided_ms = d.time_ms - d.decided_age_ms;
+      if (!e.reported || (!e.acted && d.decision == protocols::EscapeDecision::accepted)) {
+        e.fc_decision = d.decision;
+        e.fc_decided_ms = decided_ms;
+      }
+      e.reported = true;
+      if (d.decision == protocols::EscapeDecision::accepted) e.acted = true;
+    }
+  }
 }
 
 void TimelineRecorder::update(TimeUs t_us, const world::World& world, const FcEstimate& e,

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "rig/json/json_writer.hpp"
 
@@ -22,6 +25,22 @@ std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+// "ignored_not_flying 1, ignored_refractory 2": each reason the FC reported,
+// in the order they first appear, with how many escapes got it.
+std::string decision_tally(const std::vector<EscapeEvent>& escapes) {
+  std::vector<std::pair<std::string, int>> tally;
+  for (const auto& e : escapes) {
+    if (!e.reported) continue;  // counted apart: see judge()
+    const std::string why = fc_decision_text(e);
+    auto it = std::find_if(tally.begin(), tally.end(), [&](const auto& t) { return t.first == why; });
+    if (it == tally.end()) tally.emplace_back(why, 1);
+    else ++it->second;
+  }
+  std::string out;
+  for (const auto& [why, n] : tally) out += (out.empty() ? "" : ", ") + why + " " + std::to_string(n);
+  return out;
 }
 
 }  // namespace
@@ -52,14 +71,26 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   if (pass.min_clearance_m > 0 && o.min_clearance_m < pass.min_clearance_m)
     fail("clearance " + fixed(o.min_clearance_m, 3) + " m to " + o.min_clearance_to +
          " is below " + fixed(pass.min_clearance_m, 3) + " m");
+  // Acted on means the FC reported it flew the command (EscapeEvent). A
+  // command the FC never reported on is unknown: it cannot count as acted on,
+  // and the reason says so rather than blame the FC.
   const bool any_acted =
       std::any_of(o.escapes.begin(), o.escapes.end(), [](const EscapeEvent& e) { return e.acted; });
-  if (pass.escape_required && !any_acted)
-    fail(o.escapes.empty() ? "no escape command was issued"
-                           : "the FC acted on none of the detector's escape commands");
+  const auto unknown = static_cast<size_t>(
+      std::count_if(o.escapes.begin(), o.escapes.end(), [](const EscapeEvent& e) { return !e.reported; }));
+  if (pass.escape_required && !any_acted) {
+    if (o.escapes.empty())
+      fail("no escape command was issued");
+    else if (unknown > 0)
+      fail("the FC acted on none of the detector's escape commands it reported on (" +
+           (unknown < o.escapes.size() ? decision_tally(o.escapes) + "; " : std::string()) +
+           std::to_string(unknown) + " of " + std::to_string(o.escapes.size()) + " unknown: no report received)");
+    else
+      fail("the FC acted on none of the detector's escape commands (" + decision_tally(o.escapes) + ")");
+  }
   if (!pass.escape_allowed.empty()) {
     for (const auto& e : o.escapes) {
-      if (!e.acted) continue;  // sent while the FC was not flying or in its refractory time
+      if (!e.acted) continue;  // ignored by the FC (its reported reason), or unknown
       if (std::find(pass.escape_allowed.begin(), pass.escape_allowed.end(), e.command) ==
           pass.escape_allowed.end()) {
         fail(std::string("escape '") + protocols::to_string(e.command) + "' at t=" + fixed(e.t_s, 3) +
@@ -82,7 +113,9 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
                     .add("t_s", number(e.t_s, 4))
                     .add("command", string(protocols::to_string(e.command)))
                     .add("detector_seq", unsigned_integer(e.detector_seq))
-                    .add("acted", boolean(e.acted))
+                    .add("acted", e.reported ? boolean(e.acted) : null())
+                    .add("fc_decision", string(fc_decision_text(e)))
+                    .add("fc_decided_ms", e.reported ? unsigned_integer(e.fc_decided_ms) : null())
                     .value());
   Object counters;
   for (const auto& [name, count] : o.counters) counters.add(name, unsigned_integer(count));

@@ -26,7 +26,7 @@ TrialRecord record(size_t index, const std::string& result) {
   r.min_clearance_m = index % 2 ? "0.0350" : "0.2100";
   r.min_clearance_to = "pushed \"object\"";
   r.sim_time_s = "12.0000";
-  r.escapes = {{"9.4129", "right", true}};
+  r.escapes = {{"9.4129", "right", "true", "accepted"}, {"9.9000", "up", "null", "unknown (no report received)"}};
   r.counters = {{"telemetry_packets", "708"}, {"link_radio_chars_dropped", "0"}};
   if (result != "pass") r.reasons = {"collided with pushed-object at t=10.2 s\nsecond line"};
   if (index == 1) r.faults_not_applied = {"links.radio.faults.bit_error_rate"};

@@ -8,6 +8,11 @@ target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
 rig_warnings(rig_trial_faults_test)
 gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
 
+add_executable(rig_trial_observers_test observers_test.cpp)
+target_link_libraries(rig_trial_observers_test PRIVATE rig_trial GTest::gtest_main)
+rig_warnings(rig_trial_observers_test)
+gtest_discover_tests(rig_trial_observers_test PROPERTIES LABELS unit)
+
 add_executable(rig_motor_harness_test motor_harness_test.cpp)
 target_link_libraries(rig_motor_harness_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_motor_harness_test PRIVATE
@@ -87,6 +92,13 @@ add_test(NAME trial.radio_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/radio_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/radio_faults)
 set_tests_properties(trial.radio_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# The verdict's escapes from the FC's escape_decision telemetry; unknown
+# when the radio delivers none of it.
+add_test(NAME trial.escape_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/escape_report_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${PROJECT_SOURCE_DIR}/fixtures/scenarios ${CMAKE_CURRENT_BINARY_DIR}/escape_report)
+set_tests_properties(trial.escape_report PROPERTIES LABELS trial TIMEOUT 900)
 
 # Every sensor fault at its physical face, applied and counted in a whole trial.
 add_test(NAME trial.sensor_faults

@@ -10,9 +10,34 @@
 using rig::scenario::CollisionRule;
 using rig::scenario::PassCriteria;
 using rig::trial::judge;
+using rig::trial::EscapeEvent;
 using rig::trial::TrialOutcome;
+using protocols::EscapeDecision;
 
 namespace {
+
+// An escape the FC reported on: accepted (acted) or ignored for `why`.
+EscapeEvent reported(double t_s, protocols::EscapeCommand c, uint32_t seq, bool acted,
+                     EscapeDecision why = EscapeDecision::ignored_refractory) {
+  EscapeEvent e;
+  e.t_s = t_s;
+  e.command = c;
+  e.detector_seq = seq;
+  e.reported = true;
+  e.acted = acted;
+  e.fc_decision = acted ? EscapeDecision::accepted : why;
+  e.fc_decided_ms = static_cast<uint32_t>(t_s * 1000.0) + 40;
+  return e;
+}
+
+// An escape no report of the FC's covers.
+EscapeEvent unreported(double t_s, protocols::EscapeCommand c, uint32_t seq) {
+  EscapeEvent e;
+  e.t_s = t_s;
+  e.command = c;
+  e.detector_seq = seq;
+  return e;
+}
 
 TrialOutcome clean_run() {
   TrialOutcome o;
@@ -51,8 +76,8 @@ TEST(Verdict, CollisionFailsUnlessRequiredOrIgnored) {
 
 TEST(Verdict, EscapeTowardTheThreatFails) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, protocols::EscapeCommand::right, 120, true});
-  o.escapes.push_back({5.0, protocols::EscapeCommand::left, 150, true});
+  o.escapes.push_back(reported(4.0, protocols::EscapeCommand::right, 120, true));
+  o.escapes.push_back(reported(5.0, protocols::EscapeCommand::left, 150, true));
   PassCriteria p;
   p.escape_allowed = {protocols::EscapeCommand::right};
   const auto v = judge(p, o);
@@ -65,18 +90,46 @@ TEST(Verdict, EscapeTowardTheThreatFails) {
 // the commands it acted on are judged, and one of them must exist.
 TEST(Verdict, OnlyEscapesTheFcActedOnAreJudged) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({3.2, protocols::EscapeCommand::up, 90, false});  // during take-off
-  o.escapes.push_back({9.0, protocols::EscapeCommand::right, 270, true});
+  o.escapes.push_back(reported(3.2, protocols::EscapeCommand::up, 90, false, EscapeDecision::ignored_not_flying));
+  o.escapes.push_back(reported(9.0, protocols::EscapeCommand::right, 270, true));
   PassCriteria p;
   p.escape_required = true;
   p.escape_allowed = {protocols::EscapeCommand::right};
   EXPECT_TRUE(judge(p, o).passed);
 
   o.escapes[1].acted = false;
+  o.escapes[1].fc_decision = EscapeDecision::ignored_refractory;
   const auto v = judge(p, o);
   EXPECT_FALSE(v.passed);
   ASSERT_EQ(v.reasons.size(), 1u);
   EXPECT_NE(v.reasons[0].find("acted on none"), std::string::npos) << v.reasons[0];
+  EXPECT_NE(v.reasons[0].find("(ignored_not_flying 1, ignored_refractory 1)"), std::string::npos) << v.reasons[0];
+}
+
+// An escape the FC never reported on (its telemetry lost on the radio, or
+// the command lost on the link) is unknown: never acted on, not judged
+// against escape_allowed, and a required escape fails naming the unknowns.
+TEST(Verdict, EscapesWithNoReportAreUnknownNotActedOn) {
+  TrialOutcome o = clean_run();
+  o.escapes.push_back(unreported(4.0, protocols::EscapeCommand::left, 120));
+  PassCriteria p;
+  p.escape_allowed = {protocols::EscapeCommand::right};
+  EXPECT_TRUE(judge(p, o).passed) << "an unknown escape is not judged toward the threat";
+  p.escape_required = true;
+  auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_NE(v.reasons[0].find("1 of 1 unknown: no report received"), std::string::npos) << v.reasons[0];
+  o.escapes.push_back(reported(5.0, protocols::EscapeCommand::right, 150, true));
+  EXPECT_TRUE(judge(p, o).passed);
+
+  const std::string j = rig::trial::verdict_json(judge(p, o), o);
+  for (const char* key : {"{\"t_s\": 4.0000, \"command\": \"left\", \"detector_seq\": 120, \"acted\": null, "
+                          "\"fc_decision\": \"unknown (no report received)\", \"fc_decided_ms\": null}",
+                          "{\"t_s\": 5.0000, \"command\": \"right\", \"detector_seq\": 150, \"acted\": true, "
+                          "\"fc_decision\": \"accepted\", \"fc_decided_ms\": 5040}"}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
+  }
 }
 
 TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
@@ -95,13 +148,14 @@ TEST(Verdict, MissingEscapeClearanceFirmwareAndEarlyStopAllListed) {
 
 TEST(Verdict, JsonCarriesTheRequiredFields) {
   TrialOutcome o = clean_run();
-  o.escapes.push_back({4.0, protocols::EscapeCommand::right, 120, true});
+  o.escapes.push_back(reported(4.0, protocols::EscapeCommand::right, 120, true));
   o.firmware_failure = "say \"hi\"";
   const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
   for (const char* key : {"\"result\": \"fail\"", "\"collided\": false",
                           "\"min_clearance_m\": 0.4000", "\"sim_time_s\": 10.0000",
                           "\"wall_time_s\": 0.500", "\"real_time_factor\": 20.00",
-                          "{\"t_s\": 4.0000, \"command\": \"right\", \"detector_seq\": 120, \"acted\": true}",
+                          "{\"t_s\": 4.0000, \"command\": \"right\", \"detector_seq\": 120, \"acted\": true, "
+                          "\"fc_decision\": \"accepted\", \"fc_decided_ms\": 4040}",
                           "say \\\"hi\\\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
   }

@@ -20,7 +20,8 @@ namespace rig::campaign {
 struct EscapeRecord {
   std::string t_s;  // as in the verdict
   std::string command;
-  bool acted = false;
+  std::string acted = "false";  // as in the verdict: true, false, or null (no report from the FC)
+  std::string fc_decision;      // the FC's reported decision, or "unknown (no report received)"
 };
 
 using TextPairs = std::vector<std::pair<std::string, std::string>>;

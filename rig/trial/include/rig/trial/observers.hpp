@@ -4,7 +4,7 @@
 //   DetectorTap      the detector's output as sent (before the link's
 //                    faults): the latest C-LGMD result and the escape commands
 //   ConsoleLog       the FC's console, one time-stamped line per line
-//   EscapeJudge      which escape commands the FC acted on (its telemetry)
+//   EscapeJudge      what the FC decided about each escape command (its telemetry)
 //   TimelineRecorder one timeline row per period (timeline.hpp)
 #include <cstdint>
 #include <ostream>
@@ -55,13 +55,14 @@ class ConsoleLog {
 
 class EscapeJudge {
  public:
-  // An escape was acted on when the FC, in escape mode, reports flying that
-  // very command (it keeps the first direction of an episode), within
-  // kEscapeActWindow_s of it. Looks at each new lgmd telemetry report once.
+  // Each escape's decision from the FC's own reports (FcEstimate::
+  // escape_decisions; see EscapeEvent). Re-judges every escape whenever a
+  // new report has arrived, so the outcome is current whenever the loop stops.
   void update(const FcEstimate& fc, TimeUs t_us, std::vector<EscapeEvent>& escapes);
 
  private:
   uint64_t reports_seen_ = 0;
+  size_t escapes_seen_ = 0;
 };
 
 class TimelineRecorder {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "protocols/escape_command.hpp"
+#include "protocols/telemetry.hpp"
 
 namespace rig::trial {
 
@@ -12,15 +13,25 @@ struct EscapeEvent {
   double t_s = 0;          // simulated time the rig decoded the command's first frame
   protocols::EscapeCommand command = protocols::EscapeCommand::none;
   uint32_t detector_seq = 0;
-  // The FC acted on it: within kEscapeActWindow_s after the command its
-  // telemetry reported escape mode, flying this command (the FC keeps the
-  // first direction of an escape, so later turns are listed, not flown). The FC ignores escapes outside its
-  // flying phases (take-off, landing) and in its refractory time, so only
-  // these are judged against pass.escape_allowed.
+  // What the FC reported it did with this command (its escape_decision
+  // telemetry, protocols/telemetry.hpp), matched by detector seq: an entry
+  // of the same command whose seq range overlaps this command's results
+  // (detector_seq up to the detector's next command). reported is false
+  // when no such report arrived: the FC never got the command, or its
+  // report was lost on the radio ("unknown (no report received)").
+  bool reported = false;
+  // The FC flew it: a report says accepted. Judged against
+  // pass.escape_allowed; only these count for pass.escape_required.
   bool acted = false;
+  // accepted if any report says so, else the first report's reason.
+  protocols::EscapeDecision fc_decision = protocols::EscapeDecision::accepted;
+  uint32_t fc_decided_ms = 0;  // the FC's clock when it made that decision
 };
 
-inline constexpr double kEscapeActWindow_s = 0.5;
+// The text the verdict and the console give for an escape's decision.
+inline const char* fc_decision_text(const EscapeEvent& e) {
+  return e.reported ? protocols::to_string(e.fc_decision) : "unknown (no report received)";
+}
 
 struct CollisionEvent {
   double t_s = 0;

@@ -6,7 +6,7 @@
 //   link_to_fc   the detector -> FC bytes the link model delivers by t + q
 //   run_firmware both firmwares run the quantum at once (Lockstep)
 //   take_outputs the detector's bytes into the link model, the FC's console,
-//                its telemetry, escapes acted on
+//                its telemetry, the FC's decision on each escape
 //   grant_ahead  the detector's next quantum, when it needs nothing new
 //   step_world   physics to t + q, the FC's PWM changes at their steps
 //   observe      collisions (they bring the stop forward), the timeline
