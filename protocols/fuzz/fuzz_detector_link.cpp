@@ -1,4 +1,4 @@
-// Fuzzes the FC's detector-link stream decoder with arbitrary bytes.
+// Fuzzes the detector-link stream decoder (the FC's and the detector's) with arbitrary bytes.
 // Properties: no crash or UB; every delivered message re-encodes to a valid
 // frame that decodes to the same bytes; the counters add up.
 #include <cstddef>
@@ -35,9 +35,37 @@ void check_heartbeat(const Heartbeat& h) {
   FUZZ_CHECK(back.uptime_us == h.uptime_us && back.frames_dropped == h.frames_dropped);
 }
 
+void check_param_set(const LgmdParamSet& s) {
+  uint8_t a[kDetectorLinkMaxFrameBytes];
+  const size_t n = encode_lgmd_param_set(s, a, sizeof a);
+  FUZZ_CHECK(n == kLgmdParamSetFrameBytes);
+  RawFrame f;
+  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
+  LgmdParamSet back;
+  FUZZ_CHECK(decode_lgmd_param_set_payload(f.payload, f.length, back));
+  uint8_t b[kDetectorLinkMaxFrameBytes];
+  FUZZ_CHECK(encode_lgmd_param_set(back, b, sizeof b) == n);
+  for (size_t i = 0; i < n; ++i) FUZZ_CHECK(a[i] == b[i]);
+  FUZZ_CHECK(lgmd_param_set_crc(back) == lgmd_param_set_crc(s));
+}
+
+void check_param_ack(const LgmdParamAck& ack) {
+  uint8_t a[kDetectorLinkMaxFrameBytes];
+  const size_t n = encode_lgmd_param_ack(ack, a, sizeof a);
+  FUZZ_CHECK(n == kLgmdParamAckFrameBytes);
+  RawFrame f;
+  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
+  LgmdParamAck back;
+  FUZZ_CHECK(decode_lgmd_param_ack_payload(f.payload, f.length, back));
+  FUZZ_CHECK(back.seq == ack.seq && back.result == ack.result && back.field == ack.field &&
+             back.params_crc == ack.params_crc && back.applied_seq == ack.applied_seq);
+}
+
 bool take(DetectorLinkDecoder& d, DetectorLinkDecoder::Event e) {
   if (e == DetectorLinkDecoder::Event::lgmd_result) check_result(d.lgmd_result());
   if (e == DetectorLinkDecoder::Event::heartbeat) check_heartbeat(d.heartbeat());
+  if (e == DetectorLinkDecoder::Event::lgmd_param_set) check_param_set(d.param_set());
+  if (e == DetectorLinkDecoder::Event::lgmd_param_ack) check_param_ack(d.param_ack());
   return e != DetectorLinkDecoder::Event::none;
 }
 
@@ -50,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       while (take(d, d.poll())) {
       }
   const DetectorLinkStats s = d.stats();
-  FUZZ_CHECK(s.framing.frames_ok == s.lgmd_results + s.heartbeats + s.bad_field);
+  FUZZ_CHECK(s.framing.frames_ok == s.lgmd_results + s.heartbeats + s.param_sets + s.param_acks + s.bad_field);
 
   // The framing layer loses no byte: each is in a frame, dropped as garbage,
   // or still pending.

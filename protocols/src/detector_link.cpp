@@ -1,6 +1,7 @@
 #include "protocols/detector_link.hpp"
 
 #include "protocols/byte_io.hpp"
+#include "protocols/crc16.hpp"
 
 namespace protocols {
 
@@ -10,17 +11,98 @@ int detector_payload_length(uint8_t id) {
   switch (static_cast<DetectorMessageId>(id)) {
     case DetectorMessageId::lgmd_result: return static_cast<int>(kLgmdResultPayloadBytes);
     case DetectorMessageId::heartbeat: return static_cast<int>(kHeartbeatPayloadBytes);
+    case DetectorMessageId::lgmd_param_set: return static_cast<int>(kLgmdParamSetPayloadBytes);
+    case DetectorMessageId::lgmd_param_ack: return static_cast<int>(kLgmdParamAckPayloadBytes);
   }
   return -1;
 }
 
 constexpr FramingSpec kDetectorFraming{kDetectorLinkSync0, kDetectorLinkSync1, kDetectorLinkVersion,
-                                       static_cast<uint8_t>(kLgmdResultPayloadBytes),
+                                       static_cast<uint8_t>(kLgmdParamSetPayloadBytes),
                                        &detector_payload_length};
 
 }  // namespace
 
 const FramingSpec& detector_link_framing() { return kDetectorFraming; }
+
+const char* to_string(ParamAckResult r) {
+  switch (r) {
+    case ParamAckResult::accepted: return "accepted";
+    case ParamAckResult::out_of_range: return "out_of_range";
+    case ParamAckResult::bad_layout: return "bad_layout";
+    case ParamAckResult::model_refused: return "model_refused";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void put_param_set(const LgmdParamSet& s, uint8_t* p) {
+  using namespace bytes;
+  put_u32(p + 0, s.seq);
+  put_u8(p + 4, s.layout);
+  put_u8(p + 5, s.normalisation);
+  put_u8(p + 6, s.selectivity);
+  put_u8(p + 7, s.escape_policy);
+  put_u8(p + 8, s.n_sp);
+  put_u8(p + 9, s.rise_window);
+  for (size_t i = 0; i < kLgmdParamFloatCount; ++i) put_f32(p + 10 + 4 * i, s.floats[i]);
+}
+
+}  // namespace
+
+uint16_t lgmd_param_set_crc(const LgmdParamSet& s) {
+  uint8_t p[kLgmdParamSetPayloadBytes];
+  put_param_set(s, p);
+  return crc16(p + 4, sizeof p - 4);
+}
+
+size_t encode_lgmd_param_set(const LgmdParamSet& s, uint8_t* out, size_t cap) {
+  uint8_t p[kLgmdParamSetPayloadBytes];
+  put_param_set(s, p);
+  return encode_frame(kDetectorFraming, static_cast<uint8_t>(DetectorMessageId::lgmd_param_set), p,
+                      sizeof p, out, cap);
+}
+
+size_t encode_lgmd_param_ack(const LgmdParamAck& a, uint8_t* out, size_t cap) {
+  using namespace bytes;
+  if (!is_valid(a.result)) return 0;
+  uint8_t p[kLgmdParamAckPayloadBytes];
+  put_u32(p + 0, a.seq);
+  put_u8(p + 4, static_cast<uint8_t>(a.result));
+  put_u8(p + 5, a.field);
+  put_u16(p + 6, a.params_crc);
+  put_u32(p + 8, a.applied_seq);
+  return encode_frame(kDetectorFraming, static_cast<uint8_t>(DetectorMessageId::lgmd_param_ack), p,
+                      sizeof p, out, cap);
+}
+
+bool decode_lgmd_param_set_payload(const uint8_t* p, size_t n, LgmdParamSet& out) {
+  using namespace bytes;
+  if (n != kLgmdParamSetPayloadBytes) return false;
+  out.seq = get_u32(p + 0);
+  out.layout = get_u8(p + 4);
+  out.normalisation = get_u8(p + 5);
+  out.selectivity = get_u8(p + 6);
+  out.escape_policy = get_u8(p + 7);
+  out.n_sp = get_u8(p + 8);
+  out.rise_window = get_u8(p + 9);
+  for (size_t i = 0; i < kLgmdParamFloatCount; ++i) out.floats[i] = get_f32(p + 10 + 4 * i);
+  return true;
+}
+
+bool decode_lgmd_param_ack_payload(const uint8_t* p, size_t n, LgmdParamAck& out) {
+  using namespace bytes;
+  if (n != kLgmdParamAckPayloadBytes) return false;
+  const auto result = static_cast<ParamAckResult>(get_u8(p + 4));
+  if (!is_valid(result)) return false;
+  out.seq = get_u32(p + 0);
+  out.result = result;
+  out.field = get_u8(p + 5);
+  out.params_crc = get_u16(p + 6);
+  out.applied_seq = get_u32(p + 8);
+  return true;
+}
 
 size_t encode_lgmd_result(const LgmdResult& r, uint8_t* out, size_t cap) {
   using namespace bytes;
@@ -118,6 +200,18 @@ DetectorLinkDecoder::Event DetectorLinkDecoder::take(bool complete) {
         return Event::heartbeat;
       }
       break;
+    case DetectorMessageId::lgmd_param_set:
+      if (decode_lgmd_param_set_payload(f.payload, f.length, param_set_)) {
+        ++param_sets_;
+        return Event::lgmd_param_set;
+      }
+      break;
+    case DetectorMessageId::lgmd_param_ack:
+      if (decode_lgmd_param_ack_payload(f.payload, f.length, param_ack_)) {
+        ++param_acks_;
+        return Event::lgmd_param_ack;
+      }
+      break;
   }
   ++bad_field_;
   return Event::none;
@@ -128,6 +222,8 @@ DetectorLinkStats DetectorLinkDecoder::stats() const {
   s.framing = decoder_.stats();
   s.lgmd_results = lgmd_results_;
   s.heartbeats = heartbeats_;
+  s.param_sets = param_sets_;
+  s.param_acks = param_acks_;
   s.bad_field = bad_field_;
   return s;
 }

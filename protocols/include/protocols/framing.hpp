@@ -26,7 +26,7 @@ namespace protocols {
 constexpr size_t kFrameHeaderBytes = 5;
 constexpr size_t kFrameCrcBytes = 2;
 constexpr size_t kFrameOverheadBytes = kFrameHeaderBytes + kFrameCrcBytes;
-constexpr size_t kFrameMaxPayload = 64;
+constexpr size_t kFrameMaxPayload = 80;  // the largest: the detector link's LgmdParamSet (70)
 constexpr size_t kFrameMaxBytes = kFrameOverheadBytes + kFrameMaxPayload;
 
 constexpr size_t frame_bytes(size_t payload_bytes) { return kFrameOverheadBytes + payload_bytes; }

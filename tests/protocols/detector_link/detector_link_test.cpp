@@ -234,4 +234,160 @@ TEST(DetectorLink, LinkBudgetAt115200Baud8N1) {
   EXPECT_LT(bytes_per_s / capacity, 0.25);
 }
 
+// --- parameter set and acknowledgement -----------------------------------
+
+LgmdParamSet basic_param_set() {
+  LgmdParamSet s;
+  s.seq = 7;
+  s.layout = 1;
+  s.normalisation = 0;
+  s.selectivity = 2;
+  s.escape_policy = 0;
+  s.n_sp = 4;
+  s.rise_window = 4;
+  const float v[] = {0.3f, 4.0f, 0.01f, 0.5f, 15.0f, 10.0f, 0.5f, 4.0f, 30.0f, 1.2f, 0.3f, 0.1f, 1.2f, 0.5f, 30.0f};
+  for (size_t i = 0; i < kLgmdParamFloatCount; ++i) s.floats[i] = v[i];
+  return s;
+}
+
+LgmdParamAck accepted_ack() {
+  LgmdParamAck a;
+  a.seq = 7;
+  a.result = ParamAckResult::accepted;
+  a.field = param_field::none;
+  a.params_crc = lgmd_param_set_crc(basic_param_set());
+  a.applied_seq = 7;
+  return a;
+}
+
+std::vector<uint8_t> encode(const LgmdParamSet& s) {
+  std::vector<uint8_t> out(kDetectorLinkMaxFrameBytes);
+  out.resize(encode_lgmd_param_set(s, out.data(), out.size()));
+  return out;
+}
+
+std::vector<uint8_t> encode(const LgmdParamAck& a) {
+  std::vector<uint8_t> out(kDetectorLinkMaxFrameBytes);
+  out.resize(encode_lgmd_param_ack(a, out.data(), out.size()));
+  return out;
+}
+
+void expect_same_bits(const LgmdParamSet& a, const LgmdParamSet& b) {
+  EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.layout, b.layout);
+  EXPECT_EQ(a.normalisation, b.normalisation);
+  EXPECT_EQ(a.selectivity, b.selectivity);
+  EXPECT_EQ(a.escape_policy, b.escape_policy);
+  EXPECT_EQ(a.n_sp, b.n_sp);
+  EXPECT_EQ(a.rise_window, b.rise_window);
+  for (size_t i = 0; i < kLgmdParamFloatCount; ++i)
+    EXPECT_EQ(std::bit_cast<uint32_t>(a.floats[i]), std::bit_cast<uint32_t>(b.floats[i])) << kLgmdParamFloatNames[i];
+}
+
+TEST(DetectorLinkParams, EncodersMatchGoldenVectors) {
+  const auto golden = golden::load_hex("detector_link.hex");
+  EXPECT_EQ(encode(basic_param_set()), golden::get(golden, "lgmd_param_set_basic"));
+  EXPECT_EQ(encode(accepted_ack()), golden::get(golden, "lgmd_param_ack_accepted"));
+  LgmdParamAck rejected = accepted_ack();
+  rejected.seq = 8;
+  rejected.result = ParamAckResult::out_of_range;
+  rejected.field = param_field::first_float + 7;  // c2
+  EXPECT_EQ(encode(rejected), golden::get(golden, "lgmd_param_ack_rejected"));
+}
+
+TEST(DetectorLinkParams, DecoderReadsGoldenVectorsBitExact) {
+  const auto golden = golden::load_hex("detector_link.hex");
+  DetectorLinkDecoder d;
+  std::vector<DetectorLinkDecoder::Event> events;
+  for (const char* name : {"lgmd_param_set_basic", "lgmd_param_ack_rejected"})
+    for (uint8_t b : golden::get(golden, name))
+      if (const auto e = d.push(b); e != DetectorLinkDecoder::Event::none) events.push_back(e);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0], DetectorLinkDecoder::Event::lgmd_param_set);
+  EXPECT_EQ(events[1], DetectorLinkDecoder::Event::lgmd_param_ack);
+  expect_same_bits(d.param_set(), basic_param_set());
+  EXPECT_EQ(d.param_ack().seq, 8u);
+  EXPECT_EQ(d.param_ack().result, ParamAckResult::out_of_range);
+  EXPECT_EQ(d.param_ack().field, 13);
+  EXPECT_EQ(d.param_ack().params_crc, lgmd_param_set_crc(basic_param_set()));
+  EXPECT_EQ(d.param_ack().applied_seq, 7u);
+  EXPECT_EQ(d.stats().param_sets, 1u);
+  EXPECT_EQ(d.stats().param_acks, 1u);
+}
+
+TEST(DetectorLinkParams, FloatsTravelBitForBitAndTheCrcSeesEveryBit) {
+  LgmdParamSet s = basic_param_set();
+  s.floats[0] = std::bit_cast<float>(0x7FC00001u);  // NaN payload: the detector refuses it, the wire keeps it
+  s.floats[1] = -0.0f;
+  s.floats[2] = std::bit_cast<float>(0x00000001u);
+  s.floats[14] = std::numeric_limits<float>::infinity();
+  s.seq = 0xFFFFFFFFu;
+  s.layout = 0xEE;
+  s.selectivity = 0xFF;
+  DetectorLinkDecoder d;
+  DetectorLinkDecoder::Event last = DetectorLinkDecoder::Event::none;
+  for (uint8_t b : encode(s)) last = d.push(b);
+  ASSERT_EQ(last, DetectorLinkDecoder::Event::lgmd_param_set);
+  expect_same_bits(d.param_set(), s);
+  // The CRC leaves seq out and covers every parameter bit.
+  LgmdParamSet other_seq = basic_param_set();
+  other_seq.seq = 99;
+  EXPECT_EQ(lgmd_param_set_crc(other_seq), lgmd_param_set_crc(basic_param_set()));
+  for (size_t i = 0; i < kLgmdParamFloatCount; ++i) {
+    LgmdParamSet t = basic_param_set();
+    t.floats[i] = std::bit_cast<float>(std::bit_cast<uint32_t>(t.floats[i]) ^ 1u);
+    EXPECT_NE(lgmd_param_set_crc(t), lgmd_param_set_crc(basic_param_set())) << kLgmdParamFloatNames[i];
+  }
+}
+
+TEST(DetectorLinkParams, CorruptedFramesAreCountedNotDelivered) {
+  const auto good = encode(basic_param_set());
+  ASSERT_EQ(good.size(), kLgmdParamSetFrameBytes);
+  std::vector<uint8_t> stream;
+  for (size_t bit = 0; bit < 8 * (good.size() - 2); bit += 37) {  // single bit flips after the sync bytes
+    auto bad = good;
+    bad[2 + bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    stream.insert(stream.end(), bad.begin(), bad.end());
+  }
+  auto cut = good;
+  cut.resize(40);  // a set cut short, then a whole one
+  stream.insert(stream.end(), cut.begin(), cut.end());
+  stream.insert(stream.end(), good.begin(), good.end());
+  DetectorLinkDecoder d;
+  int sets = 0;
+  for (uint8_t b : stream)
+    for (auto e = d.push(b); e != DetectorLinkDecoder::Event::none; e = d.poll())
+      sets += e == DetectorLinkDecoder::Event::lgmd_param_set;
+  EXPECT_EQ(sets, 1);
+  expect_same_bits(d.param_set(), basic_param_set());
+  const auto s = d.stats();
+  EXPECT_EQ(s.param_sets, 1u);
+  EXPECT_GT(s.framing.bad_crc + s.framing.bad_length + s.framing.unknown_id + s.framing.bad_version, 0u);
+  EXPECT_EQ(s.framing.truncated, 1u);
+}
+
+TEST(DetectorLinkParams, AnAckWithAnUndefinedResultIsABadField) {
+  const auto good = encode(accepted_ack());
+  DetectorLinkDecoder d;
+  for (uint8_t b : with_payload_byte(good, 4, 4)) EXPECT_EQ(d.push(b), DetectorLinkDecoder::Event::none);
+  EXPECT_EQ(d.stats().bad_field, 1u);
+  EXPECT_EQ(d.stats().param_acks, 0u);
+  LgmdParamAck bad = accepted_ack();
+  bad.result = static_cast<ParamAckResult>(9);
+  uint8_t out[kDetectorLinkMaxFrameBytes];
+  EXPECT_EQ(encode_lgmd_param_ack(bad, out, sizeof out), 0u);
+  EXPECT_EQ(encode_lgmd_param_set(basic_param_set(), out, kLgmdParamSetFrameBytes - 1), 0u);
+  EXPECT_EQ(encode_lgmd_param_ack(accepted_ack(), out, kLgmdParamAckFrameBytes - 1), 0u);
+}
+
+TEST(DetectorLinkParams, LinkBudgetWithParameterTraffic) {
+  const double capacity = 115200.0 / 10.0;
+  // A set occupies the FC -> detector line for 6.68 ms; an ack the other way 1.65 ms.
+  EXPECT_NEAR(kLgmdParamSetFrameBytes / capacity * 1000.0, 6.684, 0.001);
+  EXPECT_NEAR(kLgmdParamAckFrameBytes / capacity * 1000.0, 1.649, 0.001);
+  const double with_acks = 30.0 * kLgmdResultFrameBytes + kHeartbeatFrameBytes + kLgmdParamAckFrameBytes;
+  EXPECT_NEAR(with_acks, 1582.0, 1e-9);
+  EXPECT_LT(with_acks / capacity, 0.25);
+}
+
 }  // namespace
