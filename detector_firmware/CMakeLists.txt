@@ -7,6 +7,7 @@ add_library(detector_core STATIC
   src/ov7670_setup.cpp
   src/luma_downsample.cpp
   src/tx_queue.cpp
+  src/param_message.cpp
   src/detector.cpp)
 target_include_directories(detector_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(detector_core PUBLIC lgmd hal protocols)

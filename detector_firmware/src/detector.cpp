@@ -18,6 +18,8 @@ DetectorInit Detector::init() {
   if (!downsampler_.configure(kCameraWidth, kCameraHeight, params_.model_width,
                               params_.model_height))
     return DetectorInit::bad_params;
+  applied_seq_ = 0;
+  applied_crc_ = protocols::lgmd_param_set_crc(to_param_set(params_.model, 0));
   const hal::TimeUs now = board_.clock().now_us();
   next_heartbeat_us_ = now + params_.heartbeat_us;
   next_setup_us_ = now;
@@ -60,6 +62,53 @@ void Detector::queue(const uint8_t* frame, size_t n) {
     ++stats_.link_tx_dropped;
     tx_overflow_since_heartbeat_ = true;
   }
+}
+
+void Detector::receive() {
+  using Event = protocols::DetectorLinkDecoder::Event;
+  uint8_t buf[64];
+  for (size_t n = link_->read(buf, sizeof buf); n > 0; n = link_->read(buf, sizeof buf)) {
+    for (size_t i = 0; i < n; ++i) {
+      // Anything but a parameter set is counted by the decoder and ignored:
+      // nothing else is meant for the detector.
+      for (Event e = rx_.push(buf[i]); e != Event::none; e = rx_.poll())
+        if (e == Event::lgmd_param_set) on_param_set(rx_.param_set());
+    }
+  }
+}
+
+void Detector::on_param_set(const protocols::LgmdParamSet& set) {
+  ++stats_.param_sets_received;
+  protocols::LgmdParamAck ack;
+  ack.seq = set.seq;
+  const uint16_t crc = protocols::lgmd_param_set_crc(set);
+  if (set.seq == applied_seq_ && crc == applied_crc_ && set.seq != 0) {
+    ack.result = protocols::ParamAckResult::accepted;  // a retry: in force already, no reset
+  } else {
+    lgmd::Params next;
+    const ParamCheck check = from_param_set(set, params_.model, next);
+    ack.result = check.result;
+    ack.field = check.field;
+    if (check.result == protocols::ParamAckResult::accepted) {
+      if (model_.configure(next, params_.model_width, params_.model_height)) {
+        params_.model = next;
+        applied_seq_ = set.seq;
+        applied_crc_ = crc;
+        ++stats_.param_sets_applied;
+      } else {
+        // Unreachable while check_params() is the model's whole check; kept
+        // so that the board never runs unconfigured.
+        (void)model_.configure(params_.model, params_.model_width, params_.model_height);
+        ack.result = protocols::ParamAckResult::model_refused;
+      }
+    }
+    if (ack.result != protocols::ParamAckResult::accepted) ++stats_.param_sets_rejected;
+  }
+  ack.params_crc = applied_crc_;
+  ack.applied_seq = applied_seq_;
+  uint8_t buf[protocols::kLgmdParamAckFrameBytes];
+  queue(buf, protocols::encode_lgmd_param_ack(ack, buf, sizeof buf));
+  ++stats_.param_acks_sent;
 }
 
 void Detector::send_heartbeat() {
@@ -125,6 +174,7 @@ void Detector::process_frame(const hal::FrameView& frame) {
 
 void Detector::step() {
   hal::Clock& clock = board_.clock();
+  if (link_ != nullptr) receive();  // parameters first: between frames
   if (!camera_ready_ && sccb_ != nullptr && camera_ != nullptr && clock.now_us() >= next_setup_us_)
     setup_camera();
 

@@ -7,6 +7,17 @@
 //   frame    newest complete frame -> Y (in place) -> box down-sampling to the
 //            model size (luma_downsample.hpp) -> lgmd::Model -> one LgmdResult
 //            frame on USART1 (protocols/detector_link.hpp).
+//   params   an LgmdParamSet on the link's RX (protocols/detector_link.hpp)
+//            is checked with lgmd::check_params() (param_message.hpp) and,
+//            when in range, applied at the top of the next step(), so always
+//            between two frames, never inside one. Applying reconfigures the
+//            model, which resets its state (the next frame is a first frame:
+//            P_0 = 0, no spike history): a history built under other
+//            thresholds, windows or normalisation would mix two models in
+//            one decision. The same set again (equal seq and parameters: a
+//            sender's retry after a lost ack) is acknowledged without a
+//            reset. A rejected set leaves the parameters in force untouched.
+//            Every set gets one LgmdParamAck, queued like a result.
 //   watch    no frame for stall_after_us: status camera_stalled (a heartbeat
 //            goes out at once); after camera_retry_us the camera is set up again.
 //   time     processing_time_us = HAL clock at result ready - the frame's
@@ -23,6 +34,7 @@
 
 #include "detector/detector_params.hpp"
 #include "detector/luma_downsample.hpp"
+#include "detector/param_message.hpp"
 #include "detector/ov7670_setup.hpp"
 #include "detector/tx_queue.hpp"
 #include "hal/board.hpp"
@@ -42,6 +54,10 @@ struct DetectorStats {
   uint32_t camera_setup_failures = 0;
   uint32_t stalls = 0;             // times the camera went quiet
   CameraSetupResult last_setup{};
+  uint32_t param_sets_received = 0;   // LgmdParamSet frames decoded on RX
+  uint32_t param_sets_applied = 0;    // accepted and applied (a model reset each)
+  uint32_t param_sets_rejected = 0;   // refused: the parameters in force stayed
+  uint32_t param_acks_sent = 0;
   uint32_t last_compute_cycles = 0;
   uint32_t max_compute_cycles = 0;
 };
@@ -74,12 +90,18 @@ class Detector {
   uint16_t status() const;
   const DetectorStats& stats() const { return stats_; }
   const lgmd::Model& model() const { return model_; }
+  // The parameter set in force: its seq (0: compiled-in) and CRC as acked.
+  uint32_t applied_param_seq() const { return applied_seq_; }
+  uint16_t applied_param_crc() const { return applied_crc_; }
+  protocols::DetectorLinkStats link_rx_stats() const { return rx_.stats(); }
 
  private:
   void setup_camera();
   void process_frame(const hal::FrameView& frame);
   void send_heartbeat();
   void queue(const uint8_t* frame, size_t n);
+  void receive();
+  void on_param_set(const protocols::LgmdParamSet& set);
 
   hal::Board& board_;
   DetectorParams params_;
@@ -91,6 +113,9 @@ class Detector {
   LumaDownsampler downsampler_;
   uint8_t model_input_[kMaxDownsampledWidth * kMaxDownsampledHeight] = {};
   TxQueue tx_;
+  protocols::DetectorLinkDecoder rx_;
+  uint32_t applied_seq_ = 0;
+  uint16_t applied_crc_ = 0;
 
   bool camera_ready_ = false;
   bool stalled_ = false;
