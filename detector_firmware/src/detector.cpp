@@ -35,7 +35,7 @@ uint16_t Detector::status() const {
   if (stalled_) s |= st::camera_stalled;
   if (overrun_since_heartbeat_) s |= st::frame_overrun;
   if (tx_overflow_since_heartbeat_) s |= st::link_tx_overflow;
-  if (stats_.frames_processed < 2) s |= st::model_warming_up;
+  if (model_frames_ < 2) s |= st::model_warming_up;
   return s;
 }
 
@@ -94,11 +94,13 @@ void Detector::on_param_set(const protocols::LgmdParamSet& set) {
         params_.model = next;
         applied_seq_ = set.seq;
         applied_crc_ = crc;
+        model_frames_ = 0;
         ++stats_.param_sets_applied;
       } else {
         // Unreachable while check_params() is the model's whole check; kept
         // so that the board never runs unconfigured.
         (void)model_.configure(params_.model, params_.model_width, params_.model_height);
+        model_frames_ = 0;
         ack.result = protocols::ParamAckResult::model_refused;
       }
     }
@@ -149,6 +151,7 @@ void Detector::process_frame(const hal::FrameView& frame) {
   stats_.last_compute_cycles = compute;
   if (compute > stats_.max_compute_cycles) stats_.max_compute_cycles = compute;
   ++stats_.frames_processed;
+  ++model_frames_;
 
   protocols::LgmdResult out;
   out.seq = frame.sequence;

@@ -8,7 +8,8 @@ rig_warnings(detector_bench)
 add_executable(detector_test
   ov7670_setup_test.cpp
   luma_downsample_test.cpp
-  detector_test.cpp)
+  detector_test.cpp
+  param_message_test.cpp)
 target_link_libraries(detector_test PRIVATE detector_core detector_bench GTest::gtest_main)
 rig_warnings(detector_test)
 gtest_discover_tests(detector_test PROPERTIES LABELS unit)

@@ -1,4 +1,5 @@
 #include "detector_bench.hpp"
+#include <algorithm>
 
 namespace detector_test {
 
@@ -76,6 +77,24 @@ size_t BenchUart::write(const uint8_t* data, size_t n) {
   return take;
 }
 
+size_t BenchUart::read(uint8_t* data, size_t n) {
+  size_t k = 0;
+  while (k < n && !rx_.empty() && rx_.front().done_us <= clock_.now_us()) {
+    data[k++] = rx_.front().byte;
+    rx_.pop_front();
+  }
+  stats_.rx_bytes += static_cast<uint32_t>(k);
+  return k;
+}
+
+void BenchUart::receive(const std::vector<uint8_t>& bytes, hal::TimeUs first_us) {
+  hal::TimeUs t = std::max(first_us, rx_.empty() ? first_us : rx_.back().done_us + byte_us());
+  for (uint8_t b : bytes) {
+    rx_.push_back({b, t});
+    t += byte_us();
+  }
+}
+
 void BenchUart::drain_to(hal::TimeUs t_us) {
   while (!fifo_.empty() && shifting_done_us_ <= t_us) {
     line_.push_back({fifo_.front(), shifting_done_us_});
@@ -126,6 +145,9 @@ Decoded decode_line(const std::vector<LineByte>& line) {
     } else if (e == E::heartbeat) {
       d.heartbeats.push_back(decoder.heartbeat());
       d.heartbeat_done_us.push_back(t);
+    } else if (e == E::lgmd_param_ack) {
+      d.acks.push_back(decoder.param_ack());
+      d.ack_done_us.push_back(t);
     }
   };
   for (const LineByte& b : line) {

@@ -94,7 +94,7 @@ class BenchUart final : public hal::Uart {
   static constexpr size_t kFifoBytes = 64;
   BenchUart(const BenchClock& clock, uint32_t baud) : clock_(clock), baud_(baud) {}
   size_t write(const uint8_t* data, size_t n) override;
-  size_t read(uint8_t*, size_t) override { return 0; }
+  size_t read(uint8_t* data, size_t n) override;
   size_t tx_free() const override { return kFifoBytes - fifo_.size(); }
   uint32_t baud() const override { return baud_; }
   hal::Status state() const override { return hal::Status::ok; }
@@ -102,8 +102,12 @@ class BenchUart final : public hal::Uart {
   // Moves the bytes finished by t_us onto the line.
   void drain_to(hal::TimeUs t_us);
   const std::vector<LineByte>& line() const { return line_; }
+  // The other direction: bytes arriving from the FC, the first complete at
+  // first_us and one every byte time after it (readable once complete).
+  void receive(const std::vector<uint8_t>& bytes, hal::TimeUs first_us);
 
  private:
+  std::deque<LineByte> rx_;
   hal::TimeUs byte_us() const { return 10'000'000ull / baud_; }
   const BenchClock& clock_;
   uint32_t baud_;
@@ -164,6 +168,8 @@ struct Decoded {
   std::vector<hal::TimeUs> result_done_us;
   std::vector<protocols::Heartbeat> heartbeats;
   std::vector<hal::TimeUs> heartbeat_done_us;
+  std::vector<protocols::LgmdParamAck> acks;
+  std::vector<hal::TimeUs> ack_done_us;
   protocols::DetectorLinkStats stats{};
 };
 Decoded decode_line(const std::vector<LineByte>& line);

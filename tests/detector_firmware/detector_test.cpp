@@ -1,4 +1,5 @@
 // The detector firmware's main loop on an in-process board (detector_bench):
+#include <limits>
 // results against the model, a camera that never answers or stops, the link
 // budget over a minute of simulated time.
 #include "detector/detector.hpp"
@@ -6,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "detector/param_message.hpp"
 #include "detector_bench.hpp"
 
 namespace detector_test {
@@ -166,6 +168,174 @@ TEST(Detector, LinkBudgetHoldsForAMinuteAt30Fps) {
   std::printf("link budget: %zu results, %zu heartbeats in %.1f s; worst VSYNC-to-last-byte %llu us\n",
               out.results.size(), out.heartbeats.size(), double(vsync.back()) / 1e6,
               static_cast<unsigned long long>(worst));
+}
+
+// --- parameters over the link -------------------------------------------
+
+std::vector<uint8_t> param_frame(const protocols::LgmdParamSet& set) {
+  std::vector<uint8_t> out(protocols::kLgmdParamSetFrameBytes);
+  out.resize(protocols::encode_lgmd_param_set(set, out.data(), out.size()));
+  return out;
+}
+
+// Parameters that differ from the compiled-in flight set in every decision
+// that matters here (rule, threshold, windows).
+lgmd::Params other_params() {
+  lgmd::Params p{};
+  p.selectivity = lgmd::Selectivity::off;
+  p.t_s = 45.0f;
+  p.n_sp = 3;
+  p.rise_window = 2;
+  return p;
+}
+
+// Results k.. of `out` against a model that ran frames from_frame.. with p
+// from a reset.
+void expect_results_equal(const Decoded& out, const std::vector<cv::Mat>& frames, size_t from_frame,
+                          size_t to_frame, lgmd::Model& reference) {
+  for (size_t k = from_frame; k < to_frame; ++k) {
+    const lgmd::FrameResult& r = reference.process(frames[k].ptr<uint8_t>(0), 99);
+    const protocols::LgmdResult& got = out.results[k];
+    SCOPED_TRACE("frame " + std::to_string(k));
+    EXPECT_EQ(got.kappa, r.kappa);
+    EXPECT_EQ(got.u_potential, r.u);
+    EXPECT_EQ(got.l_potential, r.l);
+    EXPECT_EQ(got.spike, r.spike);
+    EXPECT_EQ(got.collision, r.collision);
+    EXPECT_EQ(static_cast<int>(got.escape), static_cast<int>(r.command));
+  }
+}
+
+TEST(DetectorParams, ASetBeforeTheFirstFrameIsAppliedAndAcked) {
+  const auto frames = looming_square(40);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  const auto set = detector::to_param_set(other_params(), 11);
+  bench.uart().receive(param_frame(set), 1'000);
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.acks.size(), 1u);
+  EXPECT_EQ(out.acks[0].seq, 11u);
+  EXPECT_EQ(out.acks[0].result, protocols::ParamAckResult::accepted);
+  EXPECT_EQ(out.acks[0].field, protocols::param_field::none);
+  EXPECT_EQ(out.acks[0].params_crc, protocols::lgmd_param_set_crc(set));
+  EXPECT_EQ(out.acks[0].applied_seq, 11u);
+  EXPECT_LT(out.ack_done_us[0], bench.frame_times().front());
+  EXPECT_EQ(det.applied_param_seq(), 11u);
+  EXPECT_EQ(det.stats().param_sets_applied, 1u);
+  EXPECT_EQ(det.model().params().t_s, 45.0f);
+  ASSERT_EQ(out.results.size(), frames.size());
+  lgmd::Model reference;
+  ASSERT_TRUE(reference.configure(other_params(), 99, 72));
+  expect_results_equal(out, frames, 0, frames.size(), reference);
+}
+
+TEST(DetectorParams, ASetBetweenFramesResetsTheModelThere) {
+  const auto frames = looming_square(40);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  // Arrives in the middle of the stimulus.
+  bench.uart().receive(param_frame(detector::to_param_set(other_params(), 3)), 500'000);
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.acks.size(), 1u);
+  ASSERT_EQ(out.results.size(), frames.size());
+  // Results that left before the ack were made with the old set; the rest with the new, from a reset.
+  size_t before = 0;
+  while (before < out.results.size() && out.result_done_us[before] < out.ack_done_us[0]) ++before;
+  ASSERT_GT(before, 3u);
+  ASSERT_LT(before, frames.size() - 3);
+  lgmd::Model old_model, new_model;
+  ASSERT_TRUE(old_model.configure(detector::DetectorParams{}.model, 99, 72));
+  ASSERT_TRUE(new_model.configure(other_params(), 99, 72));
+  expect_results_equal(out, frames, 0, before, old_model);
+  expect_results_equal(out, frames, before, frames.size(), new_model);
+  EXPECT_NE(out.results[before].status & st::model_warming_up, 0) << "a reset model warms up again";
+}
+
+TEST(DetectorParams, ARejectedSetLeavesTheParametersInForce) {
+  const auto frames = looming_square(40);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  lgmd::Params bad = other_params();
+  bad.c2 = 0.0f;  // below 0.001
+  auto nan = detector::to_param_set(other_params(), 5);
+  nan.floats[0] = std::numeric_limits<float>::quiet_NaN();  // w_i
+  auto layout = detector::to_param_set(other_params(), 6);
+  layout.layout = 2;
+  auto bad_enum = detector::to_param_set(other_params(), 7);
+  bad_enum.selectivity = 9;
+  bench.uart().receive(param_frame(detector::to_param_set(bad, 4)), 1'000);
+  bench.uart().receive(param_frame(nan), 300'000);
+  bench.uart().receive(param_frame(layout), 600'000);
+  bench.uart().receive(param_frame(bad_enum), 900'000);
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.acks.size(), 4u);
+  const uint16_t compiled_in_crc =
+      protocols::lgmd_param_set_crc(detector::to_param_set(detector::DetectorParams{}.model, 0));
+  const struct {
+    uint32_t seq;
+    protocols::ParamAckResult result;
+    uint8_t field;
+  } want[] = {
+      {4, protocols::ParamAckResult::out_of_range, protocols::param_field::first_float + 7},  // c2
+      {5, protocols::ParamAckResult::out_of_range, protocols::param_field::first_float + 0},  // w_i
+      {6, protocols::ParamAckResult::bad_layout, protocols::param_field::layout},
+      {7, protocols::ParamAckResult::out_of_range, protocols::param_field::selectivity},
+  };
+  for (size_t i = 0; i < 4; ++i) {
+    SCOPED_TRACE("ack " + std::to_string(i));
+    EXPECT_EQ(out.acks[i].seq, want[i].seq);
+    EXPECT_EQ(out.acks[i].result, want[i].result);
+    EXPECT_EQ(out.acks[i].field, want[i].field);
+    EXPECT_EQ(out.acks[i].params_crc, compiled_in_crc);
+    EXPECT_EQ(out.acks[i].applied_seq, 0u);
+  }
+  EXPECT_STREQ(detector::param_field_name(out.acks[0].field), "c2");
+  EXPECT_EQ(det.stats().param_sets_rejected, 4u);
+  EXPECT_EQ(det.stats().param_sets_applied, 0u);
+  // No reset either: every result is the compiled-in model's, run straight through.
+  ASSERT_EQ(out.results.size(), frames.size());
+  lgmd::Model reference;
+  ASSERT_TRUE(reference.configure(detector::DetectorParams{}.model, 99, 72));
+  expect_results_equal(out, frames, 0, frames.size(), reference);
+}
+
+TEST(DetectorParams, ARetriedSetIsAckedAgainWithoutAReset) {
+  const auto frames = looming_square(30);
+  PushedFrameSource src("looming square");
+  for (const auto& f : frames) src.push(f);
+  DetectorBench bench(src, replicate());
+  const auto set = detector::to_param_set(other_params(), 21);
+  bench.uart().receive(param_frame(set), 1'000);
+  bench.uart().receive(param_frame(set), 400'000);
+  auto corrupt = param_frame(set);
+  corrupt[30] ^= 0x10;  // CRC fails: counted by the decoder, no ack
+  bench.uart().receive(corrupt, 600'000);
+  detector::Detector det(bench, detector::DetectorParams{});
+  ASSERT_EQ(det.run(), 0);
+  const Decoded out = decode_line(bench.uart().line());
+  ASSERT_EQ(out.acks.size(), 2u);
+  for (const auto& a : out.acks) {
+    EXPECT_EQ(a.result, protocols::ParamAckResult::accepted);
+    EXPECT_EQ(a.applied_seq, 21u);
+    EXPECT_EQ(a.params_crc, protocols::lgmd_param_set_crc(set));
+  }
+  EXPECT_EQ(det.stats().param_sets_applied, 1u);
+  EXPECT_EQ(det.link_rx_stats().framing.bad_crc, 1u);
+  lgmd::Model reference;
+  ASSERT_TRUE(reference.configure(other_params(), 99, 72));
+  ASSERT_EQ(out.results.size(), frames.size());
+  expect_results_equal(out, frames, 0, frames.size(), reference);
 }
 
 }  // namespace

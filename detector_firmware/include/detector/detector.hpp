@@ -115,6 +115,7 @@ class Detector {
   TxQueue tx_;
   protocols::DetectorLinkDecoder rx_;
   uint32_t applied_seq_ = 0;
+  uint32_t model_frames_ = 0;  // frames since the model was last configured (model_warming_up)
   uint16_t applied_crc_ = 0;
 
   bool camera_ready_ = false;
