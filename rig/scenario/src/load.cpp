@@ -3,6 +3,9 @@
 #include <cctype>
 #include <filesystem>
 
+#include "detector/flight_params.hpp"
+#include "lgmd/yaml/params_yaml.hpp"
+
 namespace rig::scenario {
 namespace fs = std::filesystem;
 
@@ -203,6 +206,48 @@ std::optional<Scenario> load_scenario_text(const std::string& text, const std::s
 
 namespace {
 
+// lgmd.params: a path to a parameter file (relative to the scenario) or a
+// mapping of parameter: value. Both are read by lgmd's own loader (the one
+// range table, lgmd/params.hpp) onto the detector's compiled-in flight set;
+// an inline key is handed to it on its own line number, so that its errors
+// name the scenario's file and line.
+void read_lgmd_params(Fields& f, const std::string& scenario_file, LgmdSpec& out) {
+  const YAML::Node node = f.node("params");
+  lgmd::Params p = detector::flight_model_params();
+  std::string error;
+  if (node.IsScalar()) {
+    const std::string file = resolve_relative(scenario_file, node.Scalar());
+    if (!lgmd::load_params_yaml(file, p, error)) {
+      f.error("params", error);
+      return;
+    }
+    out.params_source = file;
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!kv.second.IsScalar()) {
+        f.error("params", "line " + std::to_string(kv.first.Mark().line + 1) +
+                              ": a parameter's value must be a number or a name");
+        return;
+      }
+      const std::string text = std::string(static_cast<size_t>(std::max(0, kv.first.Mark().line)), '\n') +
+                               kv.first.Scalar() + ": " + kv.second.Scalar() + "\n";
+      if (!lgmd::parse_params_yaml(text, scenario_file, p, error)) {
+        f.error("params", error);
+        return;
+      }
+    }
+    out.params_source = "inline in " + scenario_file + ":" + std::to_string(node.Mark().line + 1);
+  } else {
+    f.error("params", "expected a parameter file's path or a mapping of parameter: value");
+    return;
+  }
+  if (const char* bad = lgmd::check_params(p)) {
+    f.error("params", bad);
+    return;
+  }
+  out.params = p;
+}
+
 std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::string& path,
                                       const std::string& fixtures_dir, Diagnostics& diag) {
   const YAML::Node* root = &root_node;
@@ -250,10 +295,7 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
   }
   if (auto lgmd = top.opt_map("lgmd")) {
     s.lgmd.avoidance = lgmd->bool_or("avoidance", true);
-    if (lgmd->has("params"))
-      lgmd->error("params",
-                  "not supported yet: lgmd-detector runs its compiled-in lgmd::Params, and no "
-                  "message carries parameters to it (use lgmd-replay --params for the model alone)");
+    if (lgmd->has("params")) read_lgmd_params(*lgmd, path, s.lgmd);
     lgmd->finish();
   }
   if (auto sensors = top.opt_map("sensors")) s.sensors = read_sensor_faults(*sensors);

@@ -63,6 +63,11 @@ std::optional<YAML::Node> Fields::lookup(const std::string& key) {
   return map_[key];
 }
 
+YAML::Node Fields::node(const std::string& key) {
+  const std::optional<YAML::Node> n = lookup(key);
+  return n ? *n : YAML::Node(YAML::NodeType::Undefined);
+}
+
 std::optional<double> Fields::opt_number(const std::string& key, double min, double max) {
   const std::optional<YAML::Node> node = lookup(key);
   if (!node) return std::nullopt;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "detector/flight_params.hpp"
+
 namespace fs = std::filesystem;
 using rig::scenario::Diagnostics;
 using rig::scenario::load_scenario;
@@ -24,6 +26,7 @@ class ScenarioLoad : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
+  std::string write_path() const { return (dir_ / "s.yaml").string(); }
   std::string write(const std::string& text) {
     const fs::path p = dir_ / "s.yaml";
     std::ofstream(p) << text;
@@ -278,3 +281,77 @@ TEST_F(ScenarioLoad, AVehicleThatIsNotARegularFileIsRefused) {
 }
 
 }  // namespace
+
+// --- lgmd.params --------------------------------------------------------------
+
+namespace lgmd_params {
+
+const char* kHead = "name: x\nduration_s: 5\nmission: {kind: hover}\n";
+
+class ScenarioLgmdParams : public ScenarioLoad {};
+
+TEST_F(ScenarioLgmdParams, InlineKeysChangeOnlyThemselvesOnTheFlightSet) {
+  Diagnostics diag;
+  auto s = load(std::string(kHead) + "lgmd:\n  params:\n    t_s: 42\n    n_sp: 5\n    selectivity: rising_potential\n",
+                diag);
+  ASSERT_TRUE(s.has_value()) << diag.joined();
+  ASSERT_TRUE(s->lgmd.params.has_value());
+  EXPECT_EQ(s->lgmd.params->t_s, 42.0f);
+  EXPECT_EQ(s->lgmd.params->n_sp, 5);
+  EXPECT_EQ(s->lgmd.params->selectivity, lgmd::Selectivity::rising_potential);
+  // A key not given keeps the detector's compiled-in flight value.
+  EXPECT_EQ(s->lgmd.params->rise_smoothing, detector::flight_model_params().rise_smoothing);
+  EXPECT_EQ(s->lgmd.params_source.rfind("inline in " + write_path() + ":", 0), 0u) << s->lgmd.params_source;
+}
+
+TEST_F(ScenarioLgmdParams, AFileRelativeToTheScenarioIsRead) {
+  std::ofstream(dir_ / "p.yaml") << "# tuned\nt_s: 50\nc2: 3.5\n";
+  Diagnostics diag;
+  auto s = load(std::string(kHead) + "lgmd: {params: p.yaml}\n", diag);
+  ASSERT_TRUE(s.has_value()) << diag.joined();
+  ASSERT_TRUE(s->lgmd.params.has_value());
+  EXPECT_EQ(s->lgmd.params->t_s, 50.0f);
+  EXPECT_EQ(s->lgmd.params->c2, 3.5f);
+  EXPECT_EQ(s->lgmd.params_source, (dir_ / "p.yaml").string());
+}
+
+TEST_F(ScenarioLgmdParams, AbsentMeansNothingIsSent) {
+  Diagnostics diag;
+  auto s = load(std::string(kHead) + "lgmd: {avoidance: true}\n", diag);
+  ASSERT_TRUE(s.has_value()) << diag.joined();
+  EXPECT_FALSE(s->lgmd.params.has_value());
+}
+
+TEST_F(ScenarioLgmdParams, AnInlineValueOutOfRangeNamesTheScenarioLineAndKey) {
+  Diagnostics diag;
+  auto s = load(std::string(kHead) + "lgmd:\n  params:\n    t_s: 40\n    c2: 0\n", diag);
+  EXPECT_FALSE(s.has_value());
+  ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+  EXPECT_NE(diag.errors[0].find("s.yaml:7"), std::string::npos) << diag.errors[0];
+  EXPECT_NE(diag.errors[0].find("c2"), std::string::npos) << diag.errors[0];
+  EXPECT_NE(diag.errors[0].find("0.001"), std::string::npos) << "the range: " << diag.errors[0];
+}
+
+TEST_F(ScenarioLgmdParams, ABadFileNamesItsOwnLine) {
+  std::ofstream(dir_ / "p.yaml") << "t_s: 40\nn_sp: 99\n";
+  Diagnostics diag;
+  EXPECT_FALSE(load(std::string(kHead) + "lgmd: {params: p.yaml}\n", diag).has_value());
+  ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+  EXPECT_NE(diag.errors[0].find("p.yaml:2"), std::string::npos) << diag.errors[0];
+  EXPECT_NE(diag.errors[0].find("n_sp"), std::string::npos) << diag.errors[0];
+}
+
+TEST_F(ScenarioLgmdParams, UnknownKeysMissingFilesAndOtherShapesAreErrors) {
+  for (const std::string& lgmd : {std::string("lgmd:\n  params:\n    t_z: 40\n"), std::string("lgmd: {params: nowhere.yaml}\n"),
+                                  std::string("lgmd: {params: [1, 2]}\n"),
+                                  std::string("lgmd:\n  params:\n    t_s: [1, 2]\n"),
+                                  std::string("lgmd:\n  params:\n    selectivity: sometimes\n")}) {
+    Diagnostics diag;
+    EXPECT_FALSE(load(std::string(kHead) + lgmd, diag).has_value()) << lgmd;
+    ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+    EXPECT_NE(diag.errors[0].find("lgmd.params"), std::string::npos) << diag.errors[0];
+    EXPECT_NE(diag.errors[0].find("s.yaml"), std::string::npos) << diag.errors[0];
+  }
+}
+
+}  // namespace lgmd_params

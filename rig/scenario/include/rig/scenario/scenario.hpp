@@ -7,9 +7,11 @@
 // checks every file against it.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "lgmd/params.hpp"
 #include "protocols/escape_command.hpp"
 #include "rig/scenario/sensor_faults.hpp"
 
@@ -91,6 +93,12 @@ enum class SensorBus { internal, socketcan };
 
 struct LgmdSpec {
   bool avoidance = true;        // false: the FC ignores escape commands (a control run)
+  // lgmd.params: the C-LGMD parameters the rig sends the detector over the
+  // link before the flight (LgmdParamSet), range-checked on loading. Keys not
+  // given keep the detector's compiled-in flight values. Absent: nothing is
+  // sent and the detector flies its compiled-in set.
+  std::optional<lgmd::Params> params;
+  std::string params_source;    // the parameter file, or "inline in SCENARIO:LINE"
 };
 
 // What a collision does to the verdict: forbidden (the normal trial),

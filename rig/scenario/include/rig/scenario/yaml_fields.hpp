@@ -55,6 +55,10 @@ class Fields {
   // Absent -> empty; more than `max_items` -> an error and empty.
   std::vector<Fields> seq_of_maps(const std::string& key, size_t max_items = 1000);
 
+  // The raw node (marked known), for a field another module's loader reads;
+  // an undefined node when absent.
+  YAML::Node node(const std::string& key);
+
   void error(const std::string& key, const std::string& message);
   // Reports unknown keys; call once after reading every field.
   void finish();
