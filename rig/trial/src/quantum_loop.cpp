@@ -58,7 +58,7 @@ bool QuantumLoop::run(TrialOutcome& o) {
       return true;
     }
     const auto phase0 = Clock::now();
-    if (!sense_and_camera(p_.world.true_state(), error) || !link_to_fc(error)) {
+    if (!sense_and_camera(p_.world.true_state(), error) || !link_to_fc(error) || !link_to_detector(error)) {
       o.firmware_failure = error;
       return false;
     }
@@ -114,8 +114,25 @@ bool QuantumLoop::sense_and_camera(const world::TrueState& state, std::string& e
 
 bool QuantumLoop::link_to_fc(std::string& error) {
   const auto due = p_.link.take_due(links::Direction::a_to_b, links::ns_from_us(clock_.next_us()));
+  if (p_.params != nullptr) {
+    // The sender learns of the ack as the FC would: from what the line delivered.
+    for (const auto& d : due)
+      for (auto e = ack_rx_.push(d.value); e != protocols::DetectorLinkDecoder::Event::none; e = ack_rx_.poll())
+        if (e == protocols::DetectorLinkDecoder::Event::lgmd_param_ack)
+          p_.params->on_ack(ack_rx_.param_ack(), static_cast<double>(d.at_ns) * 1e-9);
+  }
   if (deliver_bytes(p_.fc, FcBench::kDetectorUsart, due, p_.line, error)) return true;
   error = p_.fc.name() + " USART" + std::to_string(FcBench::kDetectorUsart) + ": " + error;
+  return false;
+}
+
+bool QuantumLoop::link_to_detector(std::string& error) {
+  if (p_.params == nullptr) return true;  // nothing else travels FC -> detector in a trial
+  if (auto frame = p_.params->due(clock_.now_us()))
+    p_.link.send(links::Direction::b_to_a, links::ns_from_us(clock_.now_us()), *frame);
+  const auto due = p_.link.take_due(links::Direction::b_to_a, links::ns_from_us(clock_.next_us()));
+  if (deliver_bytes(p_.detector, DetectorBench::kLinkUsart, due, p_.line, error)) return true;
+  error = p_.detector.name() + " USART" + std::to_string(DetectorBench::kLinkUsart) + ": " + error;
   return false;
 }
 
@@ -157,6 +174,11 @@ bool QuantumLoop::grant_ahead(std::string& error) {
   // the world steps (the same grant as it would get next, only sooner).
   const DetectorPeripherals& cam = p_.detector_bench.io();
   if (!lockstep::may_grant_ahead(clock_, cam.streaming(), cam.streaming() ? cam.next_frame_us() : 0)) return true;
+  // Nor when FC -> detector bytes fall due in that quantum: they are handed
+  // over before the quantum they arrive in is run.
+  if (const auto next = p_.link.next_delivery_ns(links::Direction::b_to_a);
+      next && *next <= links::ns_from_us(clock_.next_us() + clock_.quantum_us()))
+    return true;
   endpoint::QuantumResult ahead;
   if (p_.detector.grant_ahead(clock_.next_us() + clock_.quantum_us(), ahead)) return true;
   error = describe_failure(p_.detector, ahead);

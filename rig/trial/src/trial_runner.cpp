@@ -15,6 +15,7 @@
 #include "rig/trial/fc_bench.hpp"
 #include "rig/trial/link_faults.hpp"
 #include "rig/trial/motor_harness.hpp"
+#include "rig/trial/param_upload.hpp"
 #include "rig/trial/plots.hpp"
 #include "rig/trial/quantum_loop.hpp"
 #include "rig/trial/radio_air_path.hpp"
@@ -68,6 +69,7 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
       {"detector_frames_rendered", det.io().frames_delivered()},
       {"detector_link_results_decoded", link_stats.lgmd_results},
       {"detector_link_heartbeats_decoded", link_stats.heartbeats},
+      {"detector_link_param_acks_decoded", link_stats.param_acks},
       {"fc_sensor_bus_requests", fc.io().server().stats().requests},
       {"fc_sensor_bus_bad_requests", fc.io().server().stats().bad_requests},
       {"detector_sensor_bus_requests", det.io().server().stats().requests},
@@ -202,9 +204,16 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   o.scenario = sc.name;
   o.seed = sc.seed;
   o.firmwares = {fc_run, FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
-  QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs}, *clock,
+  // lgmd.params: sent at t = 0, before the camera is even configured, so the
+  // set is in force long before the vehicle leaves the floor (param_upload.hpp).
+  std::optional<ParamUpload> params;
+  if (sc.lgmd.params) params.emplace(*sc.lgmd.params, sc.lgmd.params_source);
+  QuantumLoop loop(TrialParts{*world, *motors, *link, lc.line, fc_bench, *det_bench, *fc, *det, *outputs,
+                              params ? &*params : nullptr},
+                   *clock,
                    options.stop_after_collision_s, options.timeline_period_us, options.interrupt);
   const bool failed = !loop.run(o);
+  if (params) o.lgmd_params = params->record();
 
   // --- the finish ----------------------------------------------------------
   o.sim_time_s = static_cast<double>(loop.clock().now_us()) * 1e-6;

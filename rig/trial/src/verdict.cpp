@@ -26,6 +26,21 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
+std::string ParamUploadRecord::failure() const {
+  if (!requested || accepted()) return "";
+  const std::string what = "lgmd.params (" + source + "), set seq " + std::to_string(seq);
+  if (!acked)
+    return what + ": the detector never acknowledged it (" + std::to_string(attempts) + " sends, " +
+           std::to_string(retry_ms) + " ms apart)";
+  if (ack.result != protocols::ParamAckResult::accepted)
+    return what + ": the detector rejected it: " + protocols::to_string(ack.result) + ", field " + field +
+           " (it flies its set seq " + std::to_string(ack.applied_seq) + ")";
+  char crcs[64];
+  std::snprintf(crcs, sizeof crcs, "0x%04X, sent 0x%04X", ack.params_crc, sent_crc);
+  return what + ": the detector acknowledged other parameters (CRC " + crcs + ", its set seq " +
+         std::to_string(ack.applied_seq) + ")";
+}
+
 Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   Verdict v;
   auto fail = [&](std::string why) { v.reasons.push_back(std::move(why)); };
@@ -67,6 +82,7 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
       }
     }
   }
+  if (const std::string why = o.lgmd_params.failure(); !why.empty()) fail(why);
   v.passed = v.reasons.empty();
   return v;
 }
@@ -97,6 +113,28 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
   for (const auto& r : v.reasons) reasons.add(string(r));
   Array not_applied;
   for (const auto& f : o.faults_not_applied) not_applied.add(string(f));
+  // The parameters the detector acknowledged (null when the scenario sent none).
+  Value lgmd_params = null();
+  if (o.lgmd_params.requested) {
+    const ParamUploadRecord& p = o.lgmd_params;
+    Object values;
+    for (const auto& [name, text] : p.parameters) values.add(name, string(text));
+    char crc[8];
+    std::snprintf(crc, sizeof crc, "0x%04X", p.sent_crc);
+    Object rec;
+    rec.add("source", string(p.source))
+        .add("seq", unsigned_integer(p.seq))
+        .add("crc", string(crc))
+        .add("sends", unsigned_integer(p.attempts))
+        .add("acked", boolean(p.acked))
+        .add("acked_t_s", p.acked ? number(p.acked_t_s, 4) : null())
+        .add("result", p.acked ? string(protocols::to_string(p.ack.result)) : null())
+        .add("field", p.acked ? string(p.field) : null())
+        .add("applied_seq", p.acked ? unsigned_integer(p.ack.applied_seq) : null())
+        .add("accepted", boolean(p.accepted()))
+        .add("parameters", values.value());
+    lgmd_params = rec.value();
+  }
   // min_clearance_m is infinite when there was nothing to keep clear of (no
   // obstacle, no intruder): null then, as for every non-finite number.
   return Object()
@@ -118,6 +156,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))
       .add("counters", counters.value())
       .add("faults_not_applied", not_applied.value())
+      .add("lgmd_params", lgmd_params)
       .add("reasons", reasons.value())
       .document();
 }

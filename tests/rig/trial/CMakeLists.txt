@@ -99,3 +99,10 @@ add_test(NAME trial.camera_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/camera_faults)
 set_tests_properties(trial.camera_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# lgmd.params: the set sent over the link, acknowledged and named in the
+# verdict; lost acks fail the trial; out-of-range values refused on loading.
+add_test(NAME trial.lgmd_params
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lgmd_params_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_SOURCE_DIR}/fixtures ${CMAKE_CURRENT_BINARY_DIR}/lgmd_params)
+set_tests_properties(trial.lgmd_params PROPERTIES LABELS trial TIMEOUT 600)

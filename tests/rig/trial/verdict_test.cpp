@@ -135,4 +135,70 @@ TEST(Verdict, JsonNamesWhatRanEachFirmware) {
   EXPECT_NE(j.find(want), std::string::npos) << j;
 }
 
+// lgmd.params: accepted with the CRC of what was sent passes; a rejection,
+// no ack or another CRC fails the trial, saying which.
+rig::trial::ParamUploadRecord sent_params() {
+  rig::trial::ParamUploadRecord r;
+  r.requested = true;
+  r.source = "p.yaml";
+  r.seq = 1;
+  r.sent_crc = 0xC772;
+  r.attempts = 1;
+  r.retry_ms = 100;
+  r.acked = true;
+  r.acked_t_s = 0.0112;
+  r.ack.seq = 1;
+  r.ack.result = protocols::ParamAckResult::accepted;
+  r.ack.params_crc = 0xC772;
+  r.ack.applied_seq = 1;
+  r.field = "none";
+  r.parameters = {{"t_s", "35.5"}, {"n_sp", "5"}};
+  return r;
+}
+
+TEST(Verdict, AcknowledgedParametersPassAndAreNamed) {
+  TrialOutcome o = clean_run();
+  o.lgmd_params = sent_params();
+  const auto v = judge(PassCriteria{}, o);
+  EXPECT_TRUE(v.passed);
+  const std::string j = rig::trial::verdict_json(v, o);
+  EXPECT_NE(j.find("\"lgmd_params\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"t_s\": \"35.5\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"crc\": \"0xC772\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"accepted\": true"), std::string::npos) << j;
+  // Without lgmd.params: null.
+  const std::string none = rig::trial::verdict_json(judge(PassCriteria{}, clean_run()), clean_run());
+  EXPECT_NE(none.find("\"lgmd_params\": null"), std::string::npos) << none;
+}
+
+TEST(Verdict, RejectedUnackedOrOtherParametersFail) {
+  struct Case {
+    void (*spoil)(rig::trial::ParamUploadRecord&);
+    const char* says;
+  } cases[] = {
+      {[](rig::trial::ParamUploadRecord& r) {
+         r.ack.result = protocols::ParamAckResult::out_of_range;
+         r.ack.applied_seq = 0;
+         r.field = "c2";
+       },
+       "rejected it: out_of_range, field c2"},
+      {[](rig::trial::ParamUploadRecord& r) {
+         r.acked = false;
+         r.attempts = 5;
+       },
+       "never acknowledged it (5 sends, 100 ms apart)"},
+      {[](rig::trial::ParamUploadRecord& r) { r.ack.params_crc = 0x1234; }, "CRC 0x1234, sent 0xC772"},
+  };
+  for (const auto& c : cases) {
+    TrialOutcome o = clean_run();
+    o.lgmd_params = sent_params();
+    c.spoil(o.lgmd_params);
+    const auto v = judge(PassCriteria{}, o);
+    EXPECT_FALSE(v.passed) << c.says;
+    ASSERT_EQ(v.reasons.size(), 1u);
+    EXPECT_NE(v.reasons[0].find(c.says), std::string::npos) << v.reasons[0];
+    EXPECT_NE(v.reasons[0].find("lgmd.params (p.yaml), set seq 1"), std::string::npos) << v.reasons[0];
+  }
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "protocols/detector_link.hpp"
 #include "protocols/escape_command.hpp"
 
 namespace rig::trial {
@@ -36,6 +37,31 @@ struct FirmwareRun {
   std::string image_sha256;  // board only
 };
 
+// lgmd.params: the parameter set sent to the detector and its ack
+// (param_upload.hpp).
+struct ParamUploadRecord {
+  bool requested = false;
+  std::string source;         // the parameter file, or "inline in FILE:LINE"
+  uint32_t seq = 0;
+  uint16_t sent_crc = 0;
+  uint32_t attempts = 0;
+  uint32_t retry_ms = 0;      // between attempts
+  bool acked = false;
+  double acked_t_s = 0;
+  protocols::LgmdParamAck ack{};
+  std::string field;          // the rejected field's name ("none" when accepted)
+  // The parameters sent, name -> value as text (the acknowledged set when
+  // accepted with a matching CRC).
+  std::vector<std::pair<std::string, std::string>> parameters;
+
+  bool accepted() const {
+    return acked && ack.result == protocols::ParamAckResult::accepted && ack.params_crc == sent_crc &&
+           ack.applied_seq == seq;
+  }
+  // Empty when accepted; otherwise why not, for the verdict.
+  std::string failure() const;
+};
+
 struct TrialOutcome {
   std::string scenario;
   uint64_t seed = 0;
@@ -55,6 +81,7 @@ struct TrialOutcome {
   // Scenario fault fields that were set but struck nothing (e.g.
   // "links.radio.faults.silent_windows"): listed in verdict.json and printed.
   std::vector<std::string> faults_not_applied;
+  ParamUploadRecord lgmd_params;       // requested == false: none sent
 };
 
 }  // namespace rig::trial

@@ -4,6 +4,8 @@
 //   sense        the emulators' physical faces from the true state at t
 //   camera       a frame whose VSYNC falls in the quantum, rendered at t
 //   link_to_fc   the detector -> FC bytes the link model delivers by t + q
+//   link_to_det  lgmd.params: the parameter set (sent, resent until acked)
+//                and the FC -> detector bytes the link delivers by t + q
 //   run_firmware both firmwares run the quantum at once (Lockstep)
 //   take_outputs the detector's bytes into the link model, the FC's console,
 //                its telemetry, escapes acted on
@@ -24,6 +26,7 @@
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/observers.hpp"
 #include "rig/trial/outcome.hpp"
+#include "rig/trial/param_upload.hpp"
 #include "rig/trial/trial_outputs.hpp"
 #include "rig/world/world.hpp"
 
@@ -37,13 +40,14 @@ struct LoopTiming {
 struct TrialParts {
   world::World& world;
   MotorHarness& motors;
-  links::Link& link;           // detector -> FC
+  links::Link& link;           // detector -> FC (a_to_b) and FC -> detector (b_to_a)
   const links::LineConfig& line;
   FcBench& fc_bench;
   DetectorBench& detector_bench;
   endpoint::FirmwareEndpoint& fc;
   endpoint::FirmwareEndpoint& detector;
   TrialOutputs& outputs;
+  ParamUpload* params = nullptr;  // lgmd.params, or none
 };
 
 class QuantumLoop {
@@ -65,6 +69,7 @@ class QuantumLoop {
  private:
   bool sense_and_camera(const world::TrueState& state, std::string& error);
   bool link_to_fc(std::string& error);
+  bool link_to_detector(std::string& error);
   bool run_firmware(std::vector<endpoint::QuantumResult>& results, std::string& error);
   void take_outputs(const std::vector<endpoint::QuantumResult>& results, TrialOutcome& o);
   bool grant_ahead(std::string& error);
@@ -81,6 +86,7 @@ class QuantumLoop {
   TimelineRecorder timeline_;
   LoopTiming timing_;
   size_t collisions_seen_ = 0;
+  protocols::DetectorLinkDecoder ack_rx_;  // lgmd.params: the acks as the line delivers them to the FC
   volatile sig_atomic_t* interrupt_;
 };
 
