@@ -21,6 +21,16 @@ TEST_P(SharedStimulus, OpenLoopEqualsReplayFrameByFrame) {
   EXPECT_EQ(s.frames_sent, s.results);
 }
 
+// The same with parameters sent over the link (lgmd-openloop --params FILE,
+// lgmd-replay --params FILE), a set unlike the compiled-in one.
+TEST_P(SharedStimulus, OpenLoopWithParamsEqualsReplayWithParamsFrameByFrame) {
+  const std::filesystem::path video = std::filesystem::path(LGMD_STIMULI_DIR) / GetParam();
+  ASSERT_TRUE(std::filesystem::exists(video)) << "stimulus " << video << " missing (LGMD_STIMULI_DIR)";
+  const auto s = openloop_test::expect_equal_to_replay(video.string(), testing::TempDir() + "/openloop_stimuli",
+                                                       std::string(RIG_FIXTURES_DIR) + "/lgmd/link-test.yaml");
+  EXPECT_EQ(s.frames_sent, s.results);
+}
+
 INSTANTIATE_TEST_SUITE_P(Stimuli, SharedStimulus,
                          testing::Values("da.avi", "la.avi", "dr.avi", "lr.avi", "dth.avi",
                                          "grating.avi"),

@@ -9,6 +9,7 @@
 
 #include "detector/flight_params.hpp"
 #include "lgmd/model.hpp"
+#include "lgmd/yaml/params_yaml.hpp"
 #include "tools/replay/replay_run.hpp"
 #include "tools/replay/video_source.hpp"
 
@@ -29,22 +30,38 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir) {
+tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir,
+                                                        const std::string& params_path) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const std::string stem = fs::path(video).stem().string();
-  const std::string ol_csv = dir + "/" + stem + "_openloop.csv";
-  const std::string rp_csv = dir + "/" + stem + "_replay.csv";
+  const std::string tag = params_path.empty() ? "" : "_" + fs::path(params_path).stem().string();
+  const std::string ol_csv = dir + "/" + stem + tag + "_openloop.csv";
+  const std::string rp_csv = dir + "/" + stem + tag + "_replay.csv";
 
   tools::openloop::OpenloopSummary s;
   std::ostringstream out, err;
-  const int rc = tools::openloop::run_openloop(trial_options(video, ol_csv), out, err, &s);
+  tools::openloop::OpenloopOptions oo = trial_options(video, ol_csv);
+  oo.params_path = params_path;
+  const int rc = tools::openloop::run_openloop(oo, out, err, &s);
   EXPECT_EQ(rc, 0) << err.str();
+  lgmd::Params params = detector::flight_model_params();
+  if (!params_path.empty()) {
+    params = lgmd::Params{};
+    std::string error;
+    EXPECT_TRUE(lgmd::load_params_yaml(params_path, params, error)) << error;
+    EXPECT_TRUE(s.params.accepted()) << stem << ": the firmware did not acknowledge " << params_path;
+    EXPECT_EQ(s.acks.size(), 1u) << stem;
+  } else {
+    EXPECT_FALSE(s.params.requested);
+    EXPECT_TRUE(s.acks.empty());
+  }
 
   tools::replay::ReplayOptions ro;
   ro.video = video;
   ro.csv_path = rp_csv;
-  ro.params_path = std::string(RIG_FIXTURES_DIR) + "/lgmd/detector-flight.yaml";  // what the firmware runs
+  ro.params_path = params_path.empty() ? std::string(RIG_FIXTURES_DIR) + "/lgmd/detector-flight.yaml"  // what the firmware runs
+                                       : params_path;
   std::ostringstream rout, rerr;
   EXPECT_EQ(tools::replay::run_replay(ro, rout, rerr), 0) << rerr.str();
   if (rc != 0) return s;
@@ -62,7 +79,7 @@ tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video
 
   // 2. Bit-equal floats against the model on lgmd-replay's own frames.
   auto model = std::make_unique<lgmd::Model>();
-  EXPECT_TRUE(model->configure(detector::flight_model_params(), 99, 72));
+  EXPECT_TRUE(model->configure(params, 99, 72));
   tools::replay::VideoSource src;
   std::string error;
   EXPECT_TRUE(src.open(video, 99, 72, error)) << error;

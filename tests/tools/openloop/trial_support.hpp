@@ -11,7 +11,12 @@ namespace openloop_test {
 // lgmd-replay on `video` at 99x72, into `dir`; EXPECTs, frame by frame:
 // the CSVs are the same text, and every decoded float is bit-equal to the
 // model's output on lgmd-replay's frames. Returns the open-loop summary.
-tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir);
+// Without params_path both run the detector's flight set (lgmd-replay
+// --params detector-flight.yaml, lgmd-openloop the compiled-in set); with it,
+// both get `--params params_path` (lgmd-openloop sends it to the firmware,
+// which must acknowledge exactly that set).
+tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir,
+                                                        const std::string& params_path = "");
 
 tools::openloop::OpenloopOptions trial_options(const std::string& video, const std::string& csv);
 

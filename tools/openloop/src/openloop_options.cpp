@@ -11,7 +11,10 @@ std::string openloop_usage() {
          "                     [--loop N] [--firmware PATH] [--stop-after-frames N] [--no-camera]\n"
          "Runs the detector firmware (lgmd-detector) as a process in lockstep simulated time,\n"
          "its OV7670 emulated and fed from VIDEO, decodes its USART1 results and writes them\n"
-         "as lgmd-replay's CSV (and plot). --loop N plays the video N times.\n";
+         "as lgmd-replay's CSV (and plot). --loop N plays the video N times.\n"
+         "--params FILE: lgmd::Params{} with FILE's keys (as lgmd-replay --params reads it), sent\n"
+         "to the firmware over its USART (LgmdParamSet) before the first frame; the run fails\n"
+         "unless the firmware acknowledges exactly that set. Without it: the compiled-in flight set.\n";
 }
 
 namespace {

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -23,6 +24,8 @@
 #include "rig/process/firmware_process.hpp"
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/detector_camera_port.hpp"
+#include "rig/trial/param_upload.hpp"
+#include "rig/links/byte_runs.hpp"
 #include "self_path.hpp"
 #include "rig/output/output_file.hpp"
 
@@ -65,14 +68,13 @@ struct Collector {
       } else if (e == E::heartbeat) {
         s.heartbeats.push_back(decoder.heartbeat());
         s.heartbeat_done_us.push_back(t);
+      } else if (e == E::lgmd_param_ack) {
+        s.acks.push_back(decoder.param_ack());
+        s.ack_done_us.push_back(t);
       }
     }
   }
 };
-
-bool same_params(const lgmd::Params& a, const lgmd::Params& b) {
-  return lgmd::params_to_yaml(a) == lgmd::params_to_yaml(b);
-}
 
 }  // namespace
 
@@ -93,17 +95,17 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   if (const std::string why = rig::output::refuse_outputs({o.csv_path, o.plot_path}, inputs); !why.empty())
     return fail(why);
 
-  // The firmware runs its compiled-in parameters (detector_firmware
-  // flight_params.hpp): the detector link has no configuration message, so a
-  // run that asks for anything else is refused rather than mislabelled.
+  // Without --params the firmware runs its compiled-in flight parameters
+  // (detector_firmware flight_params.hpp). With it, the file is read as
+  // lgmd-replay reads it (lgmd::Params{} with the file's keys) and sent to
+  // the firmware over its USART as an LgmdParamSet; the frames start only
+  // once it has acknowledged that very set (rig/trial/param_upload.hpp).
   lgmd::Params params = detector::flight_model_params();
+  std::optional<rig::trial::ParamUpload> upload;
   if (!o.params_path.empty()) {
+    params = lgmd::Params{};
     if (!lgmd::load_params_yaml(o.params_path, params, error)) return fail(error);
-    if (!same_params(params, detector::flight_model_params()))
-      return fail(o.params_path +
-                  ": lgmd-detector runs its compiled-in flight parameters and cannot be "
-                  "sent others (no configuration message on the detector link); these differ:\n" +
-                  lgmd::params_to_yaml(params));
+    upload.emplace(params, o.params_path);
   }
   if (o.width != lgmd::kDefaultWidth || o.height != lgmd::kDefaultHeight)
     return fail("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
@@ -148,13 +150,29 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   fw->set_bus_handler(port->bus_handler());
 
   Collector collect{protocols::DetectorLinkDecoder{}, s};
+  size_t acks_seen = 0;
   TimeUs now = 0;
   TimeUs stop_at = 0;  // 0: not yet known
   bool ended = false;
   for (;;) {
     // When the next quantum ends: the next VSYNC, or kQuantumUs on.
     TimeUs end = now + kQuantumUs;
-    if (!injector.started() && sensor.stats().resets > 0 && sensor.mode().supported &&
+    if (upload) {
+      for (; acks_seen < s.acks.size(); ++acks_seen)
+        upload->on_ack(s.acks[acks_seen], static_cast<double>(s.ack_done_us[acks_seen]) * 1e-6);
+      if (auto frame = upload->due(now)) {
+        // The bytes arrive one character time apart, the first one character after now.
+        const uint32_t spacing_ns = rig::links::char_spacing_ns(rig::links::LineConfig{});
+        if (!fw->deliver_usart(rig::trial::DetectorBench::kLinkUsart, frame->data(), frame->size(),
+                               now + spacing_ns / 1000 + 1, spacing_ns, error))
+          return fail("sending the parameter set: " + error);
+      }
+      if (upload->record().acked && !upload->record().accepted())
+        return fail(upload->record().failure());
+      if (!upload->record().acked && now >= upload->deadline_us()) return fail(upload->record().failure());
+    }
+    const bool params_ready = !upload || upload->record().accepted();
+    if (params_ready && !injector.started() && sensor.stats().resets > 0 && sensor.mode().supported &&
         now >= sensor.last_access_us() + kConfigQuietUs) {
       const cam::SensorMode m = sensor.mode();
       if (m.width != kCameraWidth || m.height != kCameraHeight ||
@@ -221,7 +239,8 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   s.results = static_cast<uint32_t>(s.decoded.size());
   s.link = collect.decoder.stats();
 
-  if (s.link.framing.frames_ok != s.decoded.size() + s.heartbeats.size() || s.link.bad_field != 0)
+  if (upload) s.params = upload->record();
+  if (s.link.framing.frames_ok != s.decoded.size() + s.heartbeats.size() + s.acks.size() || s.link.bad_field != 0)
     return fail("the detector link carried damaged frames (" +
                 std::to_string(s.link.framing.frames_ok) + " good, " +
                 std::to_string(s.link.bad_field) + " with bad fields)");
@@ -253,7 +272,7 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
     return fail(error + " (the CSV " + o.csv_path + " was written)");
   out << "lgmd-openloop: " << rows.size() << " frames through lgmd-detector in "
       << static_cast<double>(s.end_us) / 1e6 << " s simulated, " << s.heartbeats.size()
-      << " heartbeats (last status 0x" << std::hex
+      << " heartbeats" << (upload ? ", parameters " + o.params_path + " acknowledged" : std::string()) << " (last status 0x" << std::hex
       << (s.heartbeats.empty() ? 0u : unsigned{s.heartbeats.back().status}) << std::dec << ") -> "
       << o.csv_path << "\n";
   return 0;

@@ -10,7 +10,7 @@ namespace tools::openloop {
 struct OpenloopOptions {
   std::string video;
   std::string csv_path;
-  std::string params_path;   // empty: lgmd::Params{} (what the firmware runs)
+  std::string params_path;   // empty: the firmware's compiled-in flight set; else Params{} + FILE, sent to it
   std::string plot_path;     // empty: no plot
   int width = 99;
   int height = 72;

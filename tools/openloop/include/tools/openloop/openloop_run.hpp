@@ -9,10 +9,13 @@
 //   2. quanta of simulated time: each ends at the next camera VSYNC (or 10 ms
 //      on); frames are rendered by the stimulus injector (replay's reader at
 //      the model size, replicate optics) and named in the grant;
-//   3. the frame schedule starts once the firmware has reset and configured
-//      the sensor (1 ms without SCCB traffic after the reset), and the mode
-//      it chose must be the shm's; the video plays once per --loop;
-//   4. after the last frame and two frame periods, Shutdown; every result is
+//   3. --params FILE: the set goes to the firmware's USART1 RX at t = 0
+//      (LgmdParamSet, resent until acked); a rejection or no ack fails the run;
+//   4. the frame schedule starts once the firmware has reset and configured
+//      the sensor (1 ms without SCCB traffic after the reset), and, with
+//      --params, acknowledged the set; the mode it chose must be the shm's;
+//      the video plays once per --loop;
+//   5. after the last frame and two frame periods, Shutdown; every result is
 //      decoded (protocols::DetectorLinkDecoder) and row k is camera frame k.
 // Any failure (firmware hang/crash/exit, a frame without its result, a
 // decode error) is reported, naming what and where, and leaves no CSV.
@@ -24,6 +27,7 @@
 
 #include "tools/openloop/openloop_options.hpp"
 #include "protocols/detector_link.hpp"
+#include "rig/trial/outcome.hpp"
 
 namespace tools::openloop {
 
@@ -35,6 +39,9 @@ struct OpenloopSummary {
   std::vector<uint64_t> frame_vsync_us;               // per frame sent
   std::vector<protocols::Heartbeat> heartbeats;
   std::vector<uint64_t> heartbeat_done_us;
+  std::vector<protocols::LgmdParamAck> acks;          // --params: the firmware's answers
+  std::vector<uint64_t> ack_done_us;
+  rig::trial::ParamUploadRecord params;               // --params: what was sent and acked
   protocols::DetectorLinkStats link{};
   uint64_t end_us = 0;
   std::string firmware_stderr;
