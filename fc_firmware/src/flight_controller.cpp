@@ -43,7 +43,8 @@ FlightController::FlightController(hal::Board& board, const Params& params, cons
       sequencer_(params, mission),
       position_ctrl_(params),
       attitude_ctrl_(params),
-      mixer_(params) {}
+      mixer_(params),
+      param_list_next_(kParamCount) {}
 
 void FlightController::init() {
   hal::Clock& clock = board_.clock();
@@ -118,6 +119,7 @@ void FlightController::step() {
   const hal::TimeUs now = board_.clock().now_us();
   read_sensors(now);
   poll_console();
+  continue_param_list();
   if (detector_uart_ != nullptr) commands_.poll(*detector_uart_, now);
   commands_.update(now);
 
@@ -300,6 +302,45 @@ void FlightController::execute(const console::Command& c) {
       console_mission_.land_at_end = false;
       install(console_mission_, "waypoints");
       return;
+    case CommandKind::param_list:
+      param_list_next_ = 0;
+      continue_param_list();
+      return;
+    case CommandKind::param_get:
+    case CommandKind::param_set: {
+      const ParamInfo* info = find_param(c.name, c.name_len);
+      if (info == nullptr) {
+        console_.text("error: param: no parameter named '");
+        for (size_t i = 0; i < c.name_len && i < 40; ++i) {
+          const char ch[2] = {c.name[i], '\0'};
+          console_.text(ch);
+        }
+        console_.text("' (param list shows them)");
+        console_.send(console_uart_);
+        return;
+      }
+      if (c.kind == CommandKind::param_set) {
+        const float v = c.value[0];
+        if (!(v >= info->min && v <= info->max)) {
+          console_.text("error: param set ").text(info->name).text(": ").decimal(v, 4).text(" ").text(info->unit)
+              .text(" out of range [").decimal(info->min, 4).text(", ").decimal(info->max, 4).text("]");
+          console_.send(console_uart_);
+          return;
+        }
+        if (armed_ || mode_ != protocols::FlightMode::disarmed || sequencer_.arm_requested()) {
+          console_.text("error: param set ").text(info->name).text(": only on the ground, disarmed");
+          console_.send(console_uart_);
+          return;
+        }
+        params_.*info->field = v;
+        params_valid_ = validate(params_) == nullptr;
+        apply_params();
+      }
+      console_.text(c.kind == CommandKind::param_set ? "ok param set" : "ok param");
+      param_line(*info);
+      console_.send(console_uart_);
+      return;
+    }
     case CommandKind::waypoint:
       if (console_mission_.altitude_m <= 0.0f) { reply_error("waypoint before 'mission waypoints ALT_M'"); return; }
       if (c.value[2] != 0.0f && !altitude_ok(c.value[2])) return;
@@ -310,6 +351,42 @@ void FlightController::execute(const console::Command& c) {
       install(console_mission_, "waypoints");
       return;
   }
+}
+
+void FlightController::param_line(const ParamInfo& info) {
+  console_.text(" ").text(info.name).text(" = ").decimal(params_.*info.field, 4).text(" ").text(info.unit)
+      .text(" [").decimal(info.min, 4).text(", ").decimal(info.max, 4).text("]");
+}
+
+void FlightController::continue_param_list() {
+  // A few lines per cycle, as the queue has room: the whole table (~60 lines)
+  // would not fit the console's 1 KiB queue at once.
+  while (param_list_next_ < kParamCount && console_.queued() + console::LineWriter::kMax + 1 <= console::LineWriter::kQueue) {
+    console_.text("param");
+    param_line(kParamTable[param_list_next_++]);
+    console_.send(console_uart_);
+    if (param_list_next_ == kParamCount) {
+      console_.text("ok param list: ").number(static_cast<int64_t>(kParamCount)).text(" parameters");
+      console_.send(console_uart_);
+    }
+  }
+}
+
+void FlightController::apply_params() {
+  // Only ever on the ground, disarmed: the controllers, mixer and estimator
+  // start over with the new table (nothing of theirs matters at rest; the
+  // estimator re-levels on a fresh IMU sample), the sequencer keeps its
+  // mission and the detector link its state.
+  estimator_ = estimation::Estimator(params_);
+  drivers::ImuSample still;
+  if (imu_.read(still)) estimator_.reset(still);
+  commands_.set_params(params_);
+  const bool avoid = sequencer_.avoidance();
+  sequencer_ = mission::FlightSequencer(params_, sequencer_.mission());
+  sequencer_.set_avoidance(avoid);
+  position_ctrl_ = control::PositionController(params_);
+  attitude_ctrl_ = control::AttitudeController(params_);
+  mixer_ = control::Mixer(params_);
 }
 
 void FlightController::report_changes(hal::TimeUs now) {

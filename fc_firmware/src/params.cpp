@@ -78,4 +78,14 @@ const ParamInfo* validate(const Params& p) {
   return nullptr;
 }
 
+const ParamInfo* find_param(const char* name, size_t n) {
+  for (size_t i = 0; i < kParamCount; ++i) {
+    const char* t = kParamTable[i].name;
+    size_t k = 0;
+    while (k < n && t[k] != '\0' && t[k] == name[k]) ++k;
+    if (k == n && t[k] == '\0') return &kParamTable[i];
+  }
+  return nullptr;
+}
+
 }  // namespace fc

@@ -76,6 +76,9 @@ class FlightController {
   void report_changes(hal::TimeUs now);
   void poll_console();
   void execute(const console::Command& c);
+  void param_line(const ParamInfo& info);
+  void continue_param_list();
+  void apply_params();
 
   hal::Board& board_;
   Params params_;
@@ -106,6 +109,7 @@ class FlightController {
   size_t console_len_ = 0;
   bool console_overflow_ = false;
   mission::Mission console_mission_{};  // a waypoint mission being typed in
+  size_t param_list_next_ = 0;          // `param list`: the next entry to print (kParamCount: done)
 
   failsafe::Decision decision_{};
   control::MotorOutput motors_{};

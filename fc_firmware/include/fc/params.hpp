@@ -106,4 +106,7 @@ extern const size_t kParamCount;
 // nullptr when every field is inside its range, else the first offending entry.
 const ParamInfo* validate(const Params& p);
 
+// The entry named name[0..n) (the console's param commands), or nullptr.
+const ParamInfo* find_param(const char* name, size_t n);
+
 }  // namespace fc

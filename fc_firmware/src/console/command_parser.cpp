@@ -102,7 +102,26 @@ Command parse_command(const char* line, size_t n) {
     }
     return invalid("unknown mission kind (hover, forward, waypoints)");
   }
-  return invalid("unknown command (arm, avoid, mission, waypoint)");
+  if (equals(w, len, "param")) {
+    if (!cur.word(w, len)) return invalid("usage: param list | param get NAME | param set NAME VALUE");
+    if (equals(w, len, "list")) {
+      if (!cur.at_end()) return invalid("usage: param list");
+      c.kind = CommandKind::param_list;
+      return c;
+    }
+    const bool set = equals(w, len, "set");
+    if (!set && !equals(w, len, "get")) return invalid("usage: param list | param get NAME | param set NAME VALUE");
+    if (!cur.word(c.name, c.name_len)) return invalid(set ? "usage: param set NAME VALUE" : "usage: param get NAME");
+    if (set) {
+      if (!numbers(cur, c, 1)) return invalid("usage: param set NAME VALUE (VALUE: a number, no exponent)");
+      c.kind = CommandKind::param_set;
+    } else {
+      if (!cur.at_end()) return invalid("usage: param get NAME");
+      c.kind = CommandKind::param_get;
+    }
+    return c;
+  }
+  return invalid("unknown command (arm, avoid, mission, waypoint, param)");
 }
 
 }  // namespace fc::console

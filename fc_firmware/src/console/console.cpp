@@ -27,6 +27,27 @@ LineWriter& LineWriter::hex16(uint16_t v) {
   return *this;
 }
 
+LineWriter& LineWriter::decimal(float v, int decimals) {
+  if (!(v == v)) return text("nan");
+  int64_t scale = 1;
+  for (int i = 0; i < decimals; ++i) scale *= 10;
+  const bool neg = v < 0.0f;
+  const double mag = neg ? -static_cast<double>(v) : static_cast<double>(v);
+  const auto scaled = static_cast<int64_t>(mag * static_cast<double>(scale) + 0.5);
+  if (neg && scaled != 0) text("-");
+  number(scaled / scale);
+  if (decimals > 0) {
+    text(".");
+    int64_t frac = scaled % scale;
+    for (int64_t d = scale / 10; d > 0; d /= 10) {
+      const char digit[2] = {static_cast<char>('0' + frac / d), '\0'};
+      text(digit);
+      frac %= d;
+    }
+  }
+  return *this;
+}
+
 bool LineWriter::send(hal::Uart* uart) {
   buf_[n_++] = '\n';
   const bool fits = uart != nullptr && kQueue - count_ >= n_;

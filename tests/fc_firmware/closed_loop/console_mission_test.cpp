@@ -82,4 +82,36 @@ TEST(ConsoleMission, BadLinesAreAnsweredAndChangeNothing) {
   EXPECT_NE(out.find("error: unknown command"), std::string::npos) << out;
 }
 
+TEST(ConsoleParams, GetSetAndListWithRangesAndUnitsOnTheGroundOnly) {
+  fc::Params p;
+  SimVehicle v(p, fc::mission::Mission{}, 1, [](SimVehicle& s) {
+    // Before the "arm" SimVehicle types at boot: the FC is still on the ground.
+    const std::string lines =
+        "mission hover 1.00\nparam get vel_kp\nparam set vel_kp 2.5\nparam set vel_kp 11\n"
+        "param set bogus 1\nparam get inertia_xx_kgm2\nparam list\n";
+    s.console_uart.inject(reinterpret_cast<const uint8_t*>(lines.data()), lines.size(), 0);
+  });
+  v.run_until_us(1000000);
+  const std::string out = console(v);
+  EXPECT_NE(out.find("ok param vel_kp = 1.5000 1/s [0.0000, 10.0000]"), std::string::npos) << out;
+  EXPECT_NE(out.find("ok param set vel_kp = 2.5000 1/s [0.0000, 10.0000]"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: param set vel_kp: 11.0000 1/s out of range [0.0000, 10.0000]"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: param: no parameter named 'bogus' (param list shows them)"), std::string::npos) << out;
+  EXPECT_NE(out.find("ok param inertia_xx_kgm2 = 0.0080 kg m^2 [0.0001, 0.5000]"), std::string::npos) << out;
+  // The list: every entry of the one table, paced through the 1 KiB queue, none dropped.
+  for (size_t i = 0; i < fc::kParamCount; ++i)
+    EXPECT_NE(out.find(std::string("param ") + fc::kParamTable[i].name + " = "), std::string::npos)
+        << fc::kParamTable[i].name;
+  EXPECT_NE(out.find("param vel_kp = 2.5000 1/s"), std::string::npos) << "the list shows the new value";
+  EXPECT_NE(out.find("ok param list: " + std::to_string(fc::kParamCount) + " parameters"), std::string::npos) << out;
+  // It flies with the new table, and refuses changes in the air.
+  v.run_until_us(10000000);
+  EXPECT_EQ(v.fc->mode(), FlightMode::hover);
+  EXPECT_NEAR(v.quad.position.z, 1.0, 0.05);
+  const std::string in_air = "param set vel_kp 1.0\n";
+  v.console_uart.inject(reinterpret_cast<const uint8_t*>(in_air.data()), in_air.size(), v.clock.now_us());
+  v.run_for_s(0.2);
+  EXPECT_NE(console(v).find("error: param set vel_kp: only on the ground, disarmed"), std::string::npos) << console(v);
+}
+
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 
 namespace {
 
@@ -32,7 +33,7 @@ TEST(ConsoleCommands, TheRigsMissionLinesParse) {
 }
 
 TEST(ConsoleCommands, MistakesAreNamed) {
-  EXPECT_STREQ(parse("fly").error, "unknown command (arm, avoid, mission, waypoint)");
+  EXPECT_STREQ(parse("fly").error, "unknown command (arm, avoid, mission, waypoint, param)");
   EXPECT_STREQ(parse("mission hover").error, "usage: mission hover ALT_M");
   EXPECT_STREQ(parse("mission hover 1.0 2.0").error, "usage: mission hover ALT_M");
   EXPECT_STREQ(parse("mission hover 1e3").error, "usage: mission hover ALT_M");
@@ -40,6 +41,23 @@ TEST(ConsoleCommands, MistakesAreNamed) {
   EXPECT_STREQ(parse("avoid maybe").error, "usage: avoid on|off");
   EXPECT_STREQ(parse("arm now").error, "arm takes no arguments");
   EXPECT_EQ(parse("waypoint 1 2").kind, CommandKind::invalid);
+}
+
+TEST(ConsoleCommands, ParamCommandsParse) {
+  EXPECT_EQ(parse("param list").kind, CommandKind::param_list);
+  auto c = parse("param get vel_kp");
+  ASSERT_EQ(c.kind, CommandKind::param_get);
+  EXPECT_EQ(std::string(c.name, c.name_len), "vel_kp");
+  c = parse("  param set  escape_vel_kp  -2.25 ");
+  ASSERT_EQ(c.kind, CommandKind::param_set);
+  EXPECT_EQ(std::string(c.name, c.name_len), "escape_vel_kp");
+  EXPECT_FLOAT_EQ(c.value[0], -2.25f);
+  for (const char* bad : {"param", "param list all", "param get", "param get a b", "param set vel_kp",
+                          "param set vel_kp 1e3", "param set vel_kp 1 2", "param put vel_kp 1"}) {
+    c = parse(bad);
+    EXPECT_EQ(c.kind, CommandKind::invalid) << bad;
+    EXPECT_NE(std::string(c.error).find("usage: param"), std::string::npos) << bad << ": " << c.error;
+  }
 }
 
 }  // namespace

@@ -60,6 +60,8 @@ class DetectorCommands {
   static constexpr hal::TimeUs kIdleAbortUs = 10000;  // > one 51-byte frame (4.4 ms) + one loop period
 
   explicit DetectorCommands(const Params& p) : p_(p) {}
+  // The console's `param set` (on the ground): new limits, the link's state kept.
+  void set_params(const Params& p) { p_ = p; }
 
   // Reads whatever the USART holds and decodes it.
   void poll(hal::Uart& uart, hal::TimeUs now_us);

@@ -9,6 +9,10 @@
 //   mission waypoints ALT_M                a waypoint mission at ALT_M; the points follow:
 //   waypoint X_M Y_M Z_M                   one point in the flow-odometry frame (Z_M 0:
 //                                          the mission's altitude)
+//   param list                             every flight parameter: value, unit, range
+//   param get NAME                         one of them
+//   param set NAME VALUE                   change one (on the ground only), refused
+//                                          outside its range (fc/params.hpp's table)
 // Missions end hovering where they end. The console answers every line with
 // "ok ..." or "error: ..." naming what was wrong.
 #include <cstddef>
@@ -24,6 +28,9 @@ enum class CommandKind : uint8_t {
   mission_forward,
   mission_waypoints,
   waypoint,
+  param_list,
+  param_get,
+  param_set,
   invalid,
 };
 
@@ -31,6 +38,8 @@ struct Command {
   CommandKind kind = CommandKind::empty;
   bool on = false;           // avoid
   float value[3] = {};       // numeric arguments in the order written
+  const char* name = nullptr;  // param get/set: the NAME, inside the parsed line
+  size_t name_len = 0;
   const char* error = nullptr;  // invalid: what was wrong (static text)
 };
 

@@ -18,6 +18,8 @@ class LineWriter {
   LineWriter& text(const char* s);
   LineWriter& number(int64_t v);
   LineWriter& hex16(uint16_t v);
+  // v with `decimals` digits after the point, rounded (|v| < 2^63 / 10^decimals).
+  LineWriter& decimal(float v, int decimals);
   static constexpr size_t kQueue = 1024;
   // Queues the line (adds '\n'); false (and counted) if the queue is full.
   bool send(hal::Uart* uart);

@@ -48,6 +48,7 @@ class FlightSequencer {
   // avoid off: escape demands are not acted on (the paper's control runs)
   void set_avoidance(bool on) { avoidance_ = on; }
   bool avoidance() const { return avoidance_; }
+  const Mission& mission() const { return mission_; }
   bool arm_requested() const { return arm_requested_; }
   float altitude_m() const { return mission_.altitude_m > 0.0f ? mission_.altitude_m : p_.takeoff_height_m; }
   // The height the legs hold: the mission's altitude, or where the last escape ended.
