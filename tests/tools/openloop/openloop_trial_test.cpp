@@ -177,13 +177,15 @@ TEST(OpenloopTrial, BadInputIsAClearErrorAndLeavesNoCsv) {
   EXPECT_NE(err.str().find("/no/such/lgmd-detector"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(csv));
 
+  // Other parameters are sent to the firmware (DirectionalParams.*); a file
+  // out of range is refused before anything runs.
   const std::string params = testing::TempDir() + "/other.yaml";
-  std::ofstream(params) << "t_s: 50\n";
+  std::ofstream(params) << "t_s: 500\n";
   o.firmware = LGMD_DETECTOR_EXE;
   o.params_path = params;
   err.str("");
   EXPECT_EQ(tools::openloop::run_openloop(o, out, err), 1);
-  EXPECT_NE(err.str().find(params), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find(params + ":1: key 't_s'"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(csv));
 }
 
