@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "protocols/detector_link.hpp"
 #include "protocols/escape_command.hpp"
 #include "protocols/telemetry.hpp"
 
@@ -64,6 +65,31 @@ struct ModeChange {
   protocols::FlightMode mode = protocols::FlightMode::disarmed;
 };
 
+// lgmd.params: the parameter set sent to the detector and its ack
+// (param_upload.hpp).
+struct ParamUploadRecord {
+  bool requested = false;
+  std::string source;         // the parameter file, or "inline in FILE:LINE"
+  uint32_t seq = 0;
+  uint16_t sent_crc = 0;
+  uint32_t attempts = 0;
+  uint32_t retry_ms = 0;      // between attempts
+  bool acked = false;
+  double acked_t_s = 0;
+  protocols::LgmdParamAck ack{};
+  std::string field;          // the rejected field's name ("none" when accepted)
+  // The parameters sent, name -> value as text (the acknowledged set when
+  // accepted with a matching CRC).
+  std::vector<std::pair<std::string, std::string>> parameters;
+
+  bool accepted() const {
+    return acked && ack.result == protocols::ParamAckResult::accepted && ack.params_crc == sent_crc &&
+           ack.applied_seq == seq;
+  }
+  // Empty when accepted; otherwise why not, for the verdict.
+  std::string failure() const;
+};
+
 struct TrialOutcome {
   std::string scenario;
   uint64_t seed = 0;
@@ -86,6 +112,7 @@ struct TrialOutcome {
   std::vector<ProcessFaultRecord> process_faults;
   std::vector<ModeChange> fc_modes;
   double last_fc_status_t_s = -1;  // the last status report, or < 0: none
+  ParamUploadRecord lgmd_params;       // requested == false: none sent
 };
 
 }  // namespace rig::trial
