@@ -10,13 +10,20 @@ std::string stimgen_usage() {
   return "usage: lgmd-stimgen --out FILE.avi|PATTERN%04d.png [options]\n"
          "  --kind approach|recede|translate|flicker|pan   (approach)\n"
          "  --where centre|up|down|left|right   subfield of the object, or translate direction\n"
-         "  --shape square|disc   --polarity dark|light   --texture none|blobs|checker\n"
+         "  --shape square|disc|pole (pole: a vertical bar through the whole view; size = its width)\n"
+         "  --polarity dark|light   --texture none|blobs|checker\n"
          "  --size WxH (320x240)  --fps HZ (30)  --lead-in N (10)  --frames N (40)  --hold N (5)\n"
          "  --size-start F (0.05) --size-end F (0.45)   object size, fraction of image height\n"
          "  --offset-x F --offset-y F   shift of the object centre (fractions of width/height)\n"
          "  --speed PX (3)   translate/pan speed per frame   --no-enter (translate starts inside)\n"
          "  --background L (200) --object L (40) --texture-contrast L (30) --noise SIGMA (0)\n"
-         "  --flicker-amplitude L (40) --flicker-period N (8)   --seed N (1)\n";
+         "  --flicker-amplitude L (40) --flicker-period N (8)   --seed N (1)\n"
+         "  --stripes P (0)   horizontal stripes on the object, period P x its size\n"
+         "  --shake PX (0)    camera shake: random shift of the view up to PX per frame\n"
+         "  --light-step L (0) --light-step-frame F (0)   lighting step of L from frame F on\n"
+         "  physical approach (replaces --size-start/--size-end/--frames):\n"
+         "  --object-m W --distance-start M (4) --distance-end M (0.5) --approach-speed M/S (0.5)\n"
+         "  --vfov DEG (50)   an object W metres wide approaching at constant speed\n";
 }
 
 namespace {
@@ -66,7 +73,7 @@ bool parse_stimgen_options(int argc, const char* const* argv, StimgenOptions& ou
     if (a == "--out") o.out = v;
     else if (a == "--kind") { if (!parse(v, s.kind)) return bad("not one of approach, recede, translate, flicker, pan"); }
     else if (a == "--where") { if (!parse(v, s.where)) return bad("not one of centre, up, down, left, right"); }
-    else if (a == "--shape") { if (!parse(v, s.shape)) return bad("not one of square, disc"); }
+    else if (a == "--shape") { if (!parse(v, s.shape)) return bad("not one of square, disc, pole"); }
     else if (a == "--polarity") { if (!parse(v, s.polarity)) return bad("not one of dark, light"); }
     else if (a == "--texture") { if (!parse(v, s.texture)) return bad("not one of none, blobs, checker"); }
     else if (a == "--size") {
@@ -89,6 +96,15 @@ bool parse_stimgen_options(int argc, const char* const* argv, StimgenOptions& ou
     else if (a == "--noise") { if (!to_double(v, s.noise_sigma)) return bad("not a number"); }
     else if (a == "--flicker-amplitude") { if (!to_double(v, s.flicker_amplitude)) return bad("not a number"); }
     else if (a == "--flicker-period") { if (!to_int(v, s.flicker_period)) return bad("not an integer"); }
+    else if (a == "--stripes") { if (!to_double(v, s.stripe_period)) return bad("not a number"); }
+    else if (a == "--shake") { if (!to_double(v, s.shake_px)) return bad("not a number"); }
+    else if (a == "--light-step") { if (!to_double(v, s.light_step)) return bad("not a number"); }
+    else if (a == "--light-step-frame") { if (!to_int(v, s.light_step_frame)) return bad("not an integer"); }
+    else if (a == "--object-m") { if (!to_double(v, s.object_m)) return bad("not a number"); }
+    else if (a == "--distance-start") { if (!to_double(v, s.distance_start_m)) return bad("not a number"); }
+    else if (a == "--distance-end") { if (!to_double(v, s.distance_end_m)) return bad("not a number"); }
+    else if (a == "--approach-speed") { if (!to_double(v, s.approach_m_s)) return bad("not a number"); }
+    else if (a == "--vfov") { if (!to_double(v, s.vfov_deg)) return bad("not a number"); }
     else if (a == "--seed") { if (!to_int(v, n) || n < 0) return bad("not a non-negative integer"); s.seed = static_cast<uint32_t>(n); }
     else {
       error = "unknown option '" + a + "'";
@@ -98,6 +114,10 @@ bool parse_stimgen_options(int argc, const char* const* argv, StimgenOptions& ou
   }
   if (!o.help && o.out.empty()) {
     error = "--out FILE is required";
+    return false;
+  }
+  if (const char* why = resolve_physical(s)) {
+    error = why;
     return false;
   }
   if (const char* why = check_spec(s)) {

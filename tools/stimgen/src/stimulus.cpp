@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,7 +29,7 @@ bool parse_named(const std::string& s, E& out, const E (&values)[N]) {
 
 constexpr Kind kKinds[] = {Kind::approach, Kind::recede, Kind::translate, Kind::flicker, Kind::pan};
 constexpr Where kWheres[] = {Where::centre, Where::up, Where::down, Where::left, Where::right};
-constexpr Shape kShapes[] = {Shape::square, Shape::disc};
+constexpr Shape kShapes[] = {Shape::square, Shape::disc, Shape::pole};
 constexpr Polarity kPolarities[] = {Polarity::dark, Polarity::light};
 constexpr Texture kTextures[] = {Texture::none, Texture::blobs, Texture::checker};
 
@@ -58,7 +59,9 @@ const char* to_string(Where w) {
   }
   return "?";
 }
-const char* to_string(Shape s) { return s == Shape::square ? "square" : "disc"; }
+const char* to_string(Shape s) {
+  return s == Shape::square ? "square" : s == Shape::disc ? "disc" : "pole";
+}
 const char* to_string(Polarity p) { return p == Polarity::dark ? "dark" : "light"; }
 const char* to_string(Texture t) {
   return t == Texture::none ? "none" : t == Texture::blobs ? "blobs" : "checker";
@@ -87,7 +90,63 @@ const char* check_spec(const StimulusSpec& s) {
   if (!(s.noise_sigma >= 0.0 && s.noise_sigma <= 100.0)) return "noise: must be 0..100";
   if (!(s.flicker_amplitude >= 0.0 && s.flicker_amplitude <= 255.0)) return "flicker-amplitude: must be 0..255";
   if (s.flicker_period < 2) return "flicker-period: must be >= 2 frames";
+  if (!(s.stripe_period == 0.0 || (s.stripe_period >= 0.05 && s.stripe_period <= 100.0)))
+    return "stripes: period must be 0 (plain) or 0.05..100 (fraction of the object size)";
+  if (!(s.shake_px >= 0.0 && s.shake_px <= 50.0)) return "shake: must be 0..50 px";
+  if (!(std::fabs(s.light_step) <= 255.0)) return "light-step: must be within +-255";
+  if (s.light_step_frame < 0) return "light-step-frame: must be >= 0";
+  if (s.object_m != 0.0) return "object-m: a physical approach must be resolved first (resolve_physical)";
   return nullptr;
+}
+
+const char* resolve_physical(StimulusSpec& s) {
+  if (s.object_m == 0.0) return nullptr;
+  if (!(s.object_m > 0.0 && s.object_m <= 100.0)) return "object-m: must be in (0, 100] m";
+  if (s.kind != Kind::approach && s.kind != Kind::recede)
+    return "object-m: a physical object is only for approach and recede";
+  if (!(s.distance_end_m > 0.0 && s.distance_start_m > s.distance_end_m && s.distance_start_m <= 1000.0))
+    return "distance: need 0 < distance-end < distance-start <= 1000 m";
+  if (!(s.approach_m_s > 0.0 && s.approach_m_s <= 100.0)) return "approach-speed: must be in (0, 100] m/s";
+  if (!(s.vfov_deg >= 1.0 && s.vfov_deg <= 170.0)) return "vfov: must be 1..170 degrees";
+  if (!(s.fps >= 1.0 && s.fps <= 1000.0)) return "fps: must be 1..1000";
+  // Image height at distance d spans 2 d tan(vfov/2) metres.
+  const double span = 2.0 * std::tan(s.vfov_deg * 3.14159265358979323846 / 360.0);
+  s.size_start = s.object_m / (s.distance_start_m * span);
+  s.size_end = s.object_m / (s.distance_end_m * span);
+  s.frames = static_cast<int>(std::lround((s.distance_start_m - s.distance_end_m) / s.approach_m_s * s.fps));
+  if (s.frames < 1) return "approach-speed: the approach lasts less than one frame";
+  s.object_m = 0.0;
+  return nullptr;
+}
+
+double time_to_contact_s(const StimulusSpec& s, int f) {
+  if (s.kind != Kind::approach) return std::numeric_limits<double>::infinity();
+  const double m = std::max(0, f - s.lead_in);
+  const double contact = s.frames / (1.0 - s.size_start / s.size_end);
+  return (contact - m) / s.fps;
+}
+
+std::string to_args(const StimulusSpec& s) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "--kind %s --where %s --shape %s --polarity %s --texture %s --size %dx%d --fps %.17g "
+                "--lead-in %d --frames %d --hold %d --size-start %.17g --size-end %.17g --offset-x %.17g "
+                "--offset-y %.17g --speed %.17g%s --background %d --object %d --texture-contrast %.17g "
+                "--noise %.17g --flicker-amplitude %.17g --flicker-period %d --stripes %.17g --shake %.17g "
+                "--light-step %.17g --light-step-frame %d --seed %u",
+                to_string(s.kind), to_string(s.where), to_string(s.shape), to_string(s.polarity),
+                to_string(s.texture), s.width, s.height, s.fps, s.lead_in, s.frames, s.hold, s.size_start,
+                s.size_end, s.offset_x, s.offset_y, s.speed_px, s.enter_from_edge ? "" : " --no-enter",
+                s.background, s.object, s.texture_contrast, s.noise_sigma, s.flicker_amplitude,
+                s.flicker_period, s.stripe_period, s.shake_px, s.light_step, s.light_step_frame, s.seed);
+  std::string out = buf;
+  if (s.object_m != 0.0) {
+    std::snprintf(buf, sizeof buf,
+                  " --object-m %.17g --distance-start %.17g --distance-end %.17g --approach-speed %.17g --vfov %.17g",
+                  s.object_m, s.distance_start_m, s.distance_end_m, s.approach_m_s, s.vfov_deg);
+    out += buf;
+  }
+  return out;
 }
 
 double approach_size(const StimulusSpec& s, double m) {
@@ -126,9 +185,38 @@ Generator::Generator(const StimulusSpec& spec) : spec_(spec) {
 void Generator::draw_object(cv::Mat& img, double cx, double cy, double size_px) const {
   const double lum = spec_.polarity == Polarity::dark ? std::min(spec_.object, spec_.background)
                                                       : std::max(spec_.object, spec_.background);
+  if (spec_.stripe_period > 0.0) {
+    // Striped: draw the outline into a coverage mask, then paint the bands
+    // (object luminance, and its mirror about the background between them).
+    cv::Mat cover(img.size(), CV_32F, cv::Scalar(0));
+    draw_shape(cover, spec_.shape, cx, cy, size_px, 1.0);
+    const double other = std::clamp(2.0 * spec_.background - lum, 0.0, 255.0);
+    const double band = std::max(0.5, spec_.stripe_period * size_px / 2.0);
+    for (int y = 0; y < img.rows; ++y) {
+      const bool first = static_cast<long>(std::floor((y + 0.5 - cy) / band)) % 2 == 0;
+      const float paint = static_cast<float>(first ? lum : other);
+      float* row = img.ptr<float>(y);
+      const float* a = cover.ptr<float>(y);
+      for (int x = 0; x < img.cols; ++x) row[x] += a[x] * (paint - row[x]);
+    }
+    return;
+  }
+  draw_shape(img, spec_.shape, cx, cy, size_px, lum);
+}
+
+void draw_shape(cv::Mat& img, Shape shape, double cx, double cy, double size_px, double lum) {
   const cv::Scalar colour(lum);
   const double half = size_px / 2.0;
-  if (spec_.shape == Shape::disc) {
+  if (shape == Shape::pole) {
+    // Spans the view top to bottom (and beyond: no visible ends).
+    const double top = -2.0, bottom = img.rows + 2.0;
+    const cv::Point pts[4] = {
+        {static_cast<int>(std::lround((cx - half) * kScale)), static_cast<int>(std::lround(top * kScale))},
+        {static_cast<int>(std::lround((cx + half) * kScale)), static_cast<int>(std::lround(top * kScale))},
+        {static_cast<int>(std::lround((cx + half) * kScale)), static_cast<int>(std::lround(bottom * kScale))},
+        {static_cast<int>(std::lround((cx - half) * kScale)), static_cast<int>(std::lround(bottom * kScale))}};
+    cv::fillConvexPoly(img, pts, 4, colour, cv::LINE_AA, kShift);
+  } else if (shape == Shape::disc) {
     cv::circle(img, cv::Point(static_cast<int>(std::lround(cx * kScale)), static_cast<int>(std::lround(cy * kScale))),
                std::max(1, static_cast<int>(std::lround(half * kScale))), colour, cv::FILLED, cv::LINE_AA, kShift);
   } else {
@@ -190,6 +278,17 @@ void Generator::render(int f, cv::Mat& out) const {
       const int phase = (f - s.lead_in) % s.flicker_period;
       if (phase < s.flicker_period / 2) img += s.flicker_amplitude;
     }
+  }
+  if (s.light_step != 0.0 && f >= s.light_step_frame) img += s.light_step;
+  if (s.shake_px > 0.0) {
+    // The whole view shifted by a fresh random sub-pixel offset every frame.
+    std::mt19937 rng(s.seed * 2246822519u + static_cast<uint32_t>(f) * 3266489917u + 7u);
+    std::uniform_real_distribution<double> shift(-s.shake_px, s.shake_px);
+    const double dx = shift(rng) * s.width / 320.0, dy = shift(rng) * s.width / 320.0;
+    const cv::Matx23d shift_by(1, 0, dx, 0, 1, dy);
+    cv::Mat moved;
+    cv::warpAffine(img, moved, shift_by, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT101);
+    img = moved;
   }
   if (s.noise_sigma > 0.0) {
     std::mt19937 rng(s.seed * 747796405u + static_cast<uint32_t>(f) * 2891336453u + 1u);

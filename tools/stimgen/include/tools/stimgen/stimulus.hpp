@@ -15,6 +15,21 @@
 // Every kind is preceded by `lead_in` still frames and followed by `hold` still
 // frames. Texture: a static random background pattern; noise: per-frame
 // Gaussian sensor noise (seeded per frame).
+//
+// Shapes: square, disc, and pole (a vertical bar spanning the whole view
+// height, `size` being its width: a post beside the flight line). Any shape
+// can carry horizontal stripes (`stripe_period`, a fraction of its size, so
+// that they expand with it as painted stripes do). On any kind: camera shake
+// (a random sub-pixel shift of the whole view every frame, the airframe's
+// vibration) and a lighting step (every pixel brightens or darkens by
+// `light_step` from frame `light_step_frame` on).
+//
+// A physical approach (object_m > 0) is given in metres instead: an object
+// object_m wide approaching at approach_m_s from distance_start_m to
+// distance_end_m through a camera of vertical field of view vfov_deg;
+// resolve_physical() turns it into size_start, size_end and frames (the same
+// 1/distance law). time_to_contact_s() gives the time to contact of any
+// approach frame.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,7 +40,7 @@ namespace tools::stimgen {
 
 enum class Kind : uint8_t { approach, recede, translate, flicker, pan };
 enum class Where : uint8_t { centre, up, down, left, right };
-enum class Shape : uint8_t { square, disc };
+enum class Shape : uint8_t { square, disc, pole };
 enum class Polarity : uint8_t { dark, light };  // object darker / lighter than background
 enum class Texture : uint8_t { none, blobs, checker };
 
@@ -63,6 +78,16 @@ struct StimulusSpec {
   double noise_sigma = 0.0;       // per-frame Gaussian noise, luminance units
   double flicker_amplitude = 40.0;  // flicker: luminance step
   int flicker_period = 8;         // flicker: frames per on/off cycle
+  double stripe_period = 0.0;     // object stripes: period as a fraction of its size (0: plain)
+  double shake_px = 0.0;          // camera shake: max shift per frame, px (at `width`)
+  double light_step = 0.0;        // lighting step: luminance added from light_step_frame on
+  int light_step_frame = 0;       // frame (0-based, from the first frame) of the step
+  // Physical approach (0: off): object width, start/end distance, speed, camera.
+  double object_m = 0.0;          // m
+  double distance_start_m = 4.0;  // m
+  double distance_end_m = 0.5;    // m
+  double approach_m_s = 0.5;      // m/s
+  double vfov_deg = 50.0;         // vertical field of view, degrees
   uint32_t seed = 1;
 
   int total_frames() const { return lead_in + frames + hold; }
@@ -74,6 +99,25 @@ const char* check_spec(const StimulusSpec& spec);
 // The object's image size (fraction of height) at motion frame m in [0, frames].
 double approach_size(const StimulusSpec& spec, double m);
 
+// A physical approach (object_m > 0) into image terms: size_start, size_end
+// and frames from the distances, speed, fps and field of view; object_m is
+// then 0. nullptr on success, or the bad field and why. No-op when object_m is 0.
+const char* resolve_physical(StimulusSpec& spec);
+
+// Time to contact (s) at frame f (0-based) of an approach: the 1/distance law
+// puts contact at motion frame frames / (1 - size_start/size_end). During the
+// lead-in the object stands still, so it is the value at the motion's start.
+// Infinity for the other kinds.
+double time_to_contact_s(const StimulusSpec& spec, int f);
+
+// The lgmd-stimgen options (without --out) that give `spec` back through
+// parse_stimgen_options(): every field, so that a spec can be listed in a file.
+std::string to_args(const StimulusSpec& spec);
+
+// The plain shape of image size size_px centred at (cx, cy), filled with
+// luminance `lum` into a CV_32F image (anti-aliased, sub-pixel).
+void draw_shape(cv::Mat& img, Shape shape, double cx, double cy, double size_px, double lum);
+
 class Generator {
  public:
   explicit Generator(const StimulusSpec& spec);
@@ -83,6 +127,7 @@ class Generator {
 
  private:
   void draw_object(cv::Mat& img, double cx, double cy, double size_px) const;
+
   StimulusSpec spec_;
   cv::Mat texture_;  // static background (CV_32F), wider than the view for pans
 };
