@@ -330,10 +330,14 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
   const float kbar_before =
       kbar_hist_[(kbar_head_ + kMaxSpikeHistory - (2u * w - 1u)) % kMaxSpikeHistory];
   const bool accelerates = (kbar - kbar_then) >= params_.accel_ratio * (kbar_then - kbar_before);
+  const bool sustained = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_then &&
+                         kbar_then >= params_.rise_ratio * kbar_before &&
+                         kbar_before >= params_.rise_floor * n_cell;
   switch (params_.selectivity) {
     case Selectivity::off: res.rising = true; break;
     case Selectivity::rising_potential: res.rising = rises; break;
     case Selectivity::rising_accelerating: res.rising = rises && accelerates; break;
+    case Selectivity::sustained_rise: res.rising = sustained; break;
   }
   kbar_head_ = static_cast<uint8_t>((kbar_head_ + 1u) % kMaxSpikeHistory);
   kbar_hist_[kbar_head_] = kbar;

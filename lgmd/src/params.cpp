@@ -46,7 +46,7 @@ const char* check_params(const Params& p) {
     ++i;
   }
   if (static_cast<uint8_t>(p.normalisation) > 1) return "normalisation: unknown value";
-  if (static_cast<uint8_t>(p.selectivity) > 2) return "selectivity: unknown value";
+  if (static_cast<uint8_t>(p.selectivity) >= kSelectivityCount) return "selectivity: unknown value";
   if (static_cast<uint8_t>(p.escape_policy) > 1) return "escape_policy: unknown value";
   return nullptr;
 }

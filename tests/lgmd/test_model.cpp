@@ -116,7 +116,8 @@ TEST(LgmdModel, GrowingSquareCollidesAfterNspSpikes) {
 // The selectivity rule: a square that shrinks (recedes) never passes it; with
 // the rule off the same frames collide.
 TEST(LgmdModel, SelectivityRejectsShrinking) {
-  for (auto sel : {lgmd::Selectivity::rising_potential, lgmd::Selectivity::off}) {
+  for (auto sel : {lgmd::Selectivity::rising_potential, lgmd::Selectivity::sustained_rise,
+                   lgmd::Selectivity::off}) {
     Params p;
     p.t_s = 20.0f;
     p.selectivity = sel;
@@ -129,6 +130,38 @@ TEST(LgmdModel, SelectivityRejectsShrinking) {
     }
     EXPECT_EQ(collided, sel == lgmd::Selectivity::off) << lgmd::to_string(sel);
   }
+}
+
+// sustained_rise: a square looming at constant speed (side ~ 1/(time to
+// contact)) passes both windows and collides, fleeing from it; the same
+// square standing still after an onset (an edge appearing) never does.
+TEST(LgmdModel, SustainedRiseLetsALoomingSquareThroughButNotAnOnset) {
+  Params p;
+  p.t_s = 20.0f;
+  p.selectivity = lgmd::Selectivity::sustained_rise;
+  p.rise_window = 4;
+  p.rise_ratio = 1.15f;
+  p.rise_floor = 0.02f;
+  p.rise_smoothing = 0.6f;
+  Model m;
+  ASSERT_TRUE(m.configure(p, 99, 72));
+  int first_collision = -1;
+  lgmd::EscapeCommand cmd = lgmd::EscapeCommand::none;
+  for (int f = 0; f < 40 && first_collision < 0; ++f) {
+    const int side = int(3.0 / (1.0 - f / 44.0) + 0.5);  // contact at frame 44
+    const FrameResult& r = m.process(square(99, 72, 22, 36, side).data(), 99);
+    if (r.collision) {
+      first_collision = f;
+      cmd = r.command;
+    }
+  }
+  ASSERT_GE(first_collision, 0);
+  EXPECT_EQ(cmd, lgmd::EscapeCommand::right);
+  Model still;
+  ASSERT_TRUE(still.configure(p, 99, 72));
+  bool collided = false;
+  for (int f = 0; f < 30; ++f) collided |= still.process(square(99, 72, 22, 36, f < 5 ? 0 : 20).data(), 99).collision;
+  EXPECT_FALSE(collided);
 }
 
 TEST(LgmdModel, ConfigureRejectsBadSizesAndParams) {

@@ -53,7 +53,19 @@ enum class Selectivity : uint8_t {
   // slowly. This rejects translating discs entering the view, which the
   // rising rule alone accepts.
   rising_accelerating = 2,
+  // Rising over each of two consecutive windows, from a potential that was
+  // already there: Kbar_f >= rise_ratio * Kbar_{f-w} >= rise_ratio^2 *
+  // Kbar_{f-2w} and Kbar_{f-2w} >= rise_floor * n_cell. A constant-speed
+  // approach (K ~ 1/tau^n, n = 2 for a pole, 3 for a compact object) rises
+  // ever faster, so both windows pass for every tau up to a bound set by w
+  // and rise_ratio (docs/lgmd.md derives it); an edge appearing (a rise out of
+  // nothing), a step (an object's second edge entering) or a chord that
+  // grows ever more slowly (a disc sliding in) does not rise over two windows
+  // running. Unlike rising_accelerating it compares no differences of
+  // differences, which the sub-pixel saw-tooth of small objects breaks.
+  sustained_rise = 3,
 };
+inline constexpr uint8_t kSelectivityCount = 4;
 
 constexpr const char* to_string(Normalisation n) {
   return n == Normalisation::tanh_reading ? "tanh_reading" : "sigmoid_classic";
@@ -62,9 +74,10 @@ constexpr const char* to_string(EscapePolicy p) {
   return p == EscapePolicy::algorithm1_least ? "algorithm1_least" : "opposite_of_strongest";
 }
 constexpr const char* to_string(Selectivity s) {
-  return s == Selectivity::off               ? "off"
-         : s == Selectivity::rising_potential ? "rising_potential"
-                                              : "rising_accelerating";
+  return s == Selectivity::off                   ? "off"
+         : s == Selectivity::rising_potential    ? "rising_potential"
+         : s == Selectivity::rising_accelerating ? "rising_accelerating"
+                                                 : "sustained_rise";
 }
 
 struct Params {
@@ -107,16 +120,18 @@ struct Params {
 
   // -- Selectivity (docs/lgmd_model.md "Known limits"; docs/lgmd.md) ----------
   Selectivity selectivity = Selectivity::rising_potential;
-  // rise_ratio: a frame spikes only if Kbar_f >= rise_ratio * Kbar_{f-1}.  [-], 1..10.
+  // rise_ratio: a frame spikes only if Kbar_f >= rise_ratio * Kbar_{f-w}
+  // (sustained_rise: over each of the two last windows).  [-], 1..10.
   float rise_ratio = 1.2f;
   // rise_smoothing: weight of the newest K_f0 in Kbar (1: no smoothing).  [-], 0.05..1.
   float rise_smoothing = 0.5f;
   // rise_window: the rise is measured over this many frames,
   // Kbar_f >= rise_ratio * Kbar_{f-rise_window} (1: frame to frame).  [frames], 1..16.
   uint8_t rise_window = 1;
-  // rise_floor: Kbar_{f-rise_window} must be at least rise_floor * n_cell, so
-  // that a rise out of nothing (an onset: a bar entering the view) does not
-  // count as looming; 0 accepts onsets.  [luminance units per cell], 0..1000.
+  // rise_floor: the potential the rise starts from (Kbar_{f-w}; sustained_rise:
+  // Kbar_{f-2w}) must be at least rise_floor * n_cell, so that a rise out of
+  // nothing (an onset: a bar entering the view) does not count as looming;
+  // 0 accepts onsets.  [luminance units per cell], 0..1000.
   float rise_floor = 0.0f;
   // accel_ratio: rising_accelerating needs the rise of Kbar to be at least this
   // share of the previous rise (0 turns the acceleration test off).  [-], 0..10.

@@ -123,7 +123,7 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       enum_ok = parse_enum(value, out.normalisation, names, 2);
     } else if (key == "selectivity") {
       known = true;
-      enum_ok = parse_enum(value, out.selectivity, names, 3);
+      enum_ok = parse_enum(value, out.selectivity, names, kSelectivityCount);
     } else if (key == "escape_policy") {
       known = true;
       enum_ok = parse_enum(value, out.escape_policy, names, 2);
