@@ -6,3 +6,4 @@ endif()
 add_subdirectory(replay)   # lgmd-replay: the paper's video simulation
 add_subdirectory(stimgen)  # lgmd-stimgen: synthetic stimuli
 add_subdirectory(openloop) # lgmd-openloop: the detector firmware fed a video
+add_subdirectory(eval)     # lgmd-eval: the evaluation on generated stimulus sets

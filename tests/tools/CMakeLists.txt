@@ -2,3 +2,4 @@
 add_subdirectory(replay)
 add_subdirectory(stimgen)
 add_subdirectory(openloop)
+add_subdirectory(eval)
