@@ -64,7 +64,7 @@ TEST(ParamMessage, IntegersEnumsAndLayoutAreChecked) {
       {[](protocols::LgmdParamSet& s) { s.layout = 0; }, protocols::ParamAckResult::bad_layout, pf::layout, "layout"},
       {[](protocols::LgmdParamSet& s) { s.normalisation = 2; }, protocols::ParamAckResult::out_of_range,
        pf::normalisation, "normalisation"},
-      {[](protocols::LgmdParamSet& s) { s.selectivity = 3; }, protocols::ParamAckResult::out_of_range,
+      {[](protocols::LgmdParamSet& s) { s.selectivity = lgmd::kSelectivityCount; }, protocols::ParamAckResult::out_of_range,
        pf::selectivity, "selectivity"},
       {[](protocols::LgmdParamSet& s) { s.escape_policy = 2; }, protocols::ParamAckResult::out_of_range,
        pf::escape_policy, "escape_policy"},

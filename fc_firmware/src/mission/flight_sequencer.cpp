@@ -158,10 +158,21 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   // --- overrides: escape, then failsafe holds ---
   const bool flying = phase_ == Phase::legs;
   bool paused = false;
-  const bool refractory = now_us < escapes_from_us_;
+  // A demand refused in the refractory time stays refused after it, until a
+  // result confirms it again: the demand outlives its last confirmation by
+  // escape_min_hold_ms, and flying it when the refractory time ends would fly
+  // a detection up to that old, made in the very time (the flight phase's
+  // first second, the vehicle's own manoeuvre) the refractory time ignores.
+  if (!escape.active) refused_valid_ = false;
+  const bool refused_earlier = refused_valid_ && escape.seq == refused_seq_;
+  const bool refractory = now_us < escapes_from_us_ || refused_earlier;
   const bool wanted = flying && escape.active && avoidance_;
   if (wanted && refractory && !ignoring_) ++escapes_ignored_;
   ignoring_ = wanted && refractory;
+  if (ignoring_) {
+    refused_seq_ = escape.seq;
+    refused_valid_ = true;
+  }
   const bool escaping = wanted && !refractory;
   if (flying) {
     gate_ = !avoidance_ ? protocols::EscapeDecision::ignored_avoidance_off

@@ -92,9 +92,10 @@ TEST(EscapeDecisionReport, EveryReasonOfTheSequencerInOneFlightAndOnTheRadio) {
   EXPECT_EQ(es.back().command, EscapeCommand::left);
   EXPECT_EQ(es.back().decision, EscapeDecision::ignored_other_direction);
 
-  // Right after the escape: refractory. The demand is held past the
-  // refractory time, so the escape starts then, reported accepted for the
-  // result that held it.
+  // Right after the escape: refractory. The demand it leaves outlives the
+  // refractory time, but a detection made in that time is not flown after it
+  // either: the escape waits for a result that confirms it again, and that
+  // result is the one reported accepted.
   ASSERT_TRUE(v.run_until([&] { return v.fc->mode() != FlightMode::escape; }, 2.0));
   const size_t before = entries(v).size();
   say(v, EscapeCommand::right, 0.1);
@@ -102,14 +103,19 @@ TEST(EscapeDecisionReport, EveryReasonOfTheSequencerInOneFlightAndOnTheRadio) {
   ASSERT_EQ(es.size(), before + 1) << describe(es);
   EXPECT_EQ(es.back().command, EscapeCommand::right);
   EXPECT_EQ(es.back().decision, EscapeDecision::ignored_refractory);
-  const uint32_t held_by = es.back().last_seq;
-  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, p.escape_refractory_ms * 1e-3));
+  const uint32_t refused = es.back().last_seq;
+  // Past the refractory time, the refused demand still held (escape_min_hold_ms).
+  v.run_for_s(p.escape_refractory_ms * 1e-3 - 0.05);
+  ASSERT_LT(p.escape_refractory_ms * 1e-3 - 0.05, p.escape_min_hold_ms * 1e-3);  // since the last confirmation
+  EXPECT_NE(v.fc->mode(), FlightMode::escape);
+  ASSERT_EQ(entries(v).size(), before + 1) << describe(entries(v));
+  say(v, EscapeCommand::right, 0.1);
+  EXPECT_EQ(v.fc->mode(), FlightMode::escape);
   es = entries(v);
   ASSERT_EQ(es.size(), before + 2) << describe(es);
   EXPECT_EQ(es.back().command, EscapeCommand::right);
   EXPECT_EQ(es.back().decision, EscapeDecision::accepted);
-  EXPECT_EQ(es.back().first_seq, held_by);
-  EXPECT_EQ(es.back().results, 1u);
+  EXPECT_GT(es.back().first_seq, refused);
   ASSERT_TRUE(v.run_until([&] { return v.fc->mode() != FlightMode::escape; }, 2.0));
 
   // Disarmed by the failsafe.

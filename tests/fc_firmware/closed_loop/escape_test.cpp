@@ -193,6 +193,38 @@ TEST(ClosedLoopEscapeRefractory, EscapesAreIgnoredRightAfterTakeOffAndAfterAnEsc
   EXPECT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, 1.0));
 }
 
+// A confirmation that ends within the refractory time is not flown when the
+// time ends, although the demand it left is still held (escape_min_hold_ms
+// outlasts it): that detection was made during the very time the refractory
+// time ignores. Before, the FC flew it as soon as the time ended.
+TEST(ClosedLoopEscapeRefractory, AConfirmationThatEndedInTheRefractoryTimeIsNotFlownAfterIt) {
+  fc::Params p;
+  ASSERT_GT(p.escape_min_hold_ms, 500.0f) << "the demand must outlast the refractory time for this test";
+  SimVehicle v(p, long_hover());
+  ASSERT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::hover; }, 20.0));
+  // A brief confirmation near the end of the refractory time ...
+  v.run_for_s(p.escape_refractory_ms * 1e-3 - 0.3);
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::up;
+  v.run_for_s(0.1);
+  v.detector.collision = false;
+  v.detector.escape = EscapeCommand::none;
+  // ... is still held when the time ends, and must not start an escape.
+  double highest = v.quad.position.z;
+  const double z0 = highest;
+  const double until = v.t_s() + p.escape_min_hold_ms * 1e-3;
+  while (v.t_s() < until) {
+    v.run_for_s(0.01);
+    ASSERT_NE(v.fc->mode(), FlightMode::escape) << "at t=" << v.t_s();
+    highest = std::fmax(highest, v.quad.position.z);
+  }
+  EXPECT_LT(highest - z0, 0.05);
+  // A new confirmation after the time is flown at once.
+  v.detector.collision = true;
+  v.detector.escape = EscapeCommand::up;
+  EXPECT_TRUE(v.run_until([&] { return v.fc->mode() == FlightMode::escape; }, 0.1));
+}
+
 // An escape up stops at escape_max_height_m (indoors the ceiling is an obstacle too).
 TEST(ClosedLoopEscapeCeiling, EscapingUpStopsBelowTheMaxHeight) {
   fc::Params p;

@@ -85,6 +85,8 @@ class FlightSequencer {
   math::Vec3 escape_ref_vel_{};  // world, horizontal: the escape's velocity reference, ramped (see step())
   hal::TimeUs escapes_from_us_ = 0;  // refractory: escape demands before this are ignored
   bool ignoring_ = false;            // an escape demand is being ignored (refractory)
+  uint32_t refused_seq_ = 0;         // the detector result holding the demand last refused
+  bool refused_valid_ = false;       // ... while that demand lasts
   uint32_t escapes_ignored_ = 0;
   protocols::EscapeDecision gate_ = protocols::EscapeDecision::ignored_not_flying;
   float landed_for_s_ = 0.0f;
