@@ -46,7 +46,7 @@ endif()
 set(_rig_folders protocols hal lgmd detector_firmware emulators fc_firmware rig tools)
 if(RIG_FUZZ)
   include(Fuzzing)  # rig_fuzzer(), the `fuzzers` target
-  set(_rig_folders protocols lgmd rig)  # the decoders and the input loaders
+  set(_rig_folders protocols lgmd detector_firmware rig)  # the decoders and the input loaders
 endif()
 foreach(dir IN LISTS _rig_folders)
   add_subdirectory(${dir})

@@ -3,6 +3,16 @@
 #   lgmd-detector        host process (links hal_host, run by rig/process)
 #   lgmd-detector.elf    board image (links hal_stm32f4 via rig_board_image)
 #   lgmd-detector-budget host tool: prints the RAM budget of the board build
+#   detector_flight_params  the compiled-in C-LGMD set alone (header only), for
+#                        the rig's scenario loader (lgmd.params starts from it);
+#                        the only target of a fuzzing build
+add_library(detector_flight_params INTERFACE)
+target_include_directories(detector_flight_params INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(detector_flight_params INTERFACE lgmd)
+if(RIG_FUZZ)
+  return()
+endif()
+
 add_library(detector_core STATIC
   src/ov7670_setup.cpp
   src/luma_downsample.cpp

@@ -2,7 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(rig_scenario STATIC src/yaml_fields.cpp src/load.cpp src/sensor_faults.cpp src/process_faults.cpp)
 target_include_directories(rig_scenario PUBLIC include)
-target_link_libraries(rig_scenario PUBLIC protocols lgmd PRIVATE yaml-cpp yaml_input lgmd_params_yaml detector_core)
+target_link_libraries(rig_scenario PUBLIC protocols lgmd PRIVATE yaml-cpp yaml_input lgmd_params_yaml detector_flight_params)
 rig_warnings(rig_scenario)
 
 if(RIG_FUZZ)
