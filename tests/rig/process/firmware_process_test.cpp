@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <sys/mman.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -283,14 +284,27 @@ TEST(FirmwareProcess, HangUpOfTheOtherEndIsReported) {
   ASSERT_NE(fw, nullptr);
   EXPECT_EQ(command(*fw, 'S', 100, 3000), std::vector<uint8_t>{static_cast<uint8_t>(hal::Status::ok)});
   fw->hang_up(1);
+  // The firmware learns of the hang-up when the kernel shows it on its end
+  // of the PTY, an event in wall time: the simulated time of the report is
+  // not fixed, so quanta run until it comes (bounded in wall time), and what
+  // is checked is that it comes, once, and that the line then reads closed.
   std::vector<uint8_t> seen;
-  for (uint64_t end = 4000; end <= 6000; end += 1000) {
+  uint64_t end = 3000;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (seen.empty() && std::chrono::steady_clock::now() < give_up) {
+    end += 1000;
+    const rp::QuantumResult r = fw->run_until(end);
+    ASSERT_TRUE(r.ok()) << r.message;
+    seen.insert(seen.end(), r.tx[2].begin(), r.tx[2].end());
+  }
+  for (int i = 0; i < 3; ++i) {  // and nothing more after it
+    end += 1000;
     const rp::QuantumResult r = fw->run_until(end);
     ASSERT_TRUE(r.ok()) << r.message;
     seen.insert(seen.end(), r.tx[2].begin(), r.tx[2].end());
   }
   EXPECT_EQ(seen, std::vector<uint8_t>{'X'});
-  EXPECT_EQ(command(*fw, 'S', 6100, 9000),
+  EXPECT_EQ(command(*fw, 'S', end + 100, end + 3000),
             std::vector<uint8_t>{static_cast<uint8_t>(hal::Status::closed)});
 }
 
