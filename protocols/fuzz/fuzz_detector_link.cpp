@@ -11,52 +11,45 @@ using namespace protocols;
 
 namespace {
 
-void check_result(const LgmdResult& r) {
+// Encodes a decoded message, checks the frame's size and that it decodes
+// again, and returns what it decoded to; with same_bytes, also that encoding
+// that gives the very same bytes.
+template <typename Msg>
+Msg round_trip(const Msg& m, size_t (*encode)(const Msg&, uint8_t*, size_t),
+               bool (*decode_payload)(const uint8_t*, size_t, Msg&), size_t frame_bytes, bool same_bytes) {
   uint8_t a[kDetectorLinkMaxFrameBytes];
-  const size_t n = encode_lgmd_result(r, a, sizeof a);
-  FUZZ_CHECK(n == kLgmdResultFrameBytes);
+  const size_t n = encode(m, a, sizeof a);
+  FUZZ_CHECK(n == frame_bytes);
   RawFrame f;
   FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
-  LgmdResult back;
-  FUZZ_CHECK(decode_lgmd_result_payload(f.payload, f.length, back));
-  uint8_t b[kDetectorLinkMaxFrameBytes];
-  FUZZ_CHECK(encode_lgmd_result(back, b, sizeof b) == n);
-  for (size_t i = 0; i < n; ++i) FUZZ_CHECK(a[i] == b[i]);
+  Msg back;
+  FUZZ_CHECK(decode_payload(f.payload, f.length, back));
+  if (same_bytes) {
+    uint8_t b[kDetectorLinkMaxFrameBytes];
+    FUZZ_CHECK(encode(back, b, sizeof b) == n);
+    for (size_t i = 0; i < n; ++i) FUZZ_CHECK(a[i] == b[i]);
+  }
+  return back;
+}
+
+void check_result(const LgmdResult& r) {
+  round_trip(r, encode_lgmd_result, decode_lgmd_result_payload, kLgmdResultFrameBytes, true);
 }
 
 void check_heartbeat(const Heartbeat& h) {
-  uint8_t a[kDetectorLinkMaxFrameBytes];
-  const size_t n = encode_heartbeat(h, a, sizeof a);
-  FUZZ_CHECK(n == kHeartbeatFrameBytes);
-  RawFrame f;
-  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
-  Heartbeat back;
-  FUZZ_CHECK(decode_heartbeat_payload(f.payload, f.length, back));
+  const Heartbeat back = round_trip(h, encode_heartbeat, decode_heartbeat_payload, kHeartbeatFrameBytes, false);
   FUZZ_CHECK(back.uptime_us == h.uptime_us && back.frames_dropped == h.frames_dropped);
 }
 
 void check_param_set(const LgmdParamSet& s) {
-  uint8_t a[kDetectorLinkMaxFrameBytes];
-  const size_t n = encode_lgmd_param_set(s, a, sizeof a);
-  FUZZ_CHECK(n == kLgmdParamSetFrameBytes);
-  RawFrame f;
-  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
-  LgmdParamSet back;
-  FUZZ_CHECK(decode_lgmd_param_set_payload(f.payload, f.length, back));
-  uint8_t b[kDetectorLinkMaxFrameBytes];
-  FUZZ_CHECK(encode_lgmd_param_set(back, b, sizeof b) == n);
-  for (size_t i = 0; i < n; ++i) FUZZ_CHECK(a[i] == b[i]);
+  const LgmdParamSet back =
+      round_trip(s, encode_lgmd_param_set, decode_lgmd_param_set_payload, kLgmdParamSetFrameBytes, true);
   FUZZ_CHECK(lgmd_param_set_crc(back) == lgmd_param_set_crc(s));
 }
 
 void check_param_ack(const LgmdParamAck& ack) {
-  uint8_t a[kDetectorLinkMaxFrameBytes];
-  const size_t n = encode_lgmd_param_ack(ack, a, sizeof a);
-  FUZZ_CHECK(n == kLgmdParamAckFrameBytes);
-  RawFrame f;
-  FUZZ_CHECK(decode_frame(detector_link_framing(), a, n, f) == FrameError::ok);
-  LgmdParamAck back;
-  FUZZ_CHECK(decode_lgmd_param_ack_payload(f.payload, f.length, back));
+  const LgmdParamAck back =
+      round_trip(ack, encode_lgmd_param_ack, decode_lgmd_param_ack_payload, kLgmdParamAckFrameBytes, false);
   FUZZ_CHECK(back.seq == ack.seq && back.result == ack.result && back.field == ack.field &&
              back.params_crc == ack.params_crc && back.applied_seq == ack.applied_seq);
 }
