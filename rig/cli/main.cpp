@@ -403,6 +403,11 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               report->detector_cpu_s, report->other_s);
   std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
               report->out_dir.c_str());
+  if (!report->verdict_error.empty()) {
+    std::fprintf(stderr, "lgmd-rig run %s: verdict.json not written: %s\n", scenario->name.c_str(),
+                 report->verdict_error.c_str());
+    return 1;
+  }
   if (out.interrupted_by_signal != 0) return 128 + out.interrupted_by_signal;
   return report->verdict.passed ? 0 : 1;
 }

@@ -39,58 +39,68 @@ std::unique_ptr<TrialOutputs> TrialOutputs::open(const std::string& dir, uint32_
     return nullptr;
   }
   std::unique_ptr<TrialOutputs> o(new TrialOutputs(dir, save_camera_every));
-  const struct {
-    std::ofstream* stream;
-    const char* name;
-  } logs[] = {{&o->timeline_, "timeline.csv"},
-              {&o->link_log_, "link_detector_fc.log"},
-              {&o->fc_candump_, "sensor_bus_fc.candump"},
-              {&o->det_candump_, "sensor_bus_detector.candump"},
-              {&o->ground_station_, "ground_station.csv"},
-              {&o->console_, "console_fc.log"}};
-  for (const auto& log : logs) {
-    log.stream->open(o->dir_ / log.name, std::ios::binary);
-    if (!*log.stream) {
-      error = "cannot write " + (o->dir_ / log.name).string();
-      return nullptr;
-    }
-  }
+  for (const auto& log : o->logs())
+    if (!log.file->open((o->dir_ / log.name).string(), error)) return nullptr;
   return o;
+}
+
+std::vector<TrialOutputs::NamedLog> TrialOutputs::logs() {
+  return {{&timeline_, "timeline.csv"},
+          {&link_log_, "link_detector_fc.log"},
+          {&fc_candump_, "sensor_bus_fc.candump"},
+          {&det_candump_, "sensor_bus_detector.candump"},
+          {&ground_station_, "ground_station.csv"},
+          {&console_, "console_fc.log"}};
 }
 
 void TrialOutputs::camera_frame(uint32_t n, double vsync_s, const cv::Mat& image) {
   if (save_camera_every_ == 0 || n % save_camera_every_ != 0) return;
   char name[48];
   std::snprintf(name, sizeof name, "frame_%05u.png", n);
+  std::string error;
   if (!camera_index_.is_open()) {
     std::error_code ec;
     fs::create_directories(dir_ / "camera", ec);
-    camera_index_.open(dir_ / "camera" / "frames.csv", std::ios::binary);
-    camera_index_ << "frame,vsync_s,file\n";
+    if (!camera_index_.open((dir_ / "camera" / "frames.csv").string(), error)) {
+      if (camera_error_.empty()) camera_error_ = error;
+      return;
+    }
+    camera_index_.stream() << "frame,vsync_s,file\n";
   }
-  std::string error;  // a frame that cannot be written is missing from camera/, as before
-  rig::output::write_png((dir_ / "camera" / name).string(), image, error);
+  if (!rig::output::write_png((dir_ / "camera" / name).string(), image, error)) {
+    if (camera_error_.empty()) camera_error_ = error;
+    return;  // the index names only frames that are there
+  }
   char row[96];
   std::snprintf(row, sizeof row, "%u,%.6f,%s\n", n, vsync_s, name);
-  camera_index_ << row;
+  camera_index_.stream() << row;
 }
 
-void TrialOutputs::write_text(const std::string& name, const std::string& text) {
+bool TrialOutputs::write_text(const std::string& name, const std::string& text, std::string& error) {
   // Through rig/output: a temporary renamed into place, never a planted symlink.
-  std::string error;
-  rig::output::write_file((dir_ / name).string(), text, error);
+  return rig::output::write_file((dir_ / name).string(), text, error);
 }
 
-void TrialOutputs::write_stderr(const std::string& firmware, const std::string& text) {
-  write_text(firmware + ".stderr", text);
+bool TrialOutputs::write_stderr(const std::string& firmware, const std::string& text, std::string& error) {
+  return write_text(firmware + ".stderr", text, error);
 }
 
-void TrialOutputs::write_verdict(const std::string& json) { write_text("verdict.json", json); }
+bool TrialOutputs::write_verdict(const std::string& json, std::string& error) {
+  return write_text("verdict.json", json, error);
+}
 
-void TrialOutputs::flush() {
-  for (std::ofstream* s : {&timeline_, &link_log_, &fc_candump_, &det_candump_, &ground_station_, &console_,
-                           &camera_index_})
-    if (s->is_open()) s->flush();
+bool TrialOutputs::flush(std::string& error) {
+  std::string failed;
+  auto all = logs();
+  all.push_back({&camera_index_, "camera/frames.csv"});
+  for (const auto& log : all) {
+    if (!log.file->is_open() || log.file->flush()) continue;
+    failed += (failed.empty() ? "" : "; ") + (dir_ / log.name).string() + ": a write failed, the file is short";
+  }
+  if (!camera_error_.empty()) failed += (failed.empty() ? "" : "; ") + camera_error_;
+  if (failed.empty()) return true;
+  error = failed;
+  return false;
 }
 
 }  // namespace rig::trial

@@ -53,13 +53,15 @@ links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t qu
 }
 
 // Both firmwares asked to end; what they said goes to their .stderr files.
-void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutcome& o, TrialOutputs& out) {
+void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutcome& o, TrialOutputs& out,
+               std::string& outputs_error) {
   if (!failed && !gone) {
     const auto last = fw.shutdown();
     if ((last.outcome != endpoint::Outcome::exited || last.exit_status != 0) && o.firmware_failure.empty())
       o.firmware_failure = fw.name() + " did not end cleanly at shutdown: " + last.message;
   }
-  out.write_stderr(fw.name(), fw.stderr_text());
+  std::string error;
+  if (!out.write_stderr(fw.name(), fw.stderr_text(), error)) outputs_error += (outputs_error.empty() ? "" : "; ") + error;
 }
 
 void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
@@ -235,8 +237,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   record_clearance(*world, o);
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();
-  shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs);
-  shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs);
+  std::string outputs_error;
+  shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error);
+  shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error);
   loop.console().finish();
   count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, o);
   o.wall_time_s = seconds_since(wall0);
@@ -247,7 +250,15 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
 
   report.verdict = judge(sc.pass, o);
   report.out_dir = options.out_dir;
-  outputs->write_verdict(verdict_json(report.verdict, o));
+  // The logs are flushed before the verdict is written, so a verdict never
+  // stands beside logs that a full disk cut short without saying so.
+  std::string flush_error;
+  if (!outputs->flush(flush_error)) outputs_error += (outputs_error.empty() ? "" : "; ") + flush_error;
+  if (!outputs_error.empty()) {
+    report.verdict.passed = false;
+    report.verdict.reasons.push_back("outputs: " + outputs_error);
+  }
+  if (!outputs->write_verdict(verdict_json(report.verdict, o), report.verdict_error)) return report;
   if (options.write_plots) {
     const std::string dir = outputs->dir().string();
     std::string plot_error;
@@ -256,10 +267,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
                               plot_error)) {
       report.verdict.passed = false;
       report.verdict.reasons.push_back("plot: " + plot_error);
-      outputs->write_verdict(verdict_json(report.verdict, o));
+      outputs->write_verdict(verdict_json(report.verdict, o), report.verdict_error);
     }
   }
-  outputs->flush();
   return report;
 }
 

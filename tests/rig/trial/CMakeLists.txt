@@ -10,6 +10,11 @@ target_compile_definitions(rig_trial_faults_test PRIVATE RIG_FIXTURES_DIR="${PRO
 rig_warnings(rig_trial_faults_test)
 gtest_discover_tests(rig_trial_faults_test PROPERTIES LABELS unit)
 
+add_executable(rig_trial_outputs_test trial_outputs_test.cpp)
+target_link_libraries(rig_trial_outputs_test PRIVATE rig_trial ${OpenCV_LIBS} GTest::gtest_main)
+rig_warnings(rig_trial_outputs_test)
+gtest_discover_tests(rig_trial_outputs_test PROPERTIES LABELS unit)
+
 add_executable(rig_trial_observers_test observers_test.cpp)
 target_link_libraries(rig_trial_observers_test PRIVATE rig_trial GTest::gtest_main)
 rig_warnings(rig_trial_observers_test)

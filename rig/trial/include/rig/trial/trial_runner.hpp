@@ -64,6 +64,9 @@ struct TrialReport {
   // CPU time the firmware processes themselves used (user + system, from
   // /proc); firmware_s minus the larger of them is roughly the lockstep IPC.
   double fc_cpu_s = 0, detector_cpu_s = 0;
+  // Set when verdict.json could not be written (then the folder has no
+  // verdict, or the one before the plots' reason was added): the run failed.
+  std::string verdict_error;
 };
 
 // Runs the trial and writes its outputs. Returns nullopt with `error` set
