@@ -117,18 +117,29 @@ DecodeResult finish(Reader& r) {
   return r.result;
 }
 
+// An encoder refuses runs whose line_flags the decoder would reject.
+bool flags_fit(const ByteRun* runs, size_t n, uint8_t allowed_flags) {
+  for (size_t i = 0; i < n; ++i)
+    if ((runs[i].line_flags & ~allowed_flags) != 0) return false;
+  return true;
+}
+
 void write_run(Writer& w, const ByteRun& run) {
   w.u8(run.usart);
-  w.u8(0);
+  w.u8(run.line_flags);
   w.u16(run.count);
   w.u32(run.spacing_ns);
   w.u64(run.first_us);
 }
 
-void read_run(Reader& r, ByteRun& run) {
+// allowed_flags: the line_flags bits this message may carry (Grant rx runs:
+// kLineFlagsMask; Done tx runs: none, so the byte reads as reserved).
+void read_run(Reader& r, ByteRun& run, uint8_t allowed_flags) {
   const size_t at = r.pos;
   run.usart = r.u8();
-  r.reserved8();
+  run.line_flags = r.u8();
+  if (!r.failed() && (run.line_flags & ~allowed_flags) != 0)
+    r.fail(allowed_flags == 0 ? DecodeError::reserved_nonzero : DecodeError::bad_field, at + 1);
   run.count = r.u16();
   run.spacing_ns = r.u32();
   run.first_us = r.u64();
@@ -205,7 +216,7 @@ DecodeResult decode(const uint8_t* packet, size_t n, Hello& out) {
 
 size_t encode(const Grant& m, uint8_t* out, size_t cap) {
   if (m.n_rx_runs > kMaxByteRuns || m.n_frames > kMaxFrameEvents ||
-      m.n_pin_events > kMaxPinEvents)
+      m.n_pin_events > kMaxPinEvents || !flags_fit(m.rx_runs, m.n_rx_runs, kLineFlagsMask))
     return 0;
   Writer w{out, cap};
   write_header(w, MessageType::grant);
@@ -245,7 +256,7 @@ DecodeResult decode(const uint8_t* packet, size_t n, Grant& out) {
       !check_count(r, out.n_frames, kMaxFrameEvents, counts_at + 1) ||
       !check_count(r, out.n_pin_events, kMaxPinEvents, counts_at + 2))
     return r.result;
-  for (size_t i = 0; i < out.n_rx_runs && !r.failed(); ++i) read_run(r, out.rx_runs[i]);
+  for (size_t i = 0; i < out.n_rx_runs && !r.failed(); ++i) read_run(r, out.rx_runs[i], kLineFlagsMask);
   for (size_t i = 0; i < out.n_frames && !r.failed(); ++i) {
     out.frames[i].sequence = r.u32();
     out.frames[i].slot = r.u8();
@@ -259,7 +270,7 @@ DecodeResult decode(const uint8_t* packet, size_t n, Grant& out) {
 
 size_t encode(const Done& m, uint8_t* out, size_t cap) {
   if (m.n_tx_runs > kMaxByteRuns || m.n_pin_events > kMaxPinEvents ||
-      m.n_pwm_events > kMaxPwmEvents)
+      m.n_pwm_events > kMaxPwmEvents || !flags_fit(m.tx_runs, m.n_tx_runs, 0))
     return 0;
   Writer w{out, cap};
   write_header(w, MessageType::done);
@@ -302,7 +313,7 @@ DecodeResult decode(const uint8_t* packet, size_t n, Done& out) {
       !check_count(r, n_pwm, kMaxPwmEvents, pwm_count_at))
     return r.result;
   out.n_pwm_events = static_cast<uint16_t>(n_pwm);
-  for (size_t i = 0; i < out.n_tx_runs && !r.failed(); ++i) read_run(r, out.tx_runs[i]);
+  for (size_t i = 0; i < out.n_tx_runs && !r.failed(); ++i) read_run(r, out.tx_runs[i], 0);
   for (size_t i = 0; i < out.n_pin_events && !r.failed(); ++i) read_pin(r, out.pin_events[i]);
   for (size_t i = 0; i < out.n_pwm_events && !r.failed(); ++i) {
     out.pwm_events[i].channel = r.u8();

@@ -47,13 +47,24 @@ enum class MessageType : uint8_t {
 // A run of bytes on one USART, complete back to back: byte i is complete at
 // first_us + (i * spacing_ns) / 1000 (integer division). A link at B baud
 // with 10 bits per byte has spacing_ns = 10e9 / B. A lone byte is a run of 1.
-// Encoded in 16 bytes: usart u8, reserved u8 (0), count u16, spacing_ns u32,
+// Encoded in 16 bytes: usart u8, line_flags u8, count u16, spacing_ns u32,
 // first_us u64.
+//
+// line_flags are the receiver's line-status flags for every byte of the run,
+// as the STM32 USART's SR would show them on reading that byte (RM0090
+// 30.6.1); the rig sends a flagged byte as a run of its own. Only Grant rx
+// runs carry them: a Done tx run's line_flags must be 0.
+constexpr uint8_t kLineFramingError = 0x01;  // FE: the stop bit was sampled low
+constexpr uint8_t kLineNoise = 0x02;         // NF: the samples of a bit disagreed
+constexpr uint8_t kLineParityError = 0x04;   // PE: the parity bit did not match
+constexpr uint8_t kLineFlagsMask = kLineFramingError | kLineNoise | kLineParityError;
+
 struct ByteRun {
   uint8_t usart = 0;   // 1..6
   uint16_t count = 0;  // >= 1
   uint32_t spacing_ns = 0;
   TimeUs first_us = 0;
+  uint8_t line_flags = 0;  // kLine* bits; last so that {usart, count, spacing, first} still reads as before
 };
 constexpr size_t kByteRunBytes = 16;
 
@@ -212,8 +223,8 @@ const char* to_string(DecodeError e);
 // The type byte of a packet, or false if it is shorter than a header.
 bool peek_type(const uint8_t* packet, size_t n, MessageType& out);
 
-// Encoders return the packet length, or 0 if `cap` is too small or a count
-// exceeds its kMax.
+// Encoders return the packet length, or 0 if `cap` is too small, a count
+// exceeds its kMax, or a run has line_flags its message may not carry.
 size_t encode(const Hello& m, uint8_t* out, size_t cap);
 size_t encode(const Grant& m, uint8_t* out, size_t cap);
 size_t encode(const Done& m, uint8_t* out, size_t cap);

@@ -222,6 +222,51 @@ TEST(Lockstep, EncoderRefusesOverfullMessagesAndSmallBuffers) {
   EXPECT_EQ(ls::encode(g, buf, sizeof buf), 0u);
 }
 
+TEST(Lockstep, RxRunLineFlagsAreTheByteAfterTheUsart) {
+  ls::Grant g = sample_grant();
+  g.rx_runs[0].line_flags = ls::kLineFramingError | ls::kLineNoise;
+  const auto bytes = encoded(g);
+  ASSERT_EQ(bytes.size(), 72u);
+  EXPECT_EQ(bytes[28], 2);     // usart
+  EXPECT_EQ(bytes[29], 0x03);  // line_flags: FE | NF
+  ls::Grant back;
+  ASSERT_TRUE(ls::decode(bytes.data(), bytes.size(), back).ok());
+  EXPECT_EQ(back.rx_runs[0].line_flags, ls::kLineFramingError | ls::kLineNoise);
+  EXPECT_EQ(back.rx_runs[0].count, 3);
+
+  g.rx_runs[0].line_flags = ls::kLineParityError;
+  ASSERT_TRUE(ls::decode(encoded(g).data(), encoded(g).size(), back).ok());
+  EXPECT_EQ(back.rx_runs[0].line_flags, ls::kLineParityError);
+}
+
+TEST(Lockstep, LineFlagsOutsideTheirPlaceAreRejected) {
+  auto unknown = encoded(sample_grant());
+  unknown[29] = 0x08;  // no such line-status flag
+  ls::Grant g;
+  auto r = ls::decode(unknown.data(), unknown.size(), g);
+  EXPECT_EQ(r.error, ls::DecodeError::bad_field);
+  EXPECT_EQ(r.offset, 29u);
+
+  ls::Grant bad_grant = sample_grant();
+  bad_grant.rx_runs[0].line_flags = 0x80;
+  EXPECT_EQ(encoded(bad_grant).size(), 0u) << "the encoder refuses what the decoder would reject";
+
+  ls::Done d;
+  d.sequence = 1;
+  d.now_us = 10;
+  d.n_tx_runs = 1;
+  d.tx_runs[0] = {1, 1, 86806, 5};
+  auto done_bytes = encoded(d);
+  ASSERT_FALSE(done_bytes.empty());
+  done_bytes[29] = ls::kLineFramingError;  // the tx run's line_flags byte (after 4 + 24 fixed + usart)
+  ls::Done back;
+  r = ls::decode(done_bytes.data(), done_bytes.size(), back);
+  EXPECT_EQ(r.error, ls::DecodeError::reserved_nonzero) << "a transmitter has no line status";
+  EXPECT_EQ(r.offset, 29u);
+  d.tx_runs[0].line_flags = ls::kLineNoise;
+  EXPECT_EQ(encoded(d).size(), 0u);
+}
+
 TEST(Lockstep, ByteTimesFollowTheRun) {
   const ls::ByteRun run{1, 4, 86806, 1000};  // 115200 baud
   EXPECT_EQ(ls::byte_time_us(run, 0), 1000u);
