@@ -100,7 +100,7 @@ void Usart::advance() {
     }
   }
   while (!rx_line_.empty() && rx_next_end_ps_ <= now) {
-    const uint8_t b = rx_line_.front();
+    const LineByte b = rx_line_.front();
     rx_line_.pop_front();
     if (!(cr1_ & CR1_UE) || !(cr1_ & CR1_RE)) {
       ++stats_.rx_dropped;
@@ -109,8 +109,8 @@ void Usart::advance() {
       sr_read_since_ore_ = false;
       ++stats_.rx_overruns;
     } else {
-      rdr_ = b;
-      sr_ |= RXNE;
+      rdr_ = b.value;
+      sr_ = (sr_ & ~(PE | FE | NF)) | b.sr_errors | RXNE;
       ++stats_.rx_bytes;
     }
     rx_next_end_ps_ = rx_line_.empty() ? kNever : rx_next_end_ps_ + frame_ps();
@@ -123,7 +123,7 @@ uint64_t Usart::next_event_ps() const {
   return std::min(shifting_ ? shift_end_ps_ : kNever, rx_line_.empty() ? kNever : rx_next_end_ps_);
 }
 
-void Usart::receive(const uint8_t* bytes, size_t n) {
+void Usart::receive(const uint8_t* bytes, size_t n, uint32_t sr_errors) {
   const uint64_t frame = frame_ps();
   for (size_t i = 0; i < n; ++i) {
     if (frame == 0) {  // no baud rate: nothing can be sampled
@@ -131,7 +131,7 @@ void Usart::receive(const uint8_t* bytes, size_t n) {
       continue;
     }
     if (rx_line_.empty()) rx_next_end_ps_ = clock_.now_ps() + frame;
-    rx_line_.push_back(bytes[i]);
+    rx_line_.push_back({bytes[i], sr_errors & (PE | FE | NF)});
   }
 }
 
@@ -158,7 +158,8 @@ bool Usart::read(uint32_t offset, unsigned size, uint32_t& value, std::string& w
     case DR:
       value = rdr_;
       sr_ &= ~RXNE;
-      if ((sr_ & ORE) && sr_read_since_ore_) sr_ &= ~ORE;  // SR read then DR read clears ORE
+      // SR read then DR read clears ORE and the error flags.
+      if (sr_read_since_ore_) sr_ &= ~(ORE | PE | FE | NF);
       update_irq();
       return true;
     case BRR: value = brr_; return true;

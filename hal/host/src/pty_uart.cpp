@@ -60,6 +60,7 @@ size_t PtyUart::read(uint8_t* data, size_t n) {
   if (!lockstep_) on_poll(now);
   size_t visible = 0;
   while (visible < rx_.size() && rx_[visible].time_us <= now) ++visible;
+  visible = settle_flags(visible);
   if (visible > kRxRingBytes) {
     // Bytes that completed while the ring was full never made it in.
     rx_.erase(rx_.begin() + static_cast<long>(kRxRingBytes), rx_.begin() + static_cast<long>(visible));
@@ -71,6 +72,28 @@ size_t PtyUart::read(uint8_t* data, size_t n) {
   rx_.erase(rx_.begin(), rx_.begin() + static_cast<long>(count));
   stats_.rx_bytes += static_cast<uint32_t>(count);
   return count;
+}
+
+size_t PtyUart::settle_flags(size_t visible) {
+  // A kept byte's flags are cleared once counted, so a byte that stays
+  // unread across reads is counted once.
+  size_t kept = 0;
+  for (size_t i = 0; i < visible; ++i) {
+    RxByte b = rx_[i];
+    if ((b.line_flags & ls::kLineNoise) != 0) ++stats_.noise_errors;
+    if ((b.line_flags & ls::kLineFramingError) != 0) {
+      ++stats_.framing_errors;
+      continue;
+    }
+    if ((b.line_flags & ls::kLineParityError) != 0) {
+      ++stats_.parity_errors;
+      continue;
+    }
+    b.line_flags = 0;
+    rx_[kept++] = b;
+  }
+  rx_.erase(rx_.begin() + static_cast<long>(kept), rx_.begin() + static_cast<long>(visible));
+  return kept;
 }
 
 Status PtyUart::state() const {
@@ -95,7 +118,8 @@ bool PtyUart::on_grant(const ls::Grant& grant, std::string& error) {
               ")";
       return false;
     }
-    for (uint32_t i = 0; i < run.count; ++i) rx_.push_back({ls::byte_time_us(run, i), buf[i]});
+    for (uint32_t i = 0; i < run.count; ++i)
+      rx_.push_back({ls::byte_time_us(run, i), buf[i], run.line_flags});
   }
   return true;
 }
@@ -147,7 +171,7 @@ void PtyUart::on_poll(TimeUs now_us) {
   for (;;) {
     const size_t n = read_available(fd_, buf, sizeof buf, hung_up_);
     if (n == 0) return;
-    for (size_t i = 0; i < n; ++i) rx_.push_back({now_us, buf[i]});
+    for (size_t i = 0; i < n; ++i) rx_.push_back({now_us, buf[i], 0});
   }
 }
 

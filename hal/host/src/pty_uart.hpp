@@ -5,7 +5,11 @@
 // quantum starts and each becomes readable at its own completion time
 // (protocols::lockstep::byte_time_us); the RX ring holds kRxRingBytes, and a
 // byte completing while it is full is lost (counted in rx_overruns), as on
-// the board's DMA ring.
+// the board's DMA ring. A run's line_flags are the SR flags the STM32 would
+// show with each of its bytes, handled as hal/stm32f4's interrupt handler
+// does: framing and parity errors are counted and the byte discarded, noise
+// is counted and the byte kept; a discarded byte takes no room in the ring.
+// The flags are counted when the byte becomes readable, at the next read().
 // TX: write() queues into a kTxFifoBytes FIFO that drains one byte per 10
 // bit-times, back to back while it is not empty. At a quantum's end the bytes
 // finished by then go to the PTY and are listed in Done as runs.
@@ -46,7 +50,9 @@ class PtyUart final : public hal::Uart, public QuantumParticipant {
   struct RxByte {
     TimeUs time_us;
     uint8_t value;
+    uint8_t line_flags;  // protocols::lockstep::kLine*
   };
+  size_t settle_flags(size_t visible);
   struct TxByte {
     TimeUs time_us;   // end of its stop bit
     uint8_t value;

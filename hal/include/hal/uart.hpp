@@ -14,7 +14,13 @@ struct UartStats {
   uint32_t rx_bytes = 0;
   uint32_t tx_bytes = 0;
   uint32_t rx_overruns = 0;   // bytes lost because the RX buffer was full
-  uint32_t framing_errors = 0;
+  // Bytes received with a line-status error flag (RM0090 30.6.1). A byte with
+  // a framing or parity error is discarded (its value is not what was sent
+  // and the frame decoder's CRC would reject it anyway); a byte with only the
+  // noise flag is delivered, as its sampled value is the majority's.
+  uint32_t framing_errors = 0;  // FE: stop bit sampled low
+  uint32_t noise_errors = 0;    // NF: the samples of a bit disagreed
+  uint32_t parity_errors = 0;   // PE: parity bit wrong (only with parity framing)
 };
 
 class Uart {

@@ -29,8 +29,11 @@ void Usart::on_irq() {
     // Reading SR then DR clears RXNE and the error flags (RM0090 30.6.1).
     const auto byte = static_cast<uint8_t>(reg(base_, Reg::DR));
     if ((sr & usart::sr::ORE) != 0) rx_overruns_ = rx_overruns_ + 1;  // lost in hardware
+    if ((sr & usart::sr::NF) != 0) noise_errors_ = noise_errors_ + 1;
     if ((sr & usart::sr::FE) != 0) {
       framing_errors_ = framing_errors_ + 1;
+    } else if ((sr & usart::sr::PE) != 0) {
+      parity_errors_ = parity_errors_ + 1;
     } else if ((sr & usart::sr::RXNE) != 0) {
       if (rx_.push(byte)) {
         rx_bytes_ = rx_bytes_ + 1;
@@ -92,6 +95,8 @@ hal::UartStats Usart::stats() const {
   s.tx_bytes = tx_bytes_;
   s.rx_overruns = rx_overruns_;
   s.framing_errors = framing_errors_;
+  s.noise_errors = noise_errors_;
+  s.parity_errors = parity_errors_;
   return s;
 }
 

@@ -50,14 +50,14 @@ BoardEndpoint::BoardEndpoint(BoardEndpointConfig config)
 bool BoardEndpoint::alive() const { return machine_.state() == RunState::running; }
 
 bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
-                                  uint32_t spacing_ns, std::string& error) {
+                                  uint32_t spacing_ns, std::string& error, uint8_t line_flags) {
   if (usart < 1 || usart > 6) {
     error = config_.name + ": no USART" + std::to_string(usart) + " on the STM32F407 (1..6)";
     return false;
   }
   for (size_t i = 0; i < n; ++i) {
     const uint64_t complete_ps = first_us * kPsPerUs + static_cast<uint64_t>(i) * spacing_ns * 1000u;
-    rx_.push_back(RxByte{usart, data[i], complete_ps});
+    rx_.push_back(RxByte{usart, data[i], complete_ps, line_flags});
   }
   return true;
 }
@@ -144,7 +144,11 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
     if (!run_to(start_ps, failure)) return false;
     // Bytes of one USART leave in delivery order.
     auto same = std::find_if(rx_.begin(), rx_.end(), [&](const RxByte& b) { return b.usart == first->usart; });
-    machine_.usart(same->usart).receive(&same->value, 1);
+    namespace sr = emulators::stm32f4::usart;
+    const uint32_t sr_errors = ((same->line_flags & ls::kLineFramingError) ? sr::FE : 0u) |
+                               ((same->line_flags & ls::kLineNoise) ? sr::NF : 0u) |
+                               ((same->line_flags & ls::kLineParityError) ? sr::PE : 0u);
+    machine_.usart(same->usart).receive(&same->value, 1, sr_errors);
     rx_.erase(same);
   }
   if (!run_to(end_ps, failure)) return false;

@@ -224,7 +224,7 @@ bool FirmwareProcess::start(std::string& error) {
 }
 
 bool FirmwareProcess::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
-                                    uint32_t spacing_ns, std::string& error) {
+                                    uint32_t spacing_ns, std::string& error, uint8_t line_flags) {
   if (usart < 1 || usart > 6 || !ptys_[usart - 1]) {
     error = who() + ": has no USART " + std::to_string(usart);
     return false;
@@ -237,7 +237,7 @@ bool FirmwareProcess::deliver_usart(uint8_t usart, const uint8_t* data, size_t n
   for (size_t done = 0; done < n;) {
     const size_t count = n - done > 0xFFFF ? 0xFFFF : n - done;
     ls::ByteRun run{usart, static_cast<uint16_t>(count), spacing_ns,
-                    first_us + (static_cast<uint64_t>(done) * spacing_ns) / 1000u};
+                    first_us + (static_cast<uint64_t>(done) * spacing_ns) / 1000u, line_flags};
     runs_.push_back(run);
     done += count;
   }

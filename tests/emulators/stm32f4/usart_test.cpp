@@ -114,6 +114,28 @@ TEST(Stm32f4Usart, ReceivedBytesSetRxneAndASecondOneOverruns) {
   EXPECT_EQ(f.u.stats().rx_overruns, 1u);
 }
 
+TEST(Stm32f4Usart, ErrorFlagsTheFarSideGivesComeWithRxneAndClearOnSrThenDr) {
+  Fixture f;
+  f.setup_115200();
+  const uint8_t bad = 0x00, noisy = 'n', clean = 'c';
+  const uint64_t t0 = f.clock.now_ps();
+  f.u.receive(&bad, 1, usart::FE);
+  f.at_ps(t0 + kFramePs);
+  EXPECT_EQ(f.rd(usart::SR) & (usart::RXNE | usart::FE | usart::NF | usart::PE), usart::RXNE | usart::FE);
+  EXPECT_EQ(f.rd(usart::DR), 0u);  // DR holds the byte as sampled, FE set
+  EXPECT_EQ(f.rd(usart::SR) & (usart::RXNE | usart::FE), 0u);
+
+  f.u.receive(&noisy, 1, usart::NF | usart::TXE);  // only PE, FE and NF are taken
+  f.at_ps(t0 + 2 * kFramePs + 1);
+  EXPECT_EQ(f.rd(usart::SR) & (usart::RXNE | usart::FE | usart::NF), usart::RXNE | usart::NF);
+  EXPECT_EQ(f.rd(usart::DR), uint32_t{'n'});
+
+  f.u.receive(&clean, 1);
+  f.at_ps(t0 + 3 * kFramePs + 2);
+  EXPECT_EQ(f.rd(usart::SR) & (usart::RXNE | usart::FE | usart::NF | usart::PE), usart::RXNE);
+  EXPECT_EQ(f.rd(usart::DR), uint32_t{'c'});
+}
+
 TEST(Stm32f4Usart, BytesArrivingWithTheReceiverOffAreDroppedAndCounted) {
   Fixture f;
   f.wr(usart::BRR, 139);

@@ -35,3 +35,11 @@ add_executable(hal_host_spin_policy_test spin_policy_test.cpp)
 target_link_libraries(hal_host_spin_policy_test PRIVATE hal_host_port GTest::gtest_main)
 rig_warnings(hal_host_spin_policy_test)
 gtest_discover_tests(hal_host_spin_policy_test PROPERTIES LABELS unit)
+
+# The port's USART on a PTY (pty_uart.cpp, private to the port): line-status
+# flags from the Grant's rx runs, and the RX ring.
+add_executable(hal_host_pty_uart_test pty_uart_test.cpp)
+target_link_libraries(hal_host_pty_uart_test PRIVATE hal_host_port protocols GTest::gtest_main)
+target_include_directories(hal_host_pty_uart_test PRIVATE ${PROJECT_SOURCE_DIR}/hal/host/src)
+rig_warnings(hal_host_pty_uart_test)
+gtest_discover_tests(hal_host_pty_uart_test PROPERTIES LABELS unit)

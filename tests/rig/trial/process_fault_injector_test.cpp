@@ -24,7 +24,9 @@ class FakeEndpoint final : public ep::FirmwareEndpoint {
   double cpu_s() const override { return 0; }
   const std::string& stderr_text() override { return name_; }
   void set_bus_handler(ep::BusHandler) override {}
-  bool deliver_usart(uint8_t, const uint8_t*, size_t, ep::TimeUs, uint32_t, std::string&) override { return true; }
+  bool deliver_usart(uint8_t, const uint8_t*, size_t, ep::TimeUs, uint32_t, std::string&, uint8_t) override {
+    return true;
+  }
   void deliver_frame(const protocols::lockstep::FrameEvent&) override {}
   bool begin_quantum(ep::TimeUs, ep::QuantumResult&) override { return true; }
   bool grant_ahead(ep::TimeUs, ep::QuantumResult&) override { return true; }

@@ -6,7 +6,9 @@
 // from BRR (OVER8 = 0 or 1), the APB clock, word length M and STOP bits.
 // Not modelled (setting them stops the run): parity, LIN, smartcard,
 // IrDA, half-duplex, synchronous mode, hardware flow control, DMA, wake-up,
-// the IDLE and error flags other than ORE.
+// the IDLE flag. PE, FE and NF are not detected here: the far side says
+// which received bytes carry them (receive()), and they are set with RXNE
+// and cleared by an SR read followed by a DR read, as ORE is.
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -66,8 +68,9 @@ class Usart : public Peripheral {
   // Far side. TX bytes go to the callback as their frame ends.
   void on_tx(std::function<void(const TxByte&)> cb) { on_tx_ = std::move(cb); }
   // Queues bytes on the RX line: they start at once (or after the bytes
-  // queued before) and land in RDR one frame time apart.
-  void receive(const uint8_t* bytes, size_t n);
+  // queued before) and land in RDR one frame time apart, each with the SR
+  // error flags `sr_errors` (a subset of PE | FE | NF).
+  void receive(const uint8_t* bytes, size_t n, uint32_t sr_errors = 0);
   // Frame time at the current BRR and clock, 0 when the USART is not set up.
   uint64_t frame_ps() const;
   uint32_t baud() const;  // 0 when BRR is 0
@@ -91,7 +94,11 @@ class Usart : public Peripheral {
   uint8_t shift_byte_ = 0;
   uint64_t shift_end_ps_ = 0;
   uint8_t rdr_ = 0;
-  std::deque<uint8_t> rx_line_;      // bytes waiting on the line
+  struct LineByte {
+    uint8_t value;
+    uint32_t sr_errors;
+  };
+  std::deque<LineByte> rx_line_;     // bytes waiting on the line
   uint64_t rx_next_end_ps_ = kNever; // when the first of them completes
   bool sr_read_since_ore_ = false;
   UsartStats stats_;

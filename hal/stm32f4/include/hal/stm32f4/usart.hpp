@@ -44,7 +44,8 @@ class Usart final : public hal::Uart {
   SpscRing<uint8_t, kRxBytes> rx_;
   SpscRing<uint8_t, kTxBytes> tx_;
   // Written by the handler only.
-  volatile uint32_t rx_bytes_ = 0, tx_bytes_ = 0, rx_overruns_ = 0, framing_errors_ = 0;
+  volatile uint32_t rx_bytes_ = 0, tx_bytes_ = 0, rx_overruns_ = 0, framing_errors_ = 0,
+                    noise_errors_ = 0, parity_errors_ = 0;
 };
 
 }  // namespace hal::stm32f4

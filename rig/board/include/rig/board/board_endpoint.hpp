@@ -53,7 +53,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   const std::string& stderr_text() override { return semihost_text_; }
   void set_bus_handler(endpoint::BusHandler handler) override { bus_handler_ = std::move(handler); }
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
-                     uint32_t spacing_ns, std::string& error) override;
+                     uint32_t spacing_ns, std::string& error, uint8_t line_flags = 0) override;
   void deliver_frame(const protocols::lockstep::FrameEvent& frame) override;
   bool begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
   bool grant_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
@@ -77,6 +77,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
     uint8_t usart;
     uint8_t value;
     uint64_t complete_ps;  // stop bit ends here
+    uint8_t line_flags;    // protocols::lockstep::kLine*
   };
   bool run_to(uint64_t t_ps, endpoint::QuantumResult& failure);
   bool failed(endpoint::QuantumResult& failure);

@@ -77,9 +77,10 @@ class FirmwareEndpoint {
 
   virtual void set_bus_handler(BusHandler handler) = 0;
   // What is due in the next quantum: bytes on a USART (byte i complete at
-  // first_us + i * spacing_ns / 1000), a camera frame.
+  // first_us + i * spacing_ns / 1000; line_flags, protocols::lockstep::kLine*,
+  // the receiver's line status for each of them), a camera frame.
   virtual bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
-                             uint32_t spacing_ns, std::string& error) = 0;
+                             uint32_t spacing_ns, std::string& error, uint8_t line_flags = 0) = 0;
   virtual void deliver_frame(const protocols::lockstep::FrameEvent& frame) = 0;
 
   // One quantum in steps, so that several endpoints run it at once:

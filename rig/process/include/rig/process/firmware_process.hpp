@@ -93,7 +93,7 @@ class FirmwareProcess final : public rig::endpoint::FirmwareEndpoint {
   // under the PTY's buffer (4 KiB); at most kMaxByteRuns runs, kMaxFrameEvents
   // frames and kMaxPinEvents edges per grant.
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, TimeUs first_us,
-                     uint32_t spacing_ns, std::string& error) override;
+                     uint32_t spacing_ns, std::string& error, uint8_t line_flags = 0) override;
   bool deliver_can(uint8_t bus, const protocols::CanFrame& frame, std::string& error);
   void deliver_frame(const protocols::lockstep::FrameEvent& frame) override {
     if (pid_ > 0) frames_.push_back(frame);
