@@ -11,7 +11,11 @@ void DetectorCommands::poll(hal::Uart& uart, hal::TimeUs now_us) {
     if (n == 0) break;
     feed(buf, n, now_us);
   }
-  stats_.rx_overruns = uart.stats().rx_overruns;
+  const hal::UartStats u = uart.stats();
+  stats_.rx_overruns = u.rx_overruns;
+  stats_.uart_framing_errors = u.framing_errors;
+  stats_.uart_noise_errors = u.noise_errors;
+  stats_.uart_parity_errors = u.parity_errors;
 }
 
 void DetectorCommands::feed(const uint8_t* data, size_t n, hal::TimeUs now_us) {
@@ -98,7 +102,8 @@ uint32_t DetectorCommands::crc_errors() const { return decoder_.stats().framing.
 uint32_t DetectorCommands::framing_errors() const {
   const auto s = decoder_.stats();
   return s.framing.bad_length + s.framing.bad_version + s.framing.unknown_id + s.framing.truncated +
-         s.bad_field + stats_.duplicates + stats_.stale + stats_.inconsistent;
+         s.bad_field + stats_.duplicates + stats_.stale + stats_.inconsistent + stats_.uart_framing_errors +
+         stats_.uart_parity_errors;
 }
 
 }  // namespace fc::command

@@ -44,6 +44,11 @@ std::vector<SampledChar> sample_waveform(const std::vector<uint8_t>& bits,
     SampledChar c;
     for (unsigned k = 0; k < framing.data_bits; ++k)
       c.value |= static_cast<uint8_t>(level_at(bits, e + (1.0 + k + 0.5) * r) << k);
+    if (parity_bits != 0) {
+      const unsigned ones = static_cast<unsigned>(__builtin_popcount(c.value)) +
+                            level_at(bits, e + (1.0 + framing.data_bits + 0.5) * r);
+      c.parity_error = (ones & 1u) != (framing.parity == Parity::odd ? 1u : 0u);
+    }
     const double stop_sample = e + (first_stop + 0.5) * r;
     c.framing_error = level_at(bits, stop_sample) == 0;
     c.end_bits = e + framing.bits_per_char() * r;

@@ -29,7 +29,9 @@ std::vector<protocols::lockstep::ByteRun> to_byte_runs(std::span<const Delivery>
   uint64_t lo = 0, hi = UINT32_MAX;
   for (const Delivery& d : deliveries) {
     const TimeNs t_us = ceil_us(d.at_ns);
-    if (!runs.empty() && runs.back().count < UINT16_MAX && t_us >= runs.back().first_us) {
+    // A flagged byte is a run of its own, so that its flags name it alone.
+    if (!runs.empty() && d.line_flags == 0 && runs.back().line_flags == 0 &&
+        runs.back().count < UINT16_MAX && t_us >= runs.back().first_us) {
       protocols::lockstep::ByteRun& run = runs.back();
       const uint64_t i = run.count;
       const uint64_t k = t_us - run.first_us;
@@ -49,6 +51,7 @@ std::vector<protocols::lockstep::ByteRun> to_byte_runs(std::span<const Delivery>
     run.count = 1;
     run.spacing_ns = spacing_ns;
     run.first_us = t_us;
+    run.line_flags = d.line_flags;
     runs.push_back(run);
     lo = 0;
     hi = UINT32_MAX;

@@ -2,7 +2,7 @@
 
 namespace rig::links {
 
-const std::array<FaultCountField, 20> kFaultCountFields = {{
+const std::array<FaultCountField, 22> kFaultCountFields = {{
     {"writes", &FaultCounts::writes},
     {"chars_sent", &FaultCounts::chars_sent},
     {"chars_on_wire", &FaultCounts::chars_on_wire},
@@ -23,9 +23,11 @@ const std::array<FaultCountField, 20> kFaultCountFields = {{
     {"chars_garbled_by_mismatch", &FaultCounts::chars_garbled_by_mismatch},
     {"chars_lost_by_mismatch", &FaultCounts::chars_lost_by_mismatch},
     {"chars_late", &FaultCounts::chars_late},
+    {"noise_flags", &FaultCounts::noise_flags},
+    {"parity_errors", &FaultCounts::parity_errors},
 }};
 
-static_assert(sizeof(FaultCounts) == 20 * sizeof(uint64_t),
+static_assert(sizeof(FaultCounts) == 22 * sizeof(uint64_t),
               "every FaultCounts member must be listed in kFaultCountFields");
 
 FaultCounts& FaultCounts::operator+=(const FaultCounts& other) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "protocols/lockstep.hpp"
 #include "rig/links/baud_sampler.hpp"
 
 namespace rig::links {
@@ -76,6 +77,7 @@ std::vector<LineModel::WireChar> LineModel::put_on_wire(std::span<const uint8_t>
 void LineModel::corrupt(std::vector<WireChar>& wire, FaultCounts& c) {
   const uint8_t mask = line_.framing.data_mask();
   for (WireChar& ch : wire) {
+    const uint8_t before = ch.value;
     if (burst_left_ == 0 && burst_random_.chance(faults_.burst_rate)) {
       ++c.bursts;
       burst_left_ = faults_.burst_length_bytes;
@@ -94,6 +96,13 @@ void LineModel::corrupt(std::vector<WireChar>& wire, FaultCounts& c) {
         hit = true;
       }
       if (hit) ++c.chars_bit_errored;
+    }
+    // Noise faults hit data bits only, after the sender computed parity.
+    const uint8_t flipped = static_cast<uint8_t>(before ^ ch.value);
+    if (flipped != 0) {
+      ch.line_flags |= protocols::lockstep::kLineNoise;
+      if (line_.framing.parity != Parity::none && (__builtin_popcount(flipped) & 1) != 0)
+        ch.line_flags |= protocols::lockstep::kLineParityError;
     }
   }
 }
@@ -132,21 +141,28 @@ std::vector<LineModel::Received> LineModel::sample_mismatched(TimeNs first_start
   const std::vector<SampledChar> sampled = sample_waveform(bits, rx_bit, line_.framing);
   const double ns_per_bit = static_cast<double>(kNsPerSecond) / line_.baud;
   if (sampled.size() < wire.size()) c.chars_lost_by_mismatch += wire.size() - sampled.size();
+  const double rx_char_bits = line_.framing.bits_per_char() / (1.0 + faults_.baud_mismatch_pct / 100.0);
   std::vector<Received> received;
   for (size_t i = 0; i < sampled.size(); ++i) {
     const SampledChar& s = sampled[i];
     if (i >= wire.size() || s.value != wire[i].value) ++c.chars_garbled_by_mismatch;
     const TimeNs end_ns =
         first_start_ns + static_cast<TimeNs>(std::ceil(s.end_bits * ns_per_bit));
+    // The noise of the sender's character the receiver's start bit fell in.
+    const double start_bits = std::max(0.0, s.end_bits - rx_char_bits);
+    const auto under = static_cast<size_t>(start_bits / line_.framing.bits_per_char());
+    uint8_t flags = under < wire.size() ? wire[under].line_flags : uint8_t{0};
+    if (s.parity_error) flags |= protocols::lockstep::kLineParityError;
     if (s.framing_error) {
       ++c.framing_errors;
+      flags |= protocols::lockstep::kLineFramingError;
       if (faults_.on_framing_error == FramingErrorAction::drop) continue;
       if (faults_.on_framing_error == FramingErrorAction::deliver_nul) {
-        received.push_back({0, end_ns});
+        received.push_back({0, end_ns, flags});
         continue;
       }
     }
-    received.push_back({s.value, end_ns});
+    received.push_back({s.value, end_ns, flags});
   }
   return received;
 }
@@ -185,9 +201,11 @@ void LineModel::deliver(std::vector<Received>& received, TimeNs extra_ns, WriteR
     }
     at = std::max(at, last_delivery_ns_);
     last_delivery_ns_ = at;
-    queue_.push_back({at, r.value});
-    record.delivered.push_back({at, r.value});
+    queue_.push_back({at, r.value, r.line_flags});
+    record.delivered.push_back({at, r.value, r.line_flags});
     ++c.chars_delivered;
+    if ((r.line_flags & protocols::lockstep::kLineNoise) != 0) ++c.noise_flags;
+    if ((r.line_flags & protocols::lockstep::kLineParityError) != 0) ++c.parity_errors;
   }
 }
 
@@ -208,7 +226,8 @@ WriteRecord LineModel::send(TimeNs sent_ns, std::span<const uint8_t> bytes) {
     received = sample_mismatched(slots.first_start_ns, wire, c);
   } else {
     received.reserve(wire.size());
-    for (size_t i = 0; i < wire.size(); ++i) received.push_back({wire[i].value, slots.end_ns[i]});
+    for (size_t i = 0; i < wire.size(); ++i)
+      received.push_back({wire[i].value, slots.end_ns[i], wire[i].line_flags});
   }
 
   TimeNs extra_ns = faults_.extra_latency_ns;

@@ -22,7 +22,8 @@ bool deliver_bytes(endpoint::FirmwareEndpoint& fw, uint8_t usart, const std::vec
   for (const auto& run : links::to_byte_runs(d, usart, links::char_spacing_ns(line))) {
     bytes.resize(run.count);
     for (uint16_t k = 0; k < run.count; ++k) bytes[k] = d[at + k].value;
-    if (!fw.deliver_usart(usart, bytes.data(), run.count, run.first_us, run.spacing_ns, error)) return false;
+    if (!fw.deliver_usart(usart, bytes.data(), run.count, run.first_us, run.spacing_ns, error, run.line_flags))
+      return false;
     at += run.count;
   }
   return true;

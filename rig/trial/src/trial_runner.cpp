@@ -81,6 +81,10 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (const auto& field : links::kFaultCountFields)
     o.counters.push_back({std::string("link_detector_fc_") + field.name, lcnt.*field.member});
   o.counters.push_back({"detector_link_crc_errors_seen_by_rig", link_stats.framing.bad_crc});
+  // What the FC saw of the same faults, from its latest faults telemetry
+  // (its USART's framing errors count in link_framing_errors).
+  o.counters.push_back({"fc_reported_link_crc_errors", fc.io().estimate().faults.link_crc_errors});
+  o.counters.push_back({"fc_reported_link_framing_errors", fc.io().estimate().faults.link_framing_errors});
   for (const auto& field : links::kFaultCountFields)
     o.counters.push_back({std::string("link_radio_") + field.name, radio.counts().*field.member});
   o.counters.push_back({"radio_attempts", radio.attempts()});

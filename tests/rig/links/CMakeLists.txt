@@ -7,6 +7,7 @@ add_executable(rig_links_test
   config_test.cpp
   real_time_clock_test.cpp
   byte_runs_test.cpp
+  line_status_test.cpp
   golden_log_test.cpp)
 target_link_libraries(rig_links_test PRIVATE rig_links GTest::gtest_main)
 target_compile_definitions(rig_links_test PRIVATE RIG_LINKS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

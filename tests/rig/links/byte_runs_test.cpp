@@ -39,6 +39,29 @@ TEST(ByteRuns, AGapStartsANewRun) {
   EXPECT_EQ(runs[1].first_us, 5'000u);
 }
 
+TEST(ByteRuns, AFlaggedByteIsARunOfItsOwn) {
+  namespace ls = protocols::lockstep;
+  // Back to back at 115200 baud: without the flag one run would hold them all.
+  const std::vector<Delivery> due = {{86'806, 1},
+                                     {173'612, 2},
+                                     {260'418, 3, ls::kLineFramingError},
+                                     {347'224, 4, ls::kLineFramingError},
+                                     {434'030, 5},
+                                     {520'836, 6}};
+  const auto runs = to_byte_runs(due, 2, 86'806);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].count, 2);
+  EXPECT_EQ(runs[0].line_flags, 0);
+  EXPECT_EQ(runs[1].count, 1);
+  EXPECT_EQ(runs[1].line_flags, ls::kLineFramingError);
+  EXPECT_EQ(runs[1].first_us, 261u);
+  EXPECT_EQ(runs[2].count, 1);
+  EXPECT_EQ(runs[2].line_flags, ls::kLineFramingError);
+  EXPECT_EQ(runs[3].count, 2);
+  EXPECT_EQ(runs[3].line_flags, 0);
+  EXPECT_EQ(runs[3].first_us, 435u);
+}
+
 TEST(ByteRuns, APortsRunIsSentOneCharacterBeforeItsFirstByteIsComplete) {
   protocols::lockstep::ByteRun run;
   run.first_us = 1'000;

@@ -76,6 +76,11 @@ struct CommandStats {
   uint32_t direction_changes_ignored = 0;  // confirmations in another direction during an escape
   uint32_t link_timeouts = 0;   // times the link went silent
   uint32_t rx_overruns = 0;     // from the USART
+  // Line-status errors the USART flagged (hal::UartStats): framing and parity
+  // errors lose the byte, noise keeps it for the frame CRC to judge.
+  uint32_t uart_framing_errors = 0;
+  uint32_t uart_noise_errors = 0;
+  uint32_t uart_parity_errors = 0;
   uint32_t received_overflows = 0;  // escape results not kept in received() (list full)
 };
 

@@ -17,6 +17,7 @@ namespace rig::links {
 struct SampledChar {
   uint8_t value = 0;           // data bits as sampled
   bool framing_error = false;  // first stop bit sampled low
+  bool parity_error = false;   // parity bit sampled differs from the sampled data's (parity framing only)
   double end_bits = 0.0;       // end of the character as the receiver counts it,
                                // in sender bit times from the waveform's start
 };

@@ -28,7 +28,8 @@ TimeNs sent_ns_of_run(const protocols::lockstep::ByteRun& run, const LineConfig&
 // as some spacing makes first_us + i * spacing_ns / 1000 give exactly each of
 // its bytes' times (spacing_ns when it does; count fits its u16), so the port
 // reproduces every byte's time. A run has no sub-microsecond phase, so a
-// long burst takes a few runs rather than one.
+// long burst takes a few runs rather than one. A byte with line_flags is a
+// run of its own carrying them.
 std::vector<protocols::lockstep::ByteRun> to_byte_runs(std::span<const Delivery> deliveries,
                                                        uint8_t usart, uint32_t spacing_ns);
 

@@ -30,6 +30,9 @@ struct FaultCounts {
   uint64_t chars_garbled_by_mismatch = 0;  // sampled value differs from the sent one
   uint64_t chars_lost_by_mismatch = 0;     // fewer characters sampled than sent
   uint64_t chars_late = 0;         // due before an already taken window: delivered late
+  // Line status the receiver is told of (docs/links.md "Line-status flags").
+  uint64_t noise_flags = 0;        // characters delivered with the noise flag
+  uint64_t parity_errors = 0;      // characters delivered with a parity error
 
   FaultCounts& operator+=(const FaultCounts& other);
   FaultCounts operator-(const FaultCounts& other) const;
@@ -43,7 +46,7 @@ struct FaultCountField {
   uint64_t FaultCounts::*member;
 };
 constexpr size_t kTrafficFields = 4;
-extern const std::array<FaultCountField, 20> kFaultCountFields;
+extern const std::array<FaultCountField, 22> kFaultCountFields;
 
 // "bits_flipped:3,chars_dropped:1", fault fields only, non-zero only; "-" when none.
 std::string format_fault_list(const FaultCounts& counts);

@@ -37,9 +37,18 @@ struct LineConfig {
 
 std::vector<ConfigError> validate(const LineConfig& line, const std::string& prefix = "");
 
+// What the receiving USART's status register shows with a character
+// (protocols::lockstep::kLine* bits, RM0090 30.6.1), from the faults that hit
+// it: framing error when its stop bit was sampled low (baud mismatch); noise
+// when a bit error or a burst changed any of its data bits (a disturbance
+// strong enough to flip a bit is taken to make the receiver's three samples
+// of it disagree: an upper bound, as a real NF misses flips whose three
+// samples agree); parity error when, with parity framing, the bits received
+// do not match the parity bit.
 struct Delivery {
   TimeNs at_ns = 0;
   uint8_t value = 0;
+  uint8_t line_flags = 0;
   bool operator==(const Delivery&) const = default;
 };
 
@@ -75,10 +84,12 @@ class LineModel {
   struct WireChar {
     uint8_t value;
     bool garbage;
+    uint8_t line_flags = 0;  // set by corrupt()
   };
   struct Received {
     uint8_t value;
     TimeNs end_ns;
+    uint8_t line_flags;
   };
 
   std::vector<WireChar> put_on_wire(std::span<const uint8_t> bytes, FaultCounts& c);
