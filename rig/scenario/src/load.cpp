@@ -1,6 +1,7 @@
 #include "rig/scenario/load.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include "detector/flight_params.hpp"
@@ -118,7 +119,18 @@ CameraSpec read_camera(Fields& f) {
   c.horizontal_fov_deg = f.number_or("horizontal_fov_deg", c.horizontal_fov_deg, 10.0, 170.0);
   c.fps = f.number_or("fps", c.fps, 1.0, 120.0);
   if (auto mount = f.opt_vec3("mount_offset_m", -1.0, 1.0)) c.mount_offset_m = *mount;
-  if (auto faults = f.opt_map("faults")) c.faults = read_camera_faults(*faults);
+  if (auto faults = f.opt_map("faults")) {
+    c.faults = read_camera_faults(*faults);
+    // Two neighbours may move towards each other by twice the jitter: it must
+    // stay below half the period for the frame order to hold.
+    const double half_period_us = 0.5e6 / c.fps;
+    if (c.faults.vsync_jitter_us >= half_period_us) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%u is not below half the frame period at camera.fps %g (%g us)",
+                    c.faults.vsync_jitter_us, c.fps, half_period_us);
+      faults->error("vsync_jitter_us", text);
+    }
+  }
   f.finish();
   return c;
 }

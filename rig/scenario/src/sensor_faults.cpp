@@ -72,7 +72,7 @@ SensorFaults read_sensor_faults(Fields& f) {
 
 bool CameraFaults::any() const {
   return drop_rate > 0 || !frozen_windows_s.empty() || !blackout_windows_s.empty() || !gain_steps.empty() ||
-         noise_sd > 0;
+         noise_sd > 0 || vsync_jitter_us > 0;
 }
 
 CameraFaults read_camera_faults(Fields& f) {
@@ -91,6 +91,7 @@ CameraFaults read_camera_faults(Fields& f) {
     c.gain_steps.push_back(step);
   }
   c.noise_sd = f.number_or("noise_sd", 0.0, 0.0, 128.0);
+  c.vsync_jitter_us = static_cast<uint32_t>(f.integer_or("vsync_jitter_us", 0, 0, 499'999));
   f.finish();
   return c;
 }

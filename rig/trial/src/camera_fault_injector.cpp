@@ -11,23 +11,39 @@ bool inside(const scenario::Windows& ws, double t_s) {
   return std::any_of(ws.begin(), ws.end(), [&](const auto& w) { return t_s >= w[0] && t_s < w[1]; });
 }
 
-enum : size_t { kDrop, kFrozen, kBlackout, kGain, kNoise };
+enum : size_t { kDrop, kFrozen, kBlackout, kGain, kNoise, kJitter };
+
+// splitmix64's finaliser: frame k's jitter from (seed, k), no state.
+uint64_t mix(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
 
 }  // namespace
 
 CameraFaultInjector::CameraFaultInjector(const scenario::CameraFaults& faults, uint64_t seed)
-    : f_(faults), drop_rng_(seed), noise_rng_(seed ^ 0x5DEECE66Dull) {
+    : f_(faults), drop_rng_(seed), noise_rng_(seed ^ 0x5DEECE66Dull), jitter_seed_(mix(seed ^ 0x7A1D5EEDull)) {
   counts_ = {
       {"drop_rate", "camera_frames_dropped", f_.drop_rate > 0},
       {"frozen_windows", "camera_frames_frozen", !f_.frozen_windows_s.empty()},
       {"blackout_windows", "camera_frames_blacked_out", !f_.blackout_windows_s.empty()},
       {"gain_steps", "camera_frames_gain_changed", !f_.gain_steps.empty()},
       {"noise_sd", "camera_frames_noisy", f_.noise_sd > 0},
+      {"vsync_jitter_us", "camera_frames_jittered", f_.vsync_jitter_us > 0},
   };
 }
 
-bool CameraFaultInjector::apply(uint64_t vsync_us, cv::Mat& gray) {
+int64_t CameraFaultInjector::vsync_offset_us(uint64_t frame_index) const {
+  if (f_.vsync_jitter_us == 0) return 0;
+  const uint64_t span = 2ull * f_.vsync_jitter_us + 1;  // at most 1e6: the modulo bias is < 1e-13
+  const uint64_t draw = mix(jitter_seed_ + 0x9E3779B97F4A7C15ull * (frame_index + 1)) % span;
+  return static_cast<int64_t>(draw) - static_cast<int64_t>(f_.vsync_jitter_us);
+}
+
+bool CameraFaultInjector::apply(uint64_t vsync_us, cv::Mat& gray, int64_t vsync_offset_us) {
   const double t_s = static_cast<double>(vsync_us) * 1e-6;
+  if (vsync_offset_us != 0) ++counts_[kJitter].n;  // a dropped frame's VSYNC moved too
   if (f_.drop_rate > 0) {
     std::bernoulli_distribution dropped(f_.drop_rate);
     if (dropped(drop_rng_)) {

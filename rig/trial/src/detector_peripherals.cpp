@@ -48,22 +48,38 @@ bool DetectorPeripherals::poll_configuration(uint64_t now_us, std::string& error
             std::to_string(mode.height) + ", the camera port carries 160x120 YUV422";
     return false;
   }
+  if (faults_ && 2ull * faults_->faults().vsync_jitter_us >= mode.frame_period_us) {
+    error = "camera.faults.vsync_jitter_us " + std::to_string(faults_->faults().vsync_jitter_us) +
+            " is not below half the frame period the firmware configured (" + std::to_string(mode.frame_period_us) +
+            " us): frames would change order";
+    return false;
+  }
   port_.injector().start(now_us);
   return true;
 }
 
+int64_t DetectorPeripherals::vsync_offset_us() const {
+  return faults_ ? faults_->vsync_offset_us(port_.injector().frames_rendered()) : 0;
+}
+
+uint64_t DetectorPeripherals::next_frame_us() const {
+  // Never negative: the nominal VSYNC is at least one period (> 2 * jitter) after the start.
+  return static_cast<uint64_t>(static_cast<int64_t>(port_.injector().next_due_us()) + vsync_offset_us());
+}
+
 bool DetectorPeripherals::deliver_frame(const world::TrueState& state,
                                         rig::endpoint::FirmwareEndpoint& detector) {
-  const uint64_t vsync_us = port_.injector().next_due_us();
+  const int64_t offset_us = vsync_offset_us();
+  const uint64_t vsync_us = next_frame_us();
   renderer_.render_into(rig::render::Pose{state.position_m, state.attitude}, image_);
-  const bool dropped = faults_ && !faults_->apply(vsync_us, image_);
+  const bool dropped = faults_ && !faults_->apply(vsync_us, image_, offset_us);
   rendered_.push(image_);
   emulators::camera::SensorMode mode;
   if (dropped) {  // lost before the camera port: the schedule moves on, the firmware gets nothing
     std::vector<uint8_t> lost;
     return port_.injector().render(lost, mode) == emulators::camera::InjectOutcome::frame;
   }
-  return port_.deliver_next(detector, mode) == emulators::camera::InjectOutcome::frame;
+  return port_.deliver_next(detector, mode, offset_us) == emulators::camera::InjectOutcome::frame;
 }
 
 }  // namespace rig::trial

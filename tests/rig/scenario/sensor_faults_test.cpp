@@ -108,6 +108,7 @@ camera:
     blackout_windows: [{from_s: 3, to_s: 4}]
     gain_steps: [{from_s: 1, gain: 2}, {from_s: 3, gain: 0.5}]
     noise_sd: 4
+    vsync_jitter_us: 5000
 )";
   rig::scenario::Diagnostics diag;
   const auto s = rig::scenario::load_scenario((dir_ / "c.yaml").string(), dir_.string(), diag);
@@ -119,6 +120,7 @@ camera:
   ASSERT_EQ(f.gain_steps.size(), 2u);
   EXPECT_EQ(f.gain_steps[1].gain, 0.5);
   EXPECT_EQ(f.noise_sd, 4.0);
+  EXPECT_EQ(f.vsync_jitter_us, 5000u);
 
   std::ofstream(dir_ / "bad.yaml") << R"(name: c
 duration_s: 5
@@ -137,6 +139,42 @@ camera:
   EXPECT_NE(j.find(file + ":7: camera.faults.gain_steps[1].from_s: gain steps must be in increasing time"),
             std::string::npos)
       << j;
+}
+
+TEST_F(SensorFaultsLoad, VsyncJitterMustStayBelowHalfTheFramePeriod) {
+  std::ofstream(dir_ / "jitter.yaml") << R"(name: c
+duration_s: 5
+mission: {kind: hover}
+camera:
+  fps: 50
+  faults:
+    vsync_jitter_us: 10000
+)";
+  rig::scenario::Diagnostics bad;
+  EXPECT_FALSE(rig::scenario::load_scenario((dir_ / "jitter.yaml").string(), dir_.string(), bad));
+  const std::string file = (dir_ / "jitter.yaml").string();
+  EXPECT_NE(bad.joined().find(file + ":7: camera.faults.vsync_jitter_us: 10000 is not below half the frame "
+                                     "period at camera.fps 50 (10000 us)"),
+            std::string::npos)
+      << bad.joined();
+
+  std::ofstream(dir_ / "negative.yaml") << R"(name: c
+duration_s: 5
+mission: {kind: hover}
+camera: {faults: {vsync_jitter_us: -1}}
+)";
+  rig::scenario::Diagnostics negative;
+  EXPECT_FALSE(rig::scenario::load_scenario((dir_ / "negative.yaml").string(), dir_.string(), negative));
+  EXPECT_NE(negative.joined().find("camera.faults.vsync_jitter_us: -1 is outside [0, 499999]"), std::string::npos)
+      << negative.joined();
+
+  std::ofstream(dir_ / "ok.yaml") << R"(name: c
+duration_s: 5
+mission: {kind: hover}
+camera: {fps: 50, faults: {vsync_jitter_us: 9999}}
+)";
+  rig::scenario::Diagnostics ok;
+  EXPECT_TRUE(rig::scenario::load_scenario((dir_ / "ok.yaml").string(), dir_.string(), ok)) << ok.joined();
 }
 
 }  // namespace

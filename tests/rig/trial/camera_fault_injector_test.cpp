@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace {
 
 using rig::trial::CameraFaultInjector;
@@ -91,6 +93,57 @@ TEST(CameraFaults, DropsAndNoiseAreSeeded) {
   EXPECT_NE(a, c);
   EXPECT_GT(a.size(), 70u);
   EXPECT_LT(a.size(), 130u);
+}
+
+TEST(CameraFaults, VsyncOffsetsAreBoundedSeededAndKeepTheOrder) {
+  rig::scenario::CameraFaults f;
+  f.vsync_jitter_us = 5000;
+  const CameraFaultInjector a(f, 3), again(f, 3), other(f, 4);
+  int64_t lo = 0, hi = 0, sum = 0;
+  uint64_t differ = 0;
+  int64_t previous_vsync = 0;
+  constexpr int kFrames = 2000;
+  for (int k = 0; k < kFrames; ++k) {
+    const int64_t d = a.vsync_offset_us(static_cast<uint64_t>(k));
+    EXPECT_GE(d, -5000);
+    EXPECT_LE(d, 5000);
+    EXPECT_EQ(d, a.vsync_offset_us(static_cast<uint64_t>(k))) << "asking twice gives the same";
+    EXPECT_EQ(d, again.vsync_offset_us(static_cast<uint64_t>(k))) << "same seed, same offsets";
+    differ += d != other.vsync_offset_us(static_cast<uint64_t>(k));
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    sum += d;
+    const int64_t vsync = (k + 1) * static_cast<int64_t>(kPeriodUs) + d;
+    EXPECT_GT(vsync, previous_vsync) << "frame " << k << " before its predecessor";
+    previous_vsync = vsync;
+  }
+  EXPECT_GT(differ, kFrames * 9 / 10u) << "another seed, other offsets";
+  // Uniform over [-5000, 5000]: the extremes come close to the bounds and the
+  // mean is near 0 (sd of the mean 2887 / sqrt(2000) = 65 us).
+  EXPECT_LT(lo, -4900);
+  EXPECT_GT(hi, 4900);
+  EXPECT_NEAR(static_cast<double>(sum) / kFrames, 0.0, 5 * 65.0);
+
+  const CameraFaultInjector none({}, 3);
+  EXPECT_EQ(none.vsync_offset_us(7), 0);
+}
+
+TEST(CameraFaults, JitteredFramesAreCountedAndAJitterThatNeverStruckIsNamed) {
+  rig::scenario::CameraFaults f;
+  f.vsync_jitter_us = 100;
+  CameraFaultInjector inj(f, 9);
+  EXPECT_EQ(inj.not_applied(), (std::vector<std::string>{"camera.faults.vsync_jitter_us"}));
+  uint64_t moved = 0;
+  for (int k = 0; k < 50; ++k) {
+    cv::Mat m = scene(k);
+    const int64_t d = inj.vsync_offset_us(static_cast<uint64_t>(k));
+    moved += d != 0;
+    ASSERT_TRUE(inj.apply(static_cast<uint64_t>(k + 1) * kPeriodUs + static_cast<uint64_t>(d), m, d));
+    EXPECT_EQ(cv::norm(m, scene(k), cv::NORM_INF), 0.0) << "the image is not changed";
+  }
+  EXPECT_GT(moved, 40u);
+  EXPECT_EQ(counter(inj, "camera_frames_jittered"), moved);
+  EXPECT_TRUE(inj.not_applied().empty());
 }
 
 TEST(CameraFaults, AWindowAfterTheEndIsNamed) {

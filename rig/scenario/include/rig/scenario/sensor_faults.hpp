@@ -65,6 +65,11 @@ struct CameraFaults {
   Windows blackout_windows_s;  // all black (lens covered, sensor in reset)
   std::vector<GainStep> gain_steps;
   double noise_sd = 0.0;       // white noise per pixel, grey levels (seeded)
+  // Each frame's VSYNC (its capture time) moves from the nominal schedule by
+  // an offset drawn uniformly from the integers [-vsync_jitter_us, +vsync_jitter_us],
+  // independently per frame (seeded; the mean rate stays the sensor's). Below
+  // half a frame period, so frames never change order. Unit: us.
+  uint32_t vsync_jitter_us = 0;
   bool any() const;
 };
 

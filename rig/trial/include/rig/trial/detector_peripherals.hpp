@@ -47,11 +47,13 @@ class DetectorPeripherals {
   void unlink_shm() { port_.unlink_shm(); }
 
   // Starts the frame schedule once the sensor is configured; false with
-  // `error` if the firmware chose a mode the camera port does not carry.
+  // `error` if the firmware chose a mode the camera port does not carry, or
+  // one whose frame period is too short for camera.faults.vsync_jitter_us.
   bool poll_configuration(uint64_t now_us, std::string& error);
   bool streaming() const { return port_.injector().started(); }
-  // VSYNC time of the next frame (streaming only).
-  uint64_t next_frame_us() const { return port_.injector().next_due_us(); }
+  // VSYNC time of the next frame (streaming only): the sensor's nominal
+  // schedule moved by camera.faults.vsync_jitter_us, when set.
+  uint64_t next_frame_us() const;
   // Renders the frame due at next_frame_us() from `state` and hands it to the
   // firmware's camera port. False when the sensor delivered nothing (a fault).
   bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector);
@@ -72,6 +74,7 @@ class DetectorPeripherals {
   DetectorCameraPort port_;
   cv::Mat image_;
   std::optional<CameraFaultInjector> faults_;
+  int64_t vsync_offset_us() const;
 };
 
 }  // namespace rig::trial
