@@ -249,3 +249,35 @@ TEST(DetectorCommands, MoreEscapeResultsThanTheListHoldsAreCounted) {
   EXPECT_EQ(l.cmd.stats().received_overflows, 3u);
   EXPECT_EQ(l.cmd.stats().accepted, DetectorCommands::kMaxReceived + 3) << "the list changes no decision";
 }
+
+namespace {
+
+// A USART that has received nothing readable, only line-status errors.
+class FlaggedUart final : public hal::Uart {
+ public:
+  size_t write(const uint8_t*, size_t) override { return 0; }
+  size_t read(uint8_t*, size_t) override { return 0; }
+  size_t tx_free() const override { return 0; }
+  uint32_t baud() const override { return 115200; }
+  hal::Status state() const override { return hal::Status::ok; }
+  hal::UartStats stats() const override { return s; }
+  hal::UartStats s;
+};
+
+}  // namespace
+
+TEST(DetectorCommands, TheUsartsFramingAndParityErrorsCountAsLinkFramingErrors) {
+  Link l;
+  FlaggedUart uart;
+  uart.s.framing_errors = 3;
+  uart.s.parity_errors = 1;
+  uart.s.noise_errors = 5;
+  uart.s.rx_overruns = 2;
+  l.cmd.poll(uart, l.now);
+  EXPECT_EQ(l.cmd.framing_errors(), 4u) << "the bytes the driver discarded";
+  EXPECT_EQ(l.cmd.crc_errors(), 0u);
+  EXPECT_EQ(l.cmd.stats().uart_framing_errors, 3u);
+  EXPECT_EQ(l.cmd.stats().uart_parity_errors, 1u);
+  EXPECT_EQ(l.cmd.stats().uart_noise_errors, 5u) << "noisy bytes were delivered: the CRC judges them";
+  EXPECT_EQ(l.cmd.stats().rx_overruns, 2u);
+}
