@@ -1,6 +1,6 @@
 # rig/scenario: the trial description format (YAML) and its schema checks.
 find_package(yaml-cpp REQUIRED)
-add_library(rig_scenario STATIC src/yaml_fields.cpp src/load.cpp src/sensor_faults.cpp src/process_faults.cpp)
+add_library(rig_scenario STATIC src/yaml_fields.cpp src/load.cpp src/sensor_faults.cpp src/process_faults.cpp src/bus_faults.cpp)
 target_include_directories(rig_scenario PUBLIC include)
 target_link_libraries(rig_scenario PUBLIC protocols lgmd PRIVATE yaml-cpp yaml_input lgmd_params_yaml detector_flight_params)
 rig_warnings(rig_scenario)

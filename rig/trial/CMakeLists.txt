@@ -8,6 +8,7 @@ add_library(rig_trial STATIC
   src/world_from_scenario.cpp
   src/motor_harness.cpp
   src/fc_peripherals.cpp
+  src/bus_fault_injector.cpp
   src/detector_camera_port.cpp
   src/detector_peripherals.cpp
   src/mission_console.cpp

@@ -298,6 +298,7 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
                        ? SensorBus::socketcan
                        : SensorBus::internal;
     s.can_interface = bus->string_or("interface", s.can_interface);
+    if (auto faults = bus->opt_map("faults")) s.sensor_bus_faults = read_sensor_bus_faults(*faults);
     bus->finish();
   }
   if (auto lgmd = top.opt_map("lgmd")) {

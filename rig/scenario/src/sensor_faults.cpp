@@ -6,6 +6,8 @@ namespace {
 
 constexpr double kLongest_s = 1e6;
 
+}  // namespace
+
 Windows read_windows(Fields& f, const std::string& key) {
   Windows out;
   for (auto& w : f.seq_of_maps(key)) {
@@ -17,8 +19,6 @@ Windows read_windows(Fields& f, const std::string& key) {
   }
   return out;
 }
-
-}  // namespace
 
 bool ImuFaults::any() const {
   for (int i = 0; i < 3; ++i)

@@ -130,7 +130,11 @@ void SensorBusServer::serve(const protocols::SensorRequest& q, TimeUs now_us) {
   r.address = q.address;
 
   DeviceFault fault;
-  if (const auto it = faults_.find(DeviceKey{q.bus, q.address}); it != faults_.end()) fault = it->second;
+  if (const auto it = faults_.find(DeviceKey{q.bus, q.address}); it != faults_.end()) {
+    fault = it->second;
+  } else if (transaction_faults_ != nullptr) {
+    fault = transaction_faults_->fault_for(q, now_us);
+  }
   if (fault.silent) {
     ++stats_.silenced;
     ++stats_.faults_applied;

@@ -68,6 +68,12 @@ void FcPeripherals::set_sensor_faults(const scenario::SensorFaults& faults, uint
   sensor_faults_.emplace(faults, seed, quantum_us);
 }
 
+void FcPeripherals::set_bus_faults(const scenario::SensorBusFaults& faults, uint64_t seed) {
+  bus_faults_.emplace(faults, seed);
+  bridge_.set_faults(&*bus_faults_);
+  server_.set_transaction_faults(&*bus_faults_);
+}
+
 namespace {
 
 // decision_index is 16 bits on the wire: the nearest unwrapped value to the

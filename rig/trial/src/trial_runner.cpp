@@ -90,6 +90,9 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
     o.faults_not_applied.push_back(std::move(f));
   for (auto& c : fc.io().sensor_faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : fc.io().sensor_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
+  // sensor_bus.faults
+  for (auto& c : fc.io().bus_faults()->counters()) o.counters.push_back(std::move(c));
+  for (auto& f : fc.io().bus_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
   for (auto& c : det.io().faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : det.io().faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
   for (auto& c : processes.counters()) o.counters.push_back(std::move(c));
@@ -165,6 +168,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
   fc_bench.io().set_radio_air_path(radio_air.get());
   fc_bench.io().set_sensor_faults(sc.sensors, sc.seed * 31 + 13, options.quantum_us);
+  fc_bench.io().set_bus_faults(sc.sensor_bus_faults, sc.seed * 31 + 19);
   std::unique_ptr<DetectorBench> det_bench;
   try {
     det_bench = std::make_unique<DetectorBench>(sc, *world, outputs->detector_candump(),

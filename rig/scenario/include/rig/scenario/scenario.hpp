@@ -17,6 +17,7 @@
 
 #include "protocols/telemetry.hpp"
 #include "rig/scenario/process_faults.hpp"
+#include "rig/scenario/bus_faults.hpp"
 #include "rig/scenario/sensor_faults.hpp"
 
 namespace rig::scenario {
@@ -138,6 +139,7 @@ struct Scenario {
   LinkSpec radio_link;       // FC nRF24 -> ground station (baud unused)
   SensorBus sensor_bus = SensorBus::internal;
   std::string can_interface = "vcan0";
+  SensorBusFaults sensor_bus_faults;  // the FC's sensor bus: CAN frames, I2C devices (bus_faults.hpp)
   LgmdSpec lgmd;
   PassCriteria pass;
   SensorFaults sensors;      // faults at the sensors' physical faces (sensor_faults.hpp)

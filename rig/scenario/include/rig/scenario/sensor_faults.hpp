@@ -12,6 +12,9 @@ namespace rig::scenario {
 
 using Windows = std::vector<std::array<double, 2>>;
 
+// Reads `key: [{from_s, to_s}, ...]` (to_s after from_s, both within 1e6 s).
+Windows read_windows(Fields& f, const std::string& key);
+
 struct ImuFaults {
   std::array<double, 3> accel_bias_mps2{};   // added to every sample from bias_from_s on
   std::array<double, 3> gyro_bias_radps{};

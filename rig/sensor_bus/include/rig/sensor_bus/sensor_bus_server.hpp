@@ -51,6 +51,15 @@ struct ServerStats {
   protocols::SensorAssemblerStats assembly{};
 };
 
+// Faults decided anew for each request (a scenario's rated and windowed I2C
+// faults, rig/trial/bus_fault_injector.hpp), where set_fault() is fixed.
+class TransactionFaults {
+ public:
+  virtual ~TransactionFaults() = default;
+  // Consulted for every complete request whose device has no fixed fault.
+  virtual DeviceFault fault_for(const protocols::SensorRequest& request, TimeUs now_us) = 0;
+};
+
 class SensorBusServer {
  public:
   // out receives the response frames; log (optional) every frame both ways.
@@ -68,6 +77,8 @@ class SensorBusServer {
 
   void set_fault(const DeviceKey& device, const DeviceFault& fault);
   void clear_fault(const DeviceKey& device);
+  // Not owned; nullptr: none.
+  void set_transaction_faults(TransactionFaults* faults) { transaction_faults_ = faults; }
   // Added to every response's due time (a slow bridge). Unit: us.
   void set_response_delay_us(uint64_t delay_us) { global_delay_us_ = delay_us; }
   // How a delayed response leaves. false (the default, for lockstep): at
@@ -116,6 +127,7 @@ class SensorBusServer {
   std::map<DeviceKey, emulators::bus::SpiTarget*> spi_;
   std::map<uint8_t, GpioRoute> gpio_;
   std::map<DeviceKey, DeviceFault> faults_;
+  TransactionFaults* transaction_faults_ = nullptr;
   std::map<uint8_t, protocols::SensorRequestAssembler> assemblers_;  // by node id
   std::deque<PendingResponse> pending_;  // sorted by due time, stable
   uint64_t global_delay_us_ = 0;

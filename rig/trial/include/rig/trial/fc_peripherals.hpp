@@ -21,6 +21,7 @@
 #include "rig/sensor_bus/sensor_bus_server.hpp"
 #include "rig/world/world.hpp"
 #include "rig/trial/bus_bridge.hpp"
+#include "rig/trial/bus_fault_injector.hpp"
 #include "rig/trial/sensor_fault_injector.hpp"
 
 namespace rig::trial {
@@ -51,6 +52,10 @@ class FcPeripherals {
   // The scenario's sensor faults, applied in every update() from now on.
   void set_sensor_faults(const scenario::SensorFaults& faults, uint64_t seed, uint64_t quantum_us);
   const std::optional<SensorFaultInjector>& sensor_faults() const { return sensor_faults_; }
+  // The scenario's sensor-bus faults (sensor_bus.faults), on the frames
+  // between the FC and the server and at its I2C devices, from now on.
+  void set_bus_faults(const scenario::SensorBusFaults& faults, uint64_t seed);
+  const std::optional<BusFaultInjector>& bus_faults() const { return bus_faults_; }
   // Physical faces from the true state at now_us (through the sensor faults, if set).
   void update(const world::World& world, const world::TrueState& state, uint64_t now_us);
   // Decodes the payloads the ground station received up to now_us.
@@ -79,6 +84,7 @@ class FcPeripherals {
   uint64_t packets_ = 0, bad_packets_ = 0;
   FcEstimate estimate_;
   std::optional<SensorFaultInjector> sensor_faults_;
+  std::optional<BusFaultInjector> bus_faults_;
 };
 
 }  // namespace rig::trial
