@@ -323,10 +323,15 @@ std::optional<Scenario> read_scenario(const YAML::Node& root_node, const std::st
         if (m == protocols::to_string(static_cast<protocols::FlightMode>(k)))
           s.pass.mode_after_fault = static_cast<protocols::FlightMode>(k);
     }
-    // Judged against a process fault: without one they would judge nothing.
+    // Judged against a process fault or a sensor-bus outage: without one
+    // they would judge nothing.
+    const auto& bus = s.sensor_bus_faults;
+    const bool bus_outage = !bus.bus_off_windows_s.empty() || !bus.i2c.stuck_windows_s.empty() || bus.babbling.any();
     for (const char* key : {"failsafe_within_s", "mode_after_fault"})
-      if (pass->has(key) && !top.has("processes"))
-        pass->error(key, "needs a process fault to be judged against (processes: {at_s, fc, detector})");
+      if (pass->has(key) && !top.has("processes") && !bus_outage)
+        pass->error(key,
+                    "needs a fault to be judged against (processes: {at_s, fc, detector}, or sensor_bus.faults "
+                    "bus_off_windows, i2c.stuck_windows or babbling)");
     for (const std::string& name : pass->string_list("escape_allowed", kCommands)) {
       protocols::EscapeCommand c{};
       protocols::escape_command_from_string(name, c);  // string_list accepted only kCommands

@@ -44,6 +44,10 @@ bool BusFaultInjector::draw(std::mt19937_64& rng, double p) {
   return std::bernoulli_distribution(std::min(1.0, p))(rng);
 }
 
+void BusFaultInjector::outage(TimeUs at_us) {
+  if (first_outage_s_ < 0) first_outage_s_ = seconds(at_us);
+}
+
 BusFaultInjector::TimeUs BusFaultInjector::frame_time_us(const protocols::CanFrame& frame) {
   const uint64_t bits = (frame.extended ? kExtFrameOverheadBits : kStdFrameOverheadBits) + 8ull * frame.dlc;
   return (bits * 1'000'000ull + kBitrate_bps - 1) / kBitrate_bps;
@@ -61,6 +65,7 @@ BusFaultInjector::Fate BusFaultInjector::frame(const protocols::CanFrame& fr, Ti
   const double t_s = seconds(at_us);
   if (inside(f_.bus_off_windows_s, t_s)) {
     ++counts_[bus_off].n;
+    outage(at_us);
     fate.lost = true;
     return fate;
   }
@@ -75,6 +80,7 @@ BusFaultInjector::Fate BusFaultInjector::frame(const protocols::CanFrame& fr, Ti
     if (busy >= 1.0) {
       ++counts_[babbling].n;
       ++babble_blocked_;
+      outage(at_us);
       fate.lost = true;
       return fate;
     }
@@ -120,6 +126,7 @@ rig::sensor_bus::DeviceFault BusFaultInjector::fault_for(const protocols::Sensor
   const double t_s = seconds(now_us);
   if (inside(i.stuck_windows_s, t_s)) {
     ++counts_[i2c_stuck].n;
+    outage(now_us);
     out.stuck = true;
   } else if (draw(nack_rng_, i.nack_rate)) {
     ++counts_[i2c_nack].n;

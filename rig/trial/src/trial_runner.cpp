@@ -93,6 +93,7 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   // sensor_bus.faults
   for (auto& c : fc.io().bus_faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : fc.io().bus_faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
+  o.bus_outage_s = fc.io().bus_faults()->first_outage_s();
   for (auto& c : det.io().faults()->counters()) o.counters.push_back(std::move(c));
   for (auto& f : det.io().faults()->not_applied()) o.faults_not_applied.push_back(std::move(f));
   for (auto& c : processes.counters()) o.counters.push_back(std::move(c));

@@ -56,8 +56,14 @@ double first_process_fault_s(const TrialOutcome& o) {
   return first;
 }
 
+double first_fault_s(const TrialOutcome& o) {
+  const double process_s = first_process_fault_s(o);
+  if (o.bus_outage_s < 0) return process_s;
+  return process_s < 0 ? o.bus_outage_s : std::min(process_s, o.bus_outage_s);
+}
+
 double failsafe_after_fault_s(const TrialOutcome& o) {
-  const double fault_s = first_process_fault_s(o);
+  const double fault_s = first_fault_s(o);
   if (fault_s < 0) return -1;
   // The mode in force at the fault (the last report before it), then every change after it.
   for (size_t i = 0; i < o.fc_modes.size(); ++i) {
@@ -137,12 +143,14 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
       }
     }
   }
-  const double fault_s = first_process_fault_s(o);
-  const std::string at_fault = "the process fault at t=" + fixed(fault_s, 3) + " s";
+  const double fault_s = first_fault_s(o);
+  const bool bus_first = o.bus_outage_s >= 0 && fault_s == o.bus_outage_s && first_process_fault_s(o) != fault_s;
+  const std::string at_fault =
+      std::string(bus_first ? "the sensor-bus outage" : "the process fault") + " at t=" + fixed(fault_s, 3) + " s";
   if (pass.failsafe_within_s) {
     const double after = failsafe_after_fault_s(o);
     if (fault_s < 0)
-      fail("pass.failsafe_within_s: no process fault struck to judge it against");
+      fail("pass.failsafe_within_s: no process fault struck (nor a sensor-bus outage) to judge it against");
     else if (after < 0)
       fail("the FC reported neither failsafe nor land after " + at_fault + " (pass.failsafe_within_s " +
            fixed(*pass.failsafe_within_s, 3) + " s)");
@@ -153,7 +161,7 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   if (pass.mode_after_fault) {
     const std::string want = protocols::to_string(*pass.mode_after_fault);
     if (fault_s < 0)
-      fail("pass.mode_after_fault: no process fault struck to judge it against");
+      fail("pass.mode_after_fault: no process fault struck (nor a sensor-bus outage) to judge it against");
     else if (o.last_fc_status_t_s <= fault_s || o.fc_modes.empty())
       fail("no FC status telemetry after " + at_fault + ": its mode (pass.mode_after_fault " + want +
            ") cannot be judged");

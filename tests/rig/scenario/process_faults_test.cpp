@@ -88,9 +88,9 @@ TEST_F(ProcessFaultsLoad, EveryMistakeIsNamed) {
 }
 
 TEST_F(ProcessFaultsLoad, PassCriteriaNeedAProcessFaultAndARange) {
-  EXPECT_NE(error_of("pass: {failsafe_within_s: 1}\n").find("pass.failsafe_within_s: needs a process fault"),
+  EXPECT_NE(error_of("pass: {failsafe_within_s: 1}\n").find("pass.failsafe_within_s: needs a fault to be judged against"),
             std::string::npos);
-  EXPECT_NE(error_of("pass: {mode_after_fault: hover}\n").find("pass.mode_after_fault: needs a process fault"),
+  EXPECT_NE(error_of("pass: {mode_after_fault: hover}\n").find("pass.mode_after_fault: needs a fault to be judged against"),
             std::string::npos);
   const std::string procs = "processes: {at_s: 5, detector: crash}\n";
   EXPECT_NE(error_of(procs + "pass: {failsafe_within_s: 0}\n").find("pass.failsafe_within_s"), std::string::npos);

@@ -57,6 +57,7 @@ TEST(BusFaults, BusOffLosesEveryFrameInsideItsWindowOnly) {
     lost += fate.lost;
   }
   EXPECT_EQ(lost, 100u);
+  EXPECT_DOUBLE_EQ(inj.first_outage_s(), 0.2);
   EXPECT_EQ(counter(inj, "sensor_bus_bus_off_frames"), 100u);
 }
 
@@ -195,6 +196,7 @@ TEST(BusFaults, I2cStuckNackAndStretchStrikeTheirDeviceInTheirWindows) {
   spi.bus = protocols::SensorBusId::spi1;
   EXPECT_FALSE(inj.fault_for(spi, 150'000).any());
   EXPECT_EQ(counter(inj, "sensor_bus_i2c_stuck_transfers"), 1u);
+  EXPECT_DOUBLE_EQ(inj.first_outage_s(), 0.15);
   EXPECT_EQ(counter(inj, "sensor_bus_i2c_stretched_transfers"), 1u);
 
   rig::scenario::SensorBusFaults n;

@@ -288,6 +288,24 @@ TEST(Verdict, FailsafeWithinIsJudgedFromTheFirstProcessFault) {
   EXPECT_TRUE(judge(p, already).passed);
 }
 
+TEST(Verdict, FailsafeWithinIsJudgedFromASensorBusOutageToo) {
+  PassCriteria p;
+  p.failsafe_within_s = 0.3;
+  TrialOutcome o = faulted_run(5.25);
+  o.process_faults.clear();
+  o.bus_outage_s = 5.1;  // a bus-off window's first lost frame
+  EXPECT_NEAR(rig::trial::failsafe_after_fault_s(o), 0.15, 1e-9);
+  EXPECT_TRUE(judge(p, o).passed);
+  o.bus_outage_s = 4.85;
+  const auto late = judge(p, o);
+  ASSERT_FALSE(late.passed);
+  EXPECT_NE(late.reasons[0].find("after the sensor-bus outage at t=4.850 s"), std::string::npos) << late.reasons[0];
+  // With both, the earlier one counts.
+  TrialOutcome both = faulted_run(5.556);
+  both.bus_outage_s = 5.5;
+  EXPECT_NEAR(rig::trial::first_fault_s(both), 5.0, 1e-9);
+}
+
 TEST(Verdict, ModeAfterFaultIsTheLastStatusReportAfterIt) {
   PassCriteria p;
   p.mode_after_fault = FlightMode::failsafe;

@@ -53,6 +53,9 @@ class BusFaultInjector final : public rig::sensor_bus::TransactionFaults {
 
   // Per configured fault: ("sensor_bus_frames_lost", n), ... (only the configured ones).
   std::vector<std::pair<std::string, uint64_t>> counters() const;
+  // The first frame or transfer an outage struck (a bus-off window, an I2C
+  // stuck window, a babbler that takes the whole bus), seconds; < 0: none.
+  double first_outage_s() const { return first_outage_s_; }
   // The configured faults that never struck, as scenario fields ("sensor_bus.faults.corruption_rate").
   std::vector<std::string> not_applied() const;
 
@@ -66,12 +69,14 @@ class BusFaultInjector final : public rig::sensor_bus::TransactionFaults {
   };
   Fate frame(const protocols::CanFrame& frame, TimeUs at_us, bool response);
   bool draw(std::mt19937_64& rng, double p);
+  void outage(TimeUs at_us);
 
   scenario::SensorBusFaults f_;
   std::mt19937_64 loss_rng_, delay_rng_, corruption_rng_, babble_rng_, nack_rng_;
   Count counts_[kFields];
   uint64_t retransmissions_ = 0;
   uint64_t babble_blocked_ = 0;
+  double first_outage_s_ = -1;
 };
 
 }  // namespace rig::trial

@@ -110,6 +110,11 @@ struct TrialOutcome {
   // "links.radio.faults.silent_windows"): listed in verdict.json and printed.
   std::vector<std::string> faults_not_applied;
   std::vector<ProcessFaultRecord> process_faults;
+  // The first frame or transfer a sensor_bus.faults outage (a bus-off
+  // window, an I2C stuck window, a babbler that takes the whole bus) struck,
+  // or < 0: none. pass.failsafe_within_s and mode_after_fault judge against
+  // it as against a process fault.
+  double bus_outage_s = -1;
   std::vector<ModeChange> fc_modes;
   double last_fc_status_t_s = -1;  // the last status report, or < 0: none
   ParamUploadRecord lgmd_params;       // requested == false: none sent

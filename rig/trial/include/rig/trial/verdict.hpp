@@ -19,6 +19,9 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& outcome);
 
 // The first process fault that struck (outcome.process_faults), or < 0.
 double first_process_fault_s(const TrialOutcome& outcome);
+// The first fault a failsafe is judged against: the earlier of the first
+// process fault and the first sensor-bus outage (outcome.bus_outage_s), or < 0.
+double first_fault_s(const TrialOutcome& outcome);
 // How long after it the FC's telemetry first reported failsafe or land (0:
 // already in it), or < 0: never (pass.failsafe_within_s judges this).
 double failsafe_after_fault_s(const TrialOutcome& outcome);
