@@ -119,6 +119,12 @@ add_test(NAME trial.sensor_faults
                  ${CMAKE_CURRENT_BINARY_DIR}/sensor_faults)
 set_tests_properties(trial.sensor_faults PROPERTIES LABELS trial TIMEOUT 600)
 
+# Sensor-bus faults (sensor_bus.faults) in whole trials: counted, seen by the FC, judged.
+add_test(NAME trial.bus_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bus_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bus_faults)
+set_tests_properties(trial.bus_faults PROPERTIES LABELS trial TIMEOUT 600)
+
 # Camera image faults in whole trials: counted, and a blinded camera escapes nothing.
 add_test(NAME trial.camera_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/camera_faults_trial.sh $<TARGET_FILE:lgmd-rig>
