@@ -76,4 +76,26 @@ TEST_F(TrialScenario, RefusedValueNamesPlanLineAndSchemaError) {
       << error;
 }
 
+// The shipped bus-faults plan: every trial's scenario loads with its
+// sensor_bus.faults set (the plan loader checks the matrix keys only then).
+TEST_F(TrialScenario, BusFaultsPlanTrialsLoad) {
+  rig::scenario::Diagnostics plan_diag;
+  const auto p = rig::campaign::load_plan(std::string(RIG_FIXTURES_DIR) + "/campaigns/bus-faults.yaml",
+                                          RIG_FIXTURES_DIR, plan_diag);
+  ASSERT_TRUE(p) << plan_diag.joined();
+  const auto trials = rig::campaign::expand(*p);
+  ASSERT_EQ(trials.size(), 12u);
+  double loss_sum = 0;
+  for (const auto& t : trials) {
+    std::string error;
+    const std::string file = (dir_ / ("t" + std::to_string(t.index) + ".yaml")).string();
+    ASSERT_TRUE(rig::campaign::write_trial_scenario(*p, t, file, RIG_FIXTURES_DIR, error)) << error;
+    rig::scenario::Diagnostics diag;
+    const auto s = rig::scenario::load_scenario(file, RIG_FIXTURES_DIR, diag);
+    ASSERT_TRUE(s) << diag.joined();
+    loss_sum += s->sensor_bus_faults.frame_loss_rate;
+  }
+  EXPECT_NEAR(loss_sum, 4 * (0.001 + 0.01), 1e-12);  // each level, 2 corruption levels x 2 seeds
+}
+
 }  // namespace
