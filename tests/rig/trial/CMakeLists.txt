@@ -36,6 +36,12 @@ add_test(NAME trial.socketcan_vcan0
                  ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
 set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
 
+# A sensor-bus fault on the SocketCAN path (label socketcan, inside UML).
+add_test(NAME trial.socketcan_bus_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_bus_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/socketcan_bus_faults)
+set_tests_properties(trial.socketcan_bus_faults PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
+
 # The control run: the arena flight with the FC ignoring escapes must collide
 # (lgmd-rig exits 0 only when the required collision happened), so the arena
 # trials are able to fail.
