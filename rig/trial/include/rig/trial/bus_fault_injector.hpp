@@ -31,7 +31,9 @@ class BusFaultInjector final : public rig::sensor_bus::TransactionFaults {
   static constexpr uint64_t kExtFrameOverheadBits = 67;  // 29-bit id frame without data, stuff bits left out
   static constexpr uint64_t kStdFrameOverheadBits = 47;  // 11-bit id frame without data
   static constexpr uint64_t kErrorFrameBits = 20;        // error flag + echo + delimiter + intermission
-  static constexpr int kMaxRetransmissions = 64;         // corruption_rate <= 0.9: reached 1 in 10^3 runs
+  // A bound on the loop only: at corruption_rate 0.9, 0.1 % of corrupted
+  // frames reach it, 9.7 ms late, far past every driver's timeout.
+  static constexpr int kMaxRetransmissions = 64;
 
   explicit BusFaultInjector(const scenario::SensorBusFaults& faults, uint64_t seed);
 
