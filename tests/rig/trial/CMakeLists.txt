@@ -4,7 +4,7 @@ rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
 add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp
-  process_fault_injector_test.cpp)
+  process_fault_injector_test.cpp bus_fault_injector_test.cpp)
 target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_trial_faults_test PRIVATE RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_trial_faults_test)
@@ -40,6 +40,12 @@ add_test(NAME trial.socketcan_vcan0
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/socketcan)
 set_tests_properties(trial.socketcan_vcan0 PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
+
+# A sensor-bus fault on the SocketCAN path (label socketcan, inside UML).
+add_test(NAME trial.socketcan_bus_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_bus_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/socketcan_bus_faults)
+set_tests_properties(trial.socketcan_bus_faults PROPERTIES LABELS "socketcan;trial" TIMEOUT 900)
 
 # The control run: the arena flight with the FC ignoring escapes must collide
 # (lgmd-rig exits 0 only when the required collision happened), so the arena
@@ -123,6 +129,12 @@ add_test(NAME trial.sensor_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sensor_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/sensor_faults)
 set_tests_properties(trial.sensor_faults PROPERTIES LABELS trial TIMEOUT 600)
+
+# Sensor-bus faults (sensor_bus.faults) in whole trials: counted, seen by the FC, judged.
+add_test(NAME trial.bus_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bus_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bus_faults)
+set_tests_properties(trial.bus_faults PROPERTIES LABELS trial TIMEOUT 600)
 
 # Camera image faults in whole trials: counted, and a blinded camera escapes nothing.
 add_test(NAME trial.camera_faults
