@@ -67,6 +67,14 @@ file_seeds fuzz_scenario fixtures/scenarios/*.yaml
 file_seeds fuzz_vehicle fixtures/vehicles/*.yaml
 file_seeds fuzz_lgmd_params fixtures/lgmd/*.yaml
 
+# ASan keeps freed memory in a quarantine (256 MB by default) to catch a use
+# after free; a loader's execution frees a few hundred KB of YAML nodes, so
+# the default turns over fresh pages on every input and the page faults cost
+# more than the parsing (fuzz_scenario: 2300 -> 3000 inputs per second).
+# 8 MB still holds everything one input freed, so a use after free within
+# an input is still caught.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=8}
+
 # Run RIG_JOBS fuzzers at a time (each is single-threaded), then report in order.
 run_one() {  # <fuzzer>
   local fuzzer=$1 name corpus crashes

@@ -2,7 +2,11 @@
 # The host tree under sanitizers, each in its own build folder:
 #   build-asan: everything with AddressSanitizer + UndefinedBehaviorSanitizer
 #               (the rig, both firmware processes and every tool are
-#               instrumented), every unit test and one trial of each kind;
+#               instrumented), and the whole suite on it: every test the
+#               README's test command runs, trials included, the tests on the
+#               public stimuli, and the board images in the STM32F407
+#               emulator (built by 50-board); only the SocketCAN tests, which
+#               need User-Mode Linux, run uninstrumented (30-socketcan);
 #   build-tsan: ThreadSanitizer on the threaded parts: the renderer's row
 #               threads, the shared-memory rings and channels, and the
 #               process supervision (firmware processes, the child guard).
@@ -28,7 +32,10 @@ configure() {  # <build dir> <flags> <extra cmake args...>
 status=0
 if [ -z "$only" ] || [ "$only" = asan ]; then
   t0=$SECONDS
-  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  # -O1: ASan's own advice for speed; it also halves the build against -O2,
+  # which is what keeps the whole suite inside CI's time.
+  configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG"
   cmake --build build-asan -j "$jobs"
   t_build=$((SECONDS - t0))
   # Leaks are reported too; a report ends the process with an error.
@@ -40,14 +47,17 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   # this project's memory, and no camera is wanted: the backend is left out.
   export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
   t1=$SECONDS
-  # Every unit test, and the trials that reach every part of the rig once
-  # (both firmware processes, the world, renderer, links, sensor bus, faults,
-  # signals, the open-loop tool, the CLI); the many-seed sweeps and arena
-  # flights repeat those paths and are left out to keep the step inside
-  # CI's time, as are the board images (50-board) and the npm decoder.
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit -LE 'stimuli|socketcan|board|mavlink' || status=1
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board|mavlink' \
-    -R '^(trial[.](determinism|control_collides|arena-static-left|link_faults|radio_faults|sensor_faults|camera_faults|json_strict|sigkill_leaves_nothing|interrupted_says_so|campaign_smoke)|cli[.].*|OpenloopTrial[.].*)$' || status=1
+  # The README's test selection, then the stimuli and the board images.
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board' || status=1
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L stimuli || status=1
+  board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
+  if [ -d "$board_images" ]; then
+    RIG_BOARD_IMAGES_DIR="$(cd "$board_images" && pwd)" \
+      ctest --test-dir build-asan --output-on-failure --no-tests=error -L board || status=1
+  else
+    echo "sanitizers: no board images in $board_images (50-board builds them): board tests not run" >&2
+    status=1
+  fi
   echo "sanitizers: ASan+UBSan: build ${t_build} s, whole suite $((SECONDS - t1)) s"
   unset ASAN_OPTIONS UBSAN_OPTIONS OPENCV_VIDEOIO_PRIORITY_GPHOTO2
 fi
