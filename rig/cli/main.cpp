@@ -59,6 +59,9 @@ constexpr const char* kUsage =
     "                           (default 2000: one FC control cycle)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
     "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
+    "  --mavlink-udp PORT       run: send the ground station's telemetry live as MAVLink v2\n"
+    "                           datagrams to 127.0.0.1:PORT (QGroundControl, MAVProxy: 14550);\n"
+    "                           sends never wait, refused ones are counted (default: off)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -111,6 +114,7 @@ struct Options {
   uint32_t quantum_us = 2000;
   std::optional<double> duration_s;
   uint32_t save_camera_every = 30;
+  std::optional<uint16_t> mavlink_udp_port;
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
   std::optional<uint64_t> max_collisions;
@@ -169,7 +173,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
-                             a == "-j";
+                             a == "--mavlink-udp" || a == "-j";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -211,6 +215,13 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.save_camera_every = static_cast<uint32_t>(v);
+    } else if (a == "--mavlink-udp") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 65535, v) || v == 0) {
+        error = std::string("--mavlink-udp '") + argv[i] + "': expected a UDP port in 1..65535";
+        return false;
+      }
+      o.mavlink_udp_port = static_cast<uint16_t>(v);
     } else if (a == "--seeds" || a == "--min-pass" || a == "--max-collisions") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
@@ -359,6 +370,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.seed = seed;
   t.quantum_us = o.quantum_us;
   t.save_camera_every = o.save_camera_every;
+  t.mavlink_udp_port = o.mavlink_udp_port;
   const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
@@ -370,6 +382,11 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   rig::process::install_termination_handlers();
   rig::process::set_interrupt_sink(&interrupted);
   t.interrupt = &interrupted;
+  if (o.mavlink_udp_port) {
+    // Said before the trial starts, for whoever points a ground station at it.
+    std::printf("%s: MAVLink v2 telemetry live to udp 127.0.0.1:%u\n", scenario->name.c_str(), *o.mavlink_udp_port);
+    std::fflush(stdout);
+  }
   std::string error;
   const auto report = rig::trial::run_trial(sc, t, error);
   rig::process::set_interrupt_sink(nullptr);
@@ -401,6 +418,15 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
               report->physics_s, report->render_s, report->firmware_s, report->fc_cpu_s,
               report->detector_cpu_s, report->other_s);
+  if (o.mavlink_udp_port) {
+    uint64_t sent = 0, failed = 0;
+    for (const auto& [counter, n] : out.counters) {
+      if (counter == "mavlink_udp_datagrams_sent") sent = n;
+      if (counter == "mavlink_udp_datagrams_failed") failed = n;
+    }
+    std::printf("  MAVLink to 127.0.0.1:%u: %llu datagrams sent, %llu refused or dropped\n", *o.mavlink_udp_port,
+                static_cast<unsigned long long>(sent), static_cast<unsigned long long>(failed));
+  }
   std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
               report->out_dir.c_str());
   if (!report->verdict_error.empty()) {
@@ -436,6 +462,11 @@ rig::campaign::CommonOptions common_options(const Options& o, const char* argv0)
 int sweep(const Options& o, const char* argv0) {
   if (o.args.empty()) {
     std::fprintf(stderr, "lgmd-rig sweep: name at least one scenario\n");
+    return 2;
+  }
+  if (o.mavlink_udp_port) {
+    // Trials at once would interleave their vehicles on one port.
+    std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp is for `run` only\n");
     return 2;
   }
   if (o.fc_board) {

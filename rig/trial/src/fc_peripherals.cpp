@@ -185,6 +185,7 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
       }
     }
     ground_station_ << line;
+    if (listener_) listener_(t, m);
   }
 }
 

@@ -11,6 +11,7 @@
 #include "rig/links/link.hpp"
 #include "rig/lockstep/quantum_clock.hpp"
 #include "rig/process/firmware_process.hpp"
+#include "rig/telemetry_out/mavlink_stream.hpp"
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/fc_bench.hpp"
 #include "rig/trial/link_faults.hpp"
@@ -66,7 +67,7 @@ void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutc
 
 void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
            const RadioAirPath& radio, const ProcessFaultInjector& processes, const scenario::Scenario& sc,
-           TrialOutcome& o) {
+           const telemetry_out::MavlinkStream* mavlink, TrialOutcome& o) {
   const auto link_stats = loop.detector_tap().stats();
   const auto& lcnt = link.counts(links::Direction::a_to_b);
   o.counters = {
@@ -105,6 +106,10 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (auto& c : processes.counters()) o.counters.push_back(std::move(c));
   for (auto& f : processes.not_applied()) o.faults_not_applied.push_back(std::move(f));
   o.process_faults = processes.records();
+  if (mavlink) {  // --mavlink-udp: one datagram per MAVLink frame
+    o.counters.push_back({"mavlink_udp_datagrams_sent", mavlink->stats().frames - mavlink->stats().dropped});
+    o.counters.push_back({"mavlink_udp_datagrams_failed", mavlink->stats().dropped});
+  }
 }
 
 void record_clearance(const world::World& world, TrialOutcome& o) {
@@ -176,6 +181,13 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   fc_bench.io().set_radio_air_path(radio_air.get());
   fc_bench.io().set_sensor_faults(sc.sensors, sc.seed * 31 + 13, options.quantum_us);
   fc_bench.io().set_bus_faults(sc.sensor_bus_faults, sc.seed * 31 + 19);
+  auto mavlink = options.mavlink_udp_port ? telemetry_out::MavlinkStream::open(*options.mavlink_udp_port, error)
+                                          : std::nullopt;
+  if (options.mavlink_udp_port) {
+    if (!mavlink) return std::nullopt;
+    fc_bench.io().set_telemetry_listener(
+        [&mavlink](double t_s, const protocols::TelemetryMessage& m) { mavlink->on_telemetry(t_s, m); });
+  }
   std::unique_ptr<DetectorBench> det_bench;
   try {
     det_bench = std::make_unique<DetectorBench>(sc, *world, outputs->detector_candump(),
@@ -250,7 +262,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error);
   shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error);
   loop.console().finish();
-  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, o);
+  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, o);
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;

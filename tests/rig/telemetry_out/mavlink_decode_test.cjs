@@ -4,6 +4,7 @@
 // rig/telemetry_out/enu_to_ned.hpp.
 //
 //   node mavlink_decode_test.cjs NODE_MODULES_DIR MAVLINK_SAMPLE_EXE
+// (mavlink_decode_test.sh installs node-mavlink first)
 // Exit 0 when every check passes; 1 with each failure listed.
 'use strict';
 const path = require('path');

@@ -156,3 +156,11 @@ add_test(NAME trial.lgmd_params
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lgmd_params_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_SOURCE_DIR}/fixtures ${CMAKE_CURRENT_BINARY_DIR}/lgmd_params)
 set_tests_properties(trial.lgmd_params PROPERTIES LABELS trial TIMEOUT 600)
+
+# lgmd-rig run --mavlink-udp: the telemetry live on UDP as MAVLink v2,
+# decoded here, the same bytes for the same seed, and counted, never fatal,
+# with nobody listening.
+add_test(NAME trial.mavlink_udp
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_udp_trial.py $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/mavlink_udp)
+set_tests_properties(trial.mavlink_udp PROPERTIES LABELS trial TIMEOUT 600)

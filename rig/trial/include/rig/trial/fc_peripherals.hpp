@@ -5,6 +5,7 @@
 // faces are set from the world's true state at the start of every quantum;
 // the radio's payloads are decoded as telemetry for the ground-station log.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -60,6 +61,11 @@ class FcPeripherals {
   void update(const world::World& world, const world::TrueState& state, uint64_t now_us);
   // Decodes the payloads the ground station received up to now_us.
   void collect_telemetry(uint64_t now_us);
+  // Called with every message collect_telemetry() decodes (t_s: the rig's
+  // simulated time of reception), after it is logged: the live MAVLink
+  // stream's feed.
+  using TelemetryListener = std::function<void(double t_s, const protocols::TelemetryMessage&)>;
+  void set_telemetry_listener(TelemetryListener listener) { listener_ = std::move(listener); }
 
   // The devices on I2C1, for a board image's byte-level I2C master.
   emulators::mpu6050::Mpu6050Emulator& imu() { return imu_; }
@@ -80,6 +86,7 @@ class FcPeripherals {
   BusBridge bridge_;
   rig::sensor_bus::SensorBusServer server_;
   std::ostream& ground_station_;
+  TelemetryListener listener_;
   size_t radio_taken_ = 0;
   uint64_t packets_ = 0, bad_packets_ = 0;
   FcEstimate estimate_;

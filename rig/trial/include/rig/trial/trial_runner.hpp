@@ -48,6 +48,12 @@ struct TrialOptions {
   // Every n-th camera frame is saved as out/camera/frame_NNNNN.png (what the
   // detector's sensor saw); 0: none.
   uint32_t save_camera_every = 30;
+  // Set: every telemetry message the ground station decodes is also sent,
+  // as it arrives, as MAVLink v2 datagrams to 127.0.0.1:port (QGroundControl,
+  // MAVProxy; rig/telemetry_out). A datagram the socket refuses (nobody
+  // listening, a full buffer) is dropped and counted in verdict.json
+  // (mavlink_udp_datagrams_failed), never waited for.
+  std::optional<uint16_t> mavlink_udp_port;
   // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's
   // interrupt sink): the loop stops at the next quantum, and the trial ends
   // with every log flushed and a verdict saying it did not complete and why.
