@@ -1,9 +1,9 @@
 #include "rig/trial/fc_peripherals.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "fc/board_pinout.hpp"
+#include "rig/telemetry_out/telemetry_csv.hpp"
 
 namespace rig::trial {
 
@@ -37,7 +37,7 @@ FcPeripherals::FcPeripherals(uint64_t seed, std::ostream& candump, std::ostream&
                       emulators::nrf24l01::kPinCe);
   server_.attach_gpio(static_cast<uint8_t>(fc::pinout::kRadioIrq), radio_,
                       emulators::nrf24l01::kPinIrq);
-  ground_station_ << "t_s,kind,fields\n";
+  ground_station_ << telemetry_out::telemetry_csv_header();
 }
 
 void FcPeripherals::update(const world::World& world, const world::TrueState& s, uint64_t now_us) {
@@ -91,7 +91,6 @@ uint64_t unwrap_index(const FcEstimate& e, uint16_t index) {
 void FcPeripherals::collect_telemetry(uint64_t now_us) {
   radio_.advance_to(now_us);
   const auto& got = radio_.received();
-  char line[256];
   for (; radio_taken_ < got.size(); ++radio_taken_) {
     const auto& p = got[radio_taken_];
     protocols::TelemetryMessage m;
@@ -99,71 +98,30 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
     if (protocols::decode_telemetry_packet(p.payload.data(), p.payload.size(), m) !=
         protocols::FrameError::ok) {
       ++bad_packets_;
-      std::snprintf(line, sizeof line, "%.6f,undecodable,%zu bytes\n", t, p.payload.size());
-      ground_station_ << line;
+      ground_station_ << telemetry_out::telemetry_csv_undecodable_row(t, p.payload.size());
       continue;
     }
     ++packets_;
     switch (m.id) {
-      case protocols::TelemetryId::attitude: {
-        const auto& a = m.attitude;
-        estimate_.attitude = a;
+      case protocols::TelemetryId::attitude:
+        estimate_.attitude = m.attitude;
         estimate_.have_attitude = true;
-        std::snprintf(line, sizeof line, "%.6f,attitude,roll_cdeg=%d pitch_cdeg=%d yaw_cdeg=%d\n", t,
-                      a.roll_cdeg, a.pitch_cdeg, a.yaw_cdeg);
         break;
-      }
-      case protocols::TelemetryId::position: {
-        const auto& q = m.position;
-        estimate_.position = q;
+      case protocols::TelemetryId::position:
+        estimate_.position = m.position;
         estimate_.have_position = true;
-        std::snprintf(line, sizeof line,
-                      "%.6f,position,x_mm=%d y_mm=%d z_mm=%d vx_mmps=%d vy_mmps=%d vz_mmps=%d\n", t,
-                      static_cast<int>(q.x_mm), static_cast<int>(q.y_mm), static_cast<int>(q.z_mm),
-                      q.vx_mmps, q.vy_mmps, q.vz_mmps);
         break;
-      }
-      case protocols::TelemetryId::motors: {
-        const auto& mo = m.motors;
-        std::snprintf(line, sizeof line, "%.6f,motors,us=%u/%u/%u/%u throttle_permille=%u\n", t,
-                      mo.motor_us[0], mo.motor_us[1], mo.motor_us[2], mo.motor_us[3],
-                      mo.throttle_permille);
-        break;
-      }
-      case protocols::TelemetryId::status: {
-        const auto& st = m.status;
-        estimate_.status = st;
+      case protocols::TelemetryId::motors: break;
+      case protocols::TelemetryId::status:
+        estimate_.status = m.status;
         estimate_.have_status = true;
         ++estimate_.status_reports;
-        std::snprintf(line, sizeof line,
-                      "%.6f,status,mode=%u armed=%d failsafe_flags=0x%04x loop_time_us=%u\n", t,
-                      static_cast<unsigned>(st.mode), st.armed ? 1 : 0, st.failsafe_flags,
-                      st.loop_time_us);
         break;
-      }
-      case protocols::TelemetryId::lgmd: {
-        const auto& l = m.lgmd;
-        estimate_.lgmd = l;
+      case protocols::TelemetryId::lgmd:
+        estimate_.lgmd = m.lgmd;
         ++estimate_.lgmd_reports;
-        std::snprintf(line, sizeof line,
-                      "%.6f,lgmd,command=%u flags=0x%02x detector_status=0x%04x U=%.2f D=%.2f L=%.2f "
-                      "R=%.2f\n",
-                      t, static_cast<unsigned>(l.last_command), l.lgmd_flags, l.detector_status,
-                      static_cast<double>(l.u_potential), static_cast<double>(l.d_potential),
-                      static_cast<double>(l.l_potential), static_cast<double>(l.r_potential));
         break;
-      }
-      case protocols::TelemetryId::faults: {
-        const auto& x = m.faults;
-        estimate_.faults = x;
-        std::snprintf(line, sizeof line,
-                      "%.6f,faults,link_crc=%u link_framing=%u link_timeouts=%u imu=%u flow=%u "
-                      "ranger=%u radio_tx=%u bus_timeouts=%u overruns=%u escapes=%u\n",
-                      t, x.link_crc_errors, x.link_framing_errors, x.link_timeouts, x.imu_errors,
-                      x.flow_errors, x.ranger_errors, x.radio_tx_failures, x.bus_timeouts,
-                      x.control_overruns, x.escape_commands);
-        break;
-      }
+      case protocols::TelemetryId::faults: estimate_.faults = m.faults; break;
       case protocols::TelemetryId::escape_decision: {
         const auto& x = m.escape_decision;
         auto& kept = estimate_.escape_decisions[unwrap_index(estimate_, x.decision_index)];
@@ -175,16 +133,10 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
         kept.time_ms = time_ms;
         kept.decided_age_ms = age_ms;
         ++estimate_.escape_decision_reports;
-        std::snprintf(line, sizeof line,
-                      "%.6f,escape_decision,index=%u command=%s decision=%s first_seq=%u last_seq=%u "
-                      "capture_time_us=%u results=%u decided_age_ms=%u\n",
-                      t, x.decision_index, protocols::to_string(x.command), protocols::to_string(x.decision),
-                      static_cast<unsigned>(x.first_seq), static_cast<unsigned>(x.last_seq),
-                      static_cast<unsigned>(x.capture_time_us), x.results, x.decided_age_ms);
         break;
       }
     }
-    ground_station_ << line;
+    ground_station_ << telemetry_out::telemetry_csv_row(t, m);
     if (listener_) listener_(t, m);
   }
 }

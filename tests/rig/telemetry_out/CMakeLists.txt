@@ -2,7 +2,7 @@
 # decoded by an independent library, node-mavlink from the npm registry,
 # installed into the build folder by the test (label mavlink; needs node,
 # npm and the registry the first time).
-add_executable(rig_telemetry_out_test mavlink_stream_test.cpp)
+add_executable(rig_telemetry_out_test mavlink_stream_test.cpp telemetry_csv_test.cpp)
 target_link_libraries(rig_telemetry_out_test PRIVATE rig_telemetry_out GTest::gtest_main)
 rig_warnings(rig_telemetry_out_test)
 gtest_discover_tests(rig_telemetry_out_test TEST_PREFIX "telemetry_out." PROPERTIES LABELS unit)

@@ -74,15 +74,16 @@ grep -q "WARNING: fault configured but never applied: sensor_bus.faults.babbling
   { echo "FAIL: no warning for the babbler that beats nothing"; exit 1; }
 grep -q "stuck (seed 1): PASS" "$work/stuck.txt" || { echo "FAIL: the stuck-IMU trial did not pass"; exit 1; }
 python3 - "$work" <<'PY'
-import json, re, sys
+import csv, json, sys
 w = sys.argv[1]
 def verdict(run): return json.load(open(f"{w}/{run}/verdict.json"))
 def fc_faults(run):
-    """The FC's fault telemetry: [(t_s, {imu: n, ...}), ...]"""
+    """The FC's fault telemetry: [(t_s, {imu_errors: n, ...}), ...]"""
     out = []
-    for l in open(f"{w}/{run}/ground_station.csv"):
-        if ",faults," in l:
-            out.append((float(l.split(",")[0]), {k: int(x) for k, x in re.findall(r"(\w+)=(\d+)", l)}))
+    with open(f"{w}/{run}/ground_station.csv", newline="") as f:
+        for r in csv.DictReader(f):
+            if r["kind"] == "faults":
+                out.append((float(r["t_s"]), {k: int(x) for k, x in r.items() if k not in ("t_s", "kind") and x}))
     return out
 def at(rows, t_s):  # the last report at or before t_s
     return [f for t, f in rows if t <= t_s][-1]
@@ -99,7 +100,7 @@ for name in ("sensor_bus_frames_lost", "sensor_bus_responses_delayed", "sensor_b
 assert v["faults_not_applied"] == [], v["faults_not_applied"]
 f = fc_faults("rates")[-1][1]
 print("FC fault telemetry, rates:", f, "control:", k)
-for key in ("imu", "flow", "bus_timeouts"):
+for key in ("imu_errors", "flow_errors", "bus_timeouts"):
     assert f[key] > k[key], f"the FC did not see the bus faults in {key} ({f[key]} vs {k[key]})"
 
 v = verdict("windows")
@@ -111,11 +112,11 @@ assert v["faults_not_applied"] == [], v["faults_not_applied"]
 rows = fc_faults("windows")
 for name, start in (("bus_off", 1.45), ("babbling", 1.95), ("i2c stuck", 2.45), ("clock stretch", 2.95)):
     before, after = at(rows, start), at(rows, start + 0.1)
-    rise = after["imu"] - before["imu"]
-    print(f"{name}: FC imu errors {before['imu']} -> {after['imu']}")
+    rise = after["imu_errors"] - before["imu_errors"]
+    print(f"{name}: FC imu errors {before['imu_errors']} -> {after['imu_errors']}")
     assert rise >= 3, f"{name}: the FC's IMU errors rose by {rise} across its window"
-assert rows[-1][1]["imu"] - at(rows, 3.06)["imu"] == 0, "IMU errors after the last window"
-assert at(rows, 1.4)["imu"] == 0, "IMU errors before the first window"
+assert rows[-1][1]["imu_errors"] - at(rows, 3.06)["imu_errors"] == 0, "IMU errors after the last window"
+assert at(rows, 1.4)["imu_errors"] == 0, "IMU errors before the first window"
 
 v = verdict("corrupt")
 c = v["counters"]
@@ -124,7 +125,7 @@ assert c["sensor_bus_babble_frames_hit"] == 0, c
 assert v["faults_not_applied"] == ["sensor_bus.faults.babbling"], v["faults_not_applied"]
 f = fc_faults("corrupt")[-1][1]
 print("FC fault telemetry, corrupt:", f)
-assert f["imu"] + f["flow"] + f["ranger"] <= 2, f"bit errors reached the FC as errors: {f}"
+assert f["imu_errors"] + f["flow_errors"] + f["ranger_errors"] <= 2, f"bit errors reached the FC as errors: {f}"
 
 v = verdict("stuck")
 assert v["counters"]["sensor_bus_i2c_stuck_transfers"] > 0, v["counters"]

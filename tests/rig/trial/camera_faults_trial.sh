@@ -45,7 +45,7 @@ for f in camera/frames.csv ground_station.csv link_detector_fc.log timeline.csv;
   cmp "$work/jittered/$f" "$work/jittered-again/$f" || { echo "FAIL: $f differs between two runs of one seed"; exit 1; }
 done
 python3 - "$work" <<'PY'
-import json, sys
+import csv, json, sys
 w = sys.argv[1]
 v = json.load(open(f"{w}/every-fault/verdict.json"))
 c = v["counters"]
@@ -76,9 +76,10 @@ assert j["counters"]["camera_frames_jittered"] >= len(vsync_us) - 3, j["counters
 # The detector stamped its results with the moved capture times: every
 # escape decision's capture time is one of them.
 captures = set()
-for line in open(f"{w}/jittered/ground_station.csv"):
-    if ",escape_decision," in line:
-        captures.add(int(line.split("capture_time_us=")[1].split()[0]))
+with open(f"{w}/jittered/ground_station.csv", newline="") as gs:
+    for r in csv.DictReader(gs):
+        if r["kind"] == "escape_decision":
+            captures.add(int(r["capture_time_us"]))
 assert captures, "no escape decision to read a capture time from"
 missing = [c for c in captures if c not in set(v & 0xFFFFFFFF for v in vsync_us)]
 assert not missing, missing[:5]

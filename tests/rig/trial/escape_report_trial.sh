@@ -19,7 +19,7 @@ printf 'links:\n  radio:\n    faults: {byte_drop_rate: 1.0}\n' >> "$work/dead.ya
 "$rig" run "$work/dead.yaml" --seed 1 --save-camera-every 0 --out "$work/dead" > "$work/dead.txt" || true
 cat "$work/clean.txt" "$work/dead.txt"
 
-grep -q ',escape_decision,index=' "$work/clean/ground_station.csv" || fail "no escape_decision in ground_station.csv"
+grep -q '^[0-9.]*,escape_decision,' "$work/clean/ground_station.csv" || fail "no escape_decision in ground_station.csv"
 python3 - "$work" <<'PY'
 import json, sys
 w = sys.argv[1]

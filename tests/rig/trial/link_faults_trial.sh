@@ -17,8 +17,10 @@ set -euo pipefail
 rig=$1 work=$2
 rm -rf "$work"
 "$rig" run hover-link-faults --save-camera-every 0 --out "$work"
-last=$(grep ',faults,' "$work/ground_station.csv" | tail -1)
-crc=$(sed -n 's/.*link_crc=\([0-9]*\).*/\1/p' <<< "$last")
+last=$(grep '^[0-9.]*,faults,' "$work/ground_station.csv" | tail -1)
+crc=$(python3 -c 'import csv, sys
+print([r for r in csv.DictReader(open(sys.argv[1], newline="")) if r["kind"] == "faults"][-1]["link_crc_errors"])' \
+      "$work/ground_station.csv")
 echo "FC fault telemetry at the end: $last"
 if [ -z "$crc" ] || [ "$crc" -eq 0 ]; then
   echo "FAIL: the FC counted no CRC errors on the detector link; were the faults injected?"

@@ -6,14 +6,15 @@ A short hovering trial sends to a UDP socket this script binds on
 own decoder (the framing and X.25 CRC written here from the MAVLink spec,
 not the rig's encoder) accepts, from system 1 / component 1 with no gap in
 the sequence numbers; HEARTBEAT, SYS_STATUS, ATTITUDE, LOCAL_POSITION_NED
-and the four C-LGMD potentials as NAMED_VALUE_FLOAT must all be there;
-verdict.json must
+and the four C-LGMD potentials as NAMED_VALUE_FLOAT must all be there, the
+potentials equal to the lgmd rows of ground_station.csv; verdict.json must
 count every datagram as sent. The same scenario and seed sent again give
 the same bytes. With nobody listening on the port the trial still passes
 and verdict.json counts the refused datagrams.
 
 usage: mavlink_udp_trial.py LGMD_RIG WORKDIR
 """
+import csv
 import json
 import os
 import select
@@ -138,6 +139,17 @@ for msgid, (name, _e, _n) in MESSAGES.items():
 check("no potentials received", potentials)
 check("a run of potentials lacks one of lgmd_u/d/l/r",
       all(set(v) == {"lgmd_u", "lgmd_d", "lgmd_l", "lgmd_r"} for _t, v in potentials))
+
+# The potentials are the FC's lgmd telemetry, as the ground-station log has it.
+with open(os.path.join(work, "live", "ground_station.csv"), newline="") as f:
+    rows = [r for r in csv.DictReader(f) if r["kind"] == "lgmd"]
+check(f"{len(rows)} lgmd rows in ground_station.csv, {len(potentials)} runs of potentials sent",
+      len(rows) == len(potentials))
+for row, (t_ms, v) in zip(rows, potentials):
+    check(f"time_boot_ms {t_ms} vs the row's time_ms {row['time_ms']}", int(row["time_ms"]) == t_ms)
+    for k in "udlr":
+        want = struct.unpack("<f", struct.pack("<f", float(row[f"{k}_potential"])))[0]
+        check(f"lgmd_{k} {v.get('lgmd_' + k)} vs {want} at {t_ms} ms", v.get("lgmd_" + k) == want)
 
 # Simulated time stamps everything: the same scenario and seed send the same bytes.
 sock2, port2 = listener()

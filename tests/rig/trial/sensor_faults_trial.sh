@@ -44,7 +44,7 @@ done
 grep -q "WARNING: fault configured but never applied: sensors.imu.saturation_radps" "$work/faulty.txt" ||
   { echo "FAIL: no warning for the gyro clip that never struck"; exit 1; }
 python3 - "$work" <<'PY'
-import json, re, sys
+import csv, json, sys
 w = sys.argv[1]
 v = json.load(open(f"{w}/faulty/verdict.json"))
 c = v["counters"]
@@ -61,11 +61,12 @@ control = json.load(open(f"{w}/control/verdict.json"))
 assert not any(k.startswith("sensor_") for k in control["counters"]), "control run counts sensor faults"
 assert control["faults_not_applied"] == []
 def fc_faults(run):
-    last = [l for l in open(f"{w}/{run}/ground_station.csv") if ",faults," in l][-1]
-    return {k: int(x) for k, x in re.findall(r"(\w+)=(\d+)", last)}
+    with open(f"{w}/{run}/ground_station.csv", newline="") as f:
+        last = [r for r in csv.DictReader(f) if r["kind"] == "faults"][-1]
+    return {k: int(x) for k, x in last.items() if k not in ("t_s", "kind") and x}
 f, k = fc_faults("faulty"), fc_faults("control")
 print("FC fault telemetry, faulty:", f, "control:", k)
-for sensor in ("imu", "ranger"):
+for sensor in ("imu_errors", "ranger_errors"):
     assert f[sensor] > k[sensor], f"the FC did not see the {sensor} faults ({f[sensor]} vs {k[sensor]})"
 print("ok: every sensor fault applied and counted; the FC saw the IMU and ranger faults")
 PY

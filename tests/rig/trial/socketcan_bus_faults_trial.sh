@@ -24,14 +24,15 @@ YAML
 "$rig" run "$work/s.yaml" --save-camera-every 0 --out "$work/out" | tee "$work/run.txt" ||
   { echo "FAIL: the trial on vcan0 did not pass"; exit 1; }
 python3 - "$work/out" <<'PY'
-import json, re, sys
+import csv, json, sys
 out = sys.argv[1]
 v = json.load(open(f"{out}/verdict.json"))
 c = v["counters"]
 assert c.get("sensor_bus_frames_lost", 0) > 0 and c.get("sensor_bus_bus_off_frames", 0) > 0, c
 assert v["faults_not_applied"] == [], v["faults_not_applied"]
-last = [l for l in open(f"{out}/ground_station.csv") if ",faults," in l][-1]
-f = {k: int(x) for k, x in re.findall(r"(\w+)=(\d+)", last)}
-assert f["bus_timeouts"] > 0 and f["imu"] > 0, f"the FC saw no bus timeouts: {f}"
+with open(f"{out}/ground_station.csv", newline="") as gs:
+    last = [r for r in csv.DictReader(gs) if r["kind"] == "faults"][-1]
+f = {k: int(x) for k, x in last.items() if k not in ("t_s", "kind") and x}
+assert f["bus_timeouts"] > 0 and f["imu_errors"] > 0, f"the FC saw no bus timeouts: {f}"
 print("ok: frame loss and a bus-off window on vcan0, counted by the rig and timed out by the FC:", f)
 PY
