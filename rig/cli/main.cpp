@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rig/bringup/commands.hpp"
@@ -62,6 +63,9 @@ constexpr const char* kUsage =
     "  --mavlink-udp PORT       run: send the ground station's telemetry live as MAVLink v2\n"
     "                           datagrams to 127.0.0.1:PORT (QGroundControl, MAVProxy: 14550);\n"
     "                           sends never wait, refused ones are counted (default: off)\n"
+    "  --tap LINK=PATH          run: a read-only PTY at PATH (a symlink) with a copy of the\n"
+    "                           bytes LINK delivers (detector_fc: what the FC receives); a\n"
+    "                           reader that stops never stalls the trial (drops counted)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -115,6 +119,7 @@ struct Options {
   std::optional<double> duration_s;
   uint32_t save_camera_every = 30;
   std::optional<uint16_t> mavlink_udp_port;
+  std::vector<std::pair<std::string, std::string>> taps;  // --tap LINK=PATH
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
   std::optional<uint64_t> max_collisions;
@@ -173,7 +178,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
-                             a == "--mavlink-udp" || a == "-j";
+                             a == "--mavlink-udp" || a == "--tap" || a == "-j";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -215,6 +220,14 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.save_camera_every = static_cast<uint32_t>(v);
+    } else if (a == "--tap") {
+      const std::string v = argv[++i];
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
+        error = "--tap '" + v + "': expected LINK=PATH (e.g. detector_fc=/tmp/detector_fc)";
+        return false;
+      }
+      o.taps.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--mavlink-udp") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 65535, v) || v == 0) {
@@ -382,11 +395,12 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   rig::process::install_termination_handlers();
   rig::process::set_interrupt_sink(&interrupted);
   t.interrupt = &interrupted;
-  if (o.mavlink_udp_port) {
-    // Said before the trial starts, for whoever points a ground station at it.
-    std::printf("%s: MAVLink v2 telemetry live to udp 127.0.0.1:%u\n", scenario->name.c_str(), *o.mavlink_udp_port);
+  t.taps = o.taps;
+  // Before the first quantum, for whoever points a monitor or a ground station at it.
+  t.announce = [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
     std::fflush(stdout);
-  }
+  };
   std::string error;
   const auto report = rig::trial::run_trial(sc, t, error);
   rig::process::set_interrupt_sink(nullptr);
@@ -464,9 +478,9 @@ int sweep(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig sweep: name at least one scenario\n");
     return 2;
   }
-  if (o.mavlink_udp_port) {
-    // Trials at once would interleave their vehicles on one port.
-    std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp is for `run` only\n");
+  if (o.mavlink_udp_port || !o.taps.empty()) {
+    // Trials at once would interleave their vehicles on one port or tap.
+    std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
     return 2;
   }
   if (o.fc_board) {

@@ -23,6 +23,7 @@ add_library(rig_trial STATIC
   src/camera_fault_injector.cpp
   src/process_fault_injector.cpp
   src/param_upload.cpp
+  src/link_tap.cpp
   src/trial_runner.cpp)
 target_include_directories(rig_trial PUBLIC include)
 target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_endpoint rig_board rig_lockstep rig_links rig_output_png

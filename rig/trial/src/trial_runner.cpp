@@ -15,6 +15,7 @@
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/fc_bench.hpp"
 #include "rig/trial/link_faults.hpp"
+#include "rig/trial/link_tap.hpp"
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/param_upload.hpp"
 #include "rig/trial/plots.hpp"
@@ -67,7 +68,8 @@ void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutc
 
 void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
            const RadioAirPath& radio, const ProcessFaultInjector& processes, const scenario::Scenario& sc,
-           const telemetry_out::MavlinkStream* mavlink, TrialOutcome& o) {
+           const telemetry_out::MavlinkStream* mavlink, const std::vector<std::unique_ptr<LinkTap>>& taps,
+           TrialOutcome& o) {
   const auto link_stats = loop.detector_tap().stats();
   const auto& lcnt = link.counts(links::Direction::a_to_b);
   o.counters = {
@@ -106,6 +108,10 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (auto& c : processes.counters()) o.counters.push_back(std::move(c));
   for (auto& f : processes.not_applied()) o.faults_not_applied.push_back(std::move(f));
   o.process_faults = processes.records();
+  for (const auto& tap : taps) {
+    o.counters.push_back({"tap_" + tap->link() + "_bytes", tap->bytes()});
+    o.counters.push_back({"tap_" + tap->link() + "_dropped_bytes", tap->dropped()});
+  }
   if (mavlink) {  // --mavlink-udp: one datagram per MAVLink frame
     o.counters.push_back({"mavlink_udp_datagrams_sent", mavlink->stats().frames - mavlink->stats().dropped});
     o.counters.push_back({"mavlink_udp_datagrams_failed", mavlink->stats().dropped});
@@ -168,6 +174,38 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   } catch (const std::exception& e) {
     error = std::string("links.detector_fc: ") + e.what();
     return std::nullopt;
+  }
+
+  std::vector<std::unique_ptr<LinkTap>> taps;
+  for (const auto& [name, path] : options.taps) {
+    if (name != lc.name) {
+      error = "--tap " + name + "=" + path + ": no link '" + name + "' (the trial's links: " + lc.name + ")";
+      return std::nullopt;
+    }
+    auto tap = LinkTap::open(name, path, error);
+    if (!tap) return std::nullopt;
+    taps.push_back(std::move(tap));
+  }
+  if (!taps.empty()) {
+    // What the FC's USART receives, as the line delivered it (faults included).
+    link->set_delivery_tap([&taps](links::Direction dir, const std::vector<links::Delivery>& due) {
+      if (dir != links::Direction::a_to_b) return;
+      std::vector<uint8_t> bytes(due.size());
+      for (size_t i = 0; i < due.size(); ++i) bytes[i] = due[i].value;
+      for (const auto& tap : taps) tap->write(bytes.data(), bytes.size());
+    });
+  }
+  if (options.announce) {
+    std::string line = "link " + lc.name + ": emulated, " + lc.end_a + " USART" +
+                       std::to_string(DetectorBench::kLinkUsart) + " -> " + lc.end_b + " USART" +
+                       std::to_string(FcBench::kDetectorUsart) + ", " +
+                       std::to_string(lc.line.baud) + " baud";
+    for (const auto& tap : taps) line += "; tap " + tap->path() + " -> " + tap->device();
+    options.announce(line);
+    options.announce("link radio: emulated, fc nRF24L01 (SPI1) -> ground station (ground_station.csv)" +
+                     std::string(options.mavlink_udp_port
+                                     ? "; MAVLink v2 to udp 127.0.0.1:" + std::to_string(*options.mavlink_udp_port)
+                                     : ""));
   }
 
   FcBench fc_bench(sc, outputs->fc_candump(), outputs->ground_station());
@@ -262,7 +300,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error);
   shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error);
   loop.console().finish();
-  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, o);
+  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, taps, o);
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;

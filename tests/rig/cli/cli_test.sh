@@ -19,6 +19,16 @@ head -1 "$work/o" | grep -q '^usage: lgmd-rig run' || fail "run --help: $(head -
 grep -q -- '--seed N' "$work/o" || fail "run --help lacks --seed"
 grep -q -- '--seeds N' "$work/o" && fail "run --help shows sweep's --seeds"
 
+grep -q -- '--mavlink-udp PORT' "$work/o" || fail "run --help lacks --mavlink-udp"
+grep -q -- '--tap LINK=PATH' "$work/o" || fail "run --help lacks --tap"
+for bad in 0 65536 x; do
+  "$rig" run --mavlink-udp "$bad" > "$work/o" 2> "$work/e"; rc=$?
+  [ $rc = 2 ] && grep -q -- "--mavlink-udp '$bad': expected a UDP port in 1..65535" "$work/e" ||
+    fail "run --mavlink-udp $bad: exit $rc, $(head -1 "$work/e")"
+done
+"$rig" sweep hover-push-left --mavlink-udp 14550 > "$work/o" 2> "$work/e"; rc=$?
+[ $rc = 2 ] && grep -q "for \`run\` only" "$work/e" || fail "sweep --mavlink-udp: exit $rc, $(cat "$work/e")"
+
 mkdir -p "$work/a" "$work/b"
 sed "s|^vehicle: .*|vehicle: /etc/passwd|" "$fixtures/scenarios/hover-push-left.yaml" > "$work/a/passwd.yaml"
 "$rig" check "$work/a/passwd.yaml" --fixtures "$fixtures" > "$work/o" 2> "$work/e"; rc=$?

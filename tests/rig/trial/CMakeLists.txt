@@ -164,3 +164,10 @@ add_test(NAME trial.mavlink_udp
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_udp_trial.py $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/mavlink_udp)
 set_tests_properties(trial.mavlink_udp PROPERTIES LABELS trial TIMEOUT 600)
+
+# lgmd-rig run --tap detector_fc=PATH: a live read-only copy of the link's
+# delivered bytes; a reader that stops never stalls the trial.
+add_test(NAME trial.tap
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tap_trial.py $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/tap)
+set_tests_properties(trial.tap PROPERTIES LABELS trial TIMEOUT 600)

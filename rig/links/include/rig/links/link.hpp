@@ -5,6 +5,7 @@
 // hands the bytes to send(), and writes take_due()'s bytes to the other
 // end's PTY master before granting that end its quantum.
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -36,7 +37,15 @@ class Link {
 
   // A write from the sending end of `dir` that left its TX at sent_ns.
   const WriteRecord& send(Direction dir, TimeNs sent_ns, std::span<const uint8_t> bytes);
-  std::vector<Delivery> take_due(Direction dir, TimeNs t1_ns) { return line(dir).take_due(t1_ns); }
+  std::vector<Delivery> take_due(Direction dir, TimeNs t1_ns) {
+    auto due = line(dir).take_due(t1_ns);
+    if (tap_ && !due.empty()) tap_(dir, due);
+    return due;
+  }
+  // Sees every byte take_due() hands out, as delivered (a live tap); it
+  // must not call back into the Link.
+  using DeliveryTap = std::function<void(Direction, const std::vector<Delivery>&)>;
+  void set_delivery_tap(DeliveryTap tap) { tap_ = std::move(tap); }
   size_t count_due(Direction dir, TimeNs t1_ns) const { return line(dir).count_due(t1_ns); }
   std::optional<TimeNs> next_delivery_ns(Direction dir) const { return line(dir).next_delivery_ns(); }
 
@@ -53,6 +62,7 @@ class Link {
   std::vector<LineModel> lines_;
   std::ostream* log_;
   WriteRecord last_write_;
+  DeliveryTap tap_;
 };
 
 }  // namespace rig::links

@@ -18,6 +18,7 @@ class PtyPair {
 
   const std::string& slave_path() const { return slave_path_; }
   int master_fd() const { return master_; }
+  int slave_fd() const { return slave_; }  // -1 after release_slave()
   // The rig holds the slave open until the firmware has opened it (Hello):
   // a master whose slave was never opened reads EIO.
   void release_slave();

@@ -18,8 +18,11 @@
 // names it; so does a collision (after stop_after_collision_s more).
 #include <csignal>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rig/scenario/scenario.hpp"
 #include "rig/trial/outcome.hpp"
@@ -54,6 +57,13 @@ struct TrialOptions {
   // listening, a full buffer) is dropped and counted in verdict.json
   // (mavlink_udp_datagrams_failed), never waited for.
   std::optional<uint16_t> mavlink_udp_port;
+  // Live copies of what a link delivers, by link name ("detector_fc": the
+  // bytes the FC's USART receives) -> the path of a PTY symlink made for
+  // the trial (link_tap.hpp). Counted in verdict.json (tap_LINK_bytes,
+  // tap_LINK_dropped_bytes).
+  std::vector<std::pair<std::string, std::string>> taps;
+  // Told, before the first quantum, each link and where it can be watched.
+  std::function<void(const std::string& line)> announce;
   // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's
   // interrupt sink): the loop stops at the next quantum, and the trial ends
   // with every log flushed and a verdict saying it did not complete and why.
