@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rig/bringup/commands.hpp"
@@ -59,6 +60,12 @@ constexpr const char* kUsage =
     "                           (default 2000: one FC control cycle)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
     "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
+    "  --mavlink-udp PORT       run: send the ground station's telemetry live as MAVLink v2\n"
+    "                           datagrams to 127.0.0.1:PORT (QGroundControl, MAVProxy: 14550);\n"
+    "                           sends never wait, refused ones are counted (default: off)\n"
+    "  --tap LINK=PATH          run: a read-only PTY at PATH (a symlink) with a copy of the\n"
+    "                           bytes LINK delivers (detector_fc: what the FC receives); a\n"
+    "                           reader that stops never stalls the trial (drops counted)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -111,6 +118,8 @@ struct Options {
   uint32_t quantum_us = 2000;
   std::optional<double> duration_s;
   uint32_t save_camera_every = 30;
+  std::optional<uint16_t> mavlink_udp_port;
+  std::vector<std::pair<std::string, std::string>> taps;  // --tap LINK=PATH
   uint64_t seeds = 10;
   std::optional<uint64_t> min_pass;
   std::optional<uint64_t> max_collisions;
@@ -169,7 +178,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
-                             a == "-j";
+                             a == "--mavlink-udp" || a == "--tap" || a == "-j";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -211,6 +220,21 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.save_camera_every = static_cast<uint32_t>(v);
+    } else if (a == "--tap") {
+      const std::string v = argv[++i];
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
+        error = "--tap '" + v + "': expected LINK=PATH (e.g. detector_fc=/tmp/detector_fc)";
+        return false;
+      }
+      o.taps.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (a == "--mavlink-udp") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 65535, v) || v == 0) {
+        error = std::string("--mavlink-udp '") + argv[i] + "': expected a UDP port in 1..65535";
+        return false;
+      }
+      o.mavlink_udp_port = static_cast<uint16_t>(v);
     } else if (a == "--seeds" || a == "--min-pass" || a == "--max-collisions") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || (a == "--seeds" && v == 0)) {
@@ -359,6 +383,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.seed = seed;
   t.quantum_us = o.quantum_us;
   t.save_camera_every = o.save_camera_every;
+  t.mavlink_udp_port = o.mavlink_udp_port;
   const std::string dir = o.firmware_dir.empty() ? self_directory(argv0) : o.firmware_dir;
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
@@ -370,6 +395,12 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   rig::process::install_termination_handlers();
   rig::process::set_interrupt_sink(&interrupted);
   t.interrupt = &interrupted;
+  t.taps = o.taps;
+  // Before the first quantum, for whoever points a monitor or a ground station at it.
+  t.announce = [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  };
   std::string error;
   const auto report = rig::trial::run_trial(sc, t, error);
   rig::process::set_interrupt_sink(nullptr);
@@ -401,6 +432,15 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
               report->physics_s, report->render_s, report->firmware_s, report->fc_cpu_s,
               report->detector_cpu_s, report->other_s);
+  if (o.mavlink_udp_port) {
+    uint64_t sent = 0, failed = 0;
+    for (const auto& [counter, n] : out.counters) {
+      if (counter == "mavlink_udp_datagrams_sent") sent = n;
+      if (counter == "mavlink_udp_datagrams_failed") failed = n;
+    }
+    std::printf("  MAVLink to 127.0.0.1:%u: %llu datagrams sent, %llu refused or dropped\n", *o.mavlink_udp_port,
+                static_cast<unsigned long long>(sent), static_cast<unsigned long long>(failed));
+  }
   std::printf("  outputs in %s/ (verdict.json, timeline.csv, trajectory.png, potentials.png, logs)\n",
               report->out_dir.c_str());
   if (!report->verdict_error.empty()) {
@@ -436,6 +476,11 @@ rig::campaign::CommonOptions common_options(const Options& o, const char* argv0)
 int sweep(const Options& o, const char* argv0) {
   if (o.args.empty()) {
     std::fprintf(stderr, "lgmd-rig sweep: name at least one scenario\n");
+    return 2;
+  }
+  if (o.mavlink_udp_port || !o.taps.empty()) {
+    // Trials at once would interleave their vehicles on one port or tap.
+    std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
     return 2;
   }
   if (o.fc_board) {
