@@ -21,7 +21,10 @@ DetectorInit Detector::init() {
   applied_seq_ = 0;
   applied_crc_ = protocols::lgmd_param_set_crc(to_param_set(params_.model, 0));
   const hal::TimeUs now = board_.clock().now_us();
-  next_heartbeat_us_ = now + params_.heartbeat_us;
+  // On the board the clock starts at reset; a host process restarted by the
+  // rig starts with the world's time, so uptime is measured from here.
+  boot_us_ = now;
+  next_heartbeat_us_ = now;  // the boot announcement, on the first step
   next_setup_us_ = now;
   if (link_ == nullptr) return DetectorInit::no_link;
   if (sccb_ == nullptr || camera_ == nullptr) return DetectorInit::no_camera;
@@ -115,7 +118,7 @@ void Detector::on_param_set(const protocols::LgmdParamSet& set) {
 
 void Detector::send_heartbeat() {
   protocols::Heartbeat hb;
-  hb.uptime_us = board_.clock().now_us();
+  hb.uptime_us = board_.clock().now_us() - boot_us_;
   hb.status = status();
   hb.frames_captured = stats_.frames_captured;
   hb.frames_processed = stats_.frames_processed;

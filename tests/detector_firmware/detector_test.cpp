@@ -97,6 +97,30 @@ TEST(Detector, CameraThatNeverAnswersIsReportedOnTheLink) {
   EXPECT_EQ(det.stats().last_setup.status, detector::CameraSetupStatus::no_answer);
 }
 
+// A (re)boot is announced at once, and uptime counts from it even when the
+// board's clock did not start at 0 (a host process the rig restarted in
+// flight starts with the world's time): the FC tells a reboot by the uptime.
+TEST(Detector, AnnouncesItsBootAndCountsUptimeFromIt) {
+  for (const hal::TimeUs boot_us : {hal::TimeUs{0}, hal::TimeUs{6'000'000}}) {
+    PushedFrameSource src("none");
+    DetectorBench bench(src, {});
+    bench.sensor().set_fault(emulators::camera::Ov7670Fault::absent);
+    bench.stop_at_end_of_stimulus = false;
+    static_cast<BenchClock&>(bench.clock()).now_us_ = boot_us;
+    bench.stop_at_us = boot_us + 2'500'000;
+    detector::Detector det(bench, detector::DetectorParams{});
+    ASSERT_EQ(det.run(), 0);
+
+    const Decoded out = decode_line(bench.uart().line());
+    ASSERT_EQ(out.heartbeats.size(), 3u) << boot_us;  // at boot, 1 s and 2 s after it
+    // The boot heartbeat: out within the set-up attempt (SCCB timeouts) and one frame's line time.
+    EXPECT_LE(out.heartbeat_done_us[0], boot_us + 20'000) << boot_us;
+    EXPECT_LT(out.heartbeats[0].uptime_us, 20'000u) << boot_us;
+    EXPECT_NEAR(static_cast<double>(out.heartbeats[1].uptime_us), 1e6, 20'000.0) << boot_us;
+    EXPECT_NEAR(static_cast<double>(out.heartbeats[2].uptime_us), 2e6, 20'000.0) << boot_us;
+  }
+}
+
 TEST(Detector, StuckSccbBusIsReportedToo) {
   PushedFrameSource src("none");
   DetectorBench bench(src, {});

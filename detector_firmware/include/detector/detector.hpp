@@ -20,6 +20,10 @@
 //            Every set gets one LgmdParamAck, queued like a result.
 //   watch    no frame for stall_after_us: status camera_stalled (a heartbeat
 //            goes out at once); after camera_retry_us the camera is set up again.
+//   boot     the first step() sends a heartbeat at once, and every heartbeat's
+//            uptime_us counts from this boot: the FC learns of a (re)start
+//            within one poll of it, as an uptime that went back, and sends
+//            its parameter set again (the set lives in RAM only).
 //   time     processing_time_us = HAL clock at result ready - the frame's
 //            VSYNC time. On the board the clock runs while the model computes;
 //            on the host in lockstep simulated time moves only in waits, so
@@ -125,6 +129,7 @@ class Detector {
   hal::TimeUs last_frame_us_ = 0;     // VSYNC of the last frame, or stream start
   hal::TimeUs next_setup_us_ = 0;
   hal::TimeUs next_heartbeat_us_ = 0;
+  hal::TimeUs boot_us_ = 0;  // the HAL clock at init(): uptime counts from here
   uint32_t camera_dropped_seen_ = 0;
   DetectorStats stats_{};
 };
