@@ -121,11 +121,14 @@ bool QuantumLoop::sense_and_camera(const world::TrueState& state, std::string& e
 bool QuantumLoop::link_to_fc(std::string& error) {
   const auto due = p_.link.take_due(links::Direction::a_to_b, links::ns_from_us(clock_.next_us()));
   if (p_.params != nullptr) {
-    // The sender learns of the ack as the FC would: from what the line delivered.
+    // The sender learns of acks and reboots as the FC would: from what the line delivered.
+    using Event = protocols::DetectorLinkDecoder::Event;
     for (const auto& d : due)
-      for (auto e = ack_rx_.push(d.value); e != protocols::DetectorLinkDecoder::Event::none; e = ack_rx_.poll())
-        if (e == protocols::DetectorLinkDecoder::Event::lgmd_param_ack)
-          p_.params->on_ack(ack_rx_.param_ack(), static_cast<double>(d.at_ns) * 1e-9);
+      for (auto e = ack_rx_.push(d.value); e != Event::none; e = ack_rx_.poll()) {
+        const double t_s = static_cast<double>(d.at_ns) * 1e-9;
+        if (e == Event::lgmd_param_ack) p_.params->on_ack(ack_rx_.param_ack(), t_s);
+        else if (e == Event::heartbeat) p_.params->on_heartbeat(ack_rx_.heartbeat(), t_s);
+      }
   }
   if (deliver_bytes(p_.fc, FcBench::kDetectorUsart, due, p_.line, error)) return true;
   error = p_.fc.name() + " USART" + std::to_string(FcBench::kDetectorUsart) + ": " + error;

@@ -75,19 +75,32 @@ double failsafe_after_fault_s(const TrialOutcome& o) {
   return -1;
 }
 
+bool ParamUploadRecord::accepted() const {
+  if (!requested) return true;
+  if (uploads.empty()) return false;
+  for (const auto& u : uploads)
+    if (u.gave_up || (u.acked && !u.accepted(sent_crc))) return false;
+  return true;
+}
+
 std::string ParamUploadRecord::failure() const {
-  if (!requested || accepted()) return "";
-  const std::string what = "lgmd.params (" + source + "), set seq " + std::to_string(seq);
-  if (!acked)
-    return what + ": the detector never acknowledged it (" + std::to_string(attempts) + " sends, " +
-           std::to_string(retry_ms) + " ms apart)";
-  if (ack.result != protocols::ParamAckResult::accepted)
-    return what + ": the detector rejected it: " + protocols::to_string(ack.result) + ", field " + field +
-           " (it flies its set seq " + std::to_string(ack.applied_seq) + ")";
-  char crcs[64];
-  std::snprintf(crcs, sizeof crcs, "0x%04X, sent 0x%04X", ack.params_crc, sent_crc);
-  return what + ": the detector acknowledged other parameters (CRC " + crcs + ", its set seq " +
-         std::to_string(ack.applied_seq) + ")";
+  if (accepted()) return "";
+  for (const auto& u : uploads) {
+    const std::string what = "lgmd.params (" + source + "), set seq " + std::to_string(u.seq) +
+                             (u.reason == "start" ? std::string() : " (sent after a " + u.reason + ")");
+    if (u.gave_up)
+      return what + ": the detector never acknowledged it (" + std::to_string(u.attempts) + " sends, " +
+             std::to_string(retry_ms) + " ms apart)";
+    if (!u.acked || u.accepted(sent_crc)) continue;
+    if (u.ack.result != protocols::ParamAckResult::accepted)
+      return what + ": the detector rejected it: " + protocols::to_string(u.ack.result) + ", field " + u.field +
+             " (it flies its set seq " + std::to_string(u.ack.applied_seq) + ")";
+    char crcs[64];
+    std::snprintf(crcs, sizeof crcs, "0x%04X, sent 0x%04X", u.ack.params_crc, sent_crc);
+    return what + ": the detector acknowledged other parameters (CRC " + crcs + ", its set seq " +
+           std::to_string(u.ack.applied_seq) + ")";
+  }
+  return "lgmd.params (" + source + "): no upload was made";
 }
 
 Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
@@ -225,17 +238,34 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
     for (const auto& [name, text] : p.parameters) values.add(name, string(text));
     char crc[8];
     std::snprintf(crc, sizeof crc, "0x%04X", p.sent_crc);
+    auto time_or_null = [](double t_s) { return t_s >= 0 ? number(t_s, 4) : null(); };
+    Array uploads;
+    for (const auto& u : p.uploads) {
+      char acked_crc[8];
+      std::snprintf(acked_crc, sizeof acked_crc, "0x%04X", u.ack.params_crc);
+      uploads.add(Object()
+                      .add("reason", string(u.reason))
+                      .add("seq", unsigned_integer(u.seq))
+                      .add("reboot_seen_t_s", time_or_null(u.reboot_seen_t_s))
+                      .add("detector_boot_t_s", time_or_null(u.detector_boot_t_s))
+                      .add("sent_t_s", time_or_null(u.first_sent_t_s))
+                      .add("sends", unsigned_integer(u.attempts))
+                      .add("acked", boolean(u.acked))
+                      .add("acked_t_s", u.acked ? number(u.acked_t_s, 4) : null())
+                      .add("result", u.acked ? string(protocols::to_string(u.ack.result)) : null())
+                      .add("field", u.acked ? string(u.field) : null())
+                      .add("acked_crc", u.acked ? string(acked_crc) : null())
+                      .add("applied_seq", u.acked ? unsigned_integer(u.ack.applied_seq) : null())
+                      .add("accepted", boolean(u.accepted(p.sent_crc)))
+                      .add("without_set_s", time_or_null(u.without_set_s()))
+                      .value());
+    }
     Object rec;
     rec.add("source", string(p.source))
-        .add("seq", unsigned_integer(p.seq))
         .add("crc", string(crc))
-        .add("sends", unsigned_integer(p.attempts))
-        .add("acked", boolean(p.acked))
-        .add("acked_t_s", p.acked ? number(p.acked_t_s, 4) : null())
-        .add("result", p.acked ? string(protocols::to_string(p.ack.result)) : null())
-        .add("field", p.acked ? string(p.field) : null())
-        .add("applied_seq", p.acked ? unsigned_integer(p.ack.applied_seq) : null())
+        .add("retry_ms", unsigned_integer(p.retry_ms))
         .add("accepted", boolean(p.accepted()))
+        .add("uploads", uploads.value())
         .add("parameters", values.value());
     lgmd_params = rec.value();
   }

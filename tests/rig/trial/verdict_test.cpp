@@ -191,21 +191,29 @@ TEST(Verdict, JsonNamesWhatRanEachFirmware) {
 
 // lgmd.params: accepted with the CRC of what was sent passes; a rejection,
 // no ack or another CRC fails the trial, saying which.
+rig::trial::ParamUploadAttempt acked_upload(uint32_t seq, double acked_t_s) {
+  rig::trial::ParamUploadAttempt u;
+  u.reason = "start";
+  u.seq = seq;
+  u.first_sent_t_s = 0;
+  u.attempts = 1;
+  u.acked = true;
+  u.acked_t_s = acked_t_s;
+  u.ack.seq = seq;
+  u.ack.result = protocols::ParamAckResult::accepted;
+  u.ack.params_crc = 0xC772;
+  u.ack.applied_seq = seq;
+  u.field = "none";
+  return u;
+}
+
 rig::trial::ParamUploadRecord sent_params() {
   rig::trial::ParamUploadRecord r;
   r.requested = true;
   r.source = "p.yaml";
-  r.seq = 1;
   r.sent_crc = 0xC772;
-  r.attempts = 1;
   r.retry_ms = 100;
-  r.acked = true;
-  r.acked_t_s = 0.0112;
-  r.ack.seq = 1;
-  r.ack.result = protocols::ParamAckResult::accepted;
-  r.ack.params_crc = 0xC772;
-  r.ack.applied_seq = 1;
-  r.field = "none";
+  r.uploads = {acked_upload(1, 0.0112)};
   r.parameters = {{"t_s", "35.5"}, {"n_sp", "5"}};
   return r;
 }
@@ -231,17 +239,18 @@ TEST(Verdict, RejectedUnackedOrOtherParametersFail) {
     const char* says;
   } cases[] = {
       {[](rig::trial::ParamUploadRecord& r) {
-         r.ack.result = protocols::ParamAckResult::out_of_range;
-         r.ack.applied_seq = 0;
-         r.field = "c2";
+         r.uploads[0].ack.result = protocols::ParamAckResult::out_of_range;
+         r.uploads[0].ack.applied_seq = 0;
+         r.uploads[0].field = "c2";
        },
        "rejected it: out_of_range, field c2"},
       {[](rig::trial::ParamUploadRecord& r) {
-         r.acked = false;
-         r.attempts = 5;
+         r.uploads[0].acked = false;
+         r.uploads[0].attempts = 5;
+         r.uploads[0].gave_up = true;
        },
        "never acknowledged it (5 sends, 100 ms apart)"},
-      {[](rig::trial::ParamUploadRecord& r) { r.ack.params_crc = 0x1234; }, "CRC 0x1234, sent 0xC772"},
+      {[](rig::trial::ParamUploadRecord& r) { r.uploads[0].ack.params_crc = 0x1234; }, "CRC 0x1234, sent 0xC772"},
   };
   for (const auto& c : cases) {
     TrialOutcome o = clean_run();
@@ -253,6 +262,39 @@ TEST(Verdict, RejectedUnackedOrOtherParametersFail) {
     EXPECT_NE(v.reasons[0].find(c.says), std::string::npos) << v.reasons[0];
     EXPECT_NE(v.reasons[0].find("lgmd.params (p.yaml), set seq 1"), std::string::npos) << v.reasons[0];
   }
+}
+
+
+// A detector reboot seen at 6.0012 s (it booted at 6.0 s by its uptime): the
+// second upload is in the verdict with how long the detector flew without it.
+TEST(Verdict, AReuploadAfterADetectorRebootIsRecorded) {
+  TrialOutcome o = clean_run();
+  o.lgmd_params = sent_params();
+  rig::trial::ParamUploadAttempt again = acked_upload(2, 6.0143);
+  again.reason = "detector reboot";
+  again.reboot_seen_t_s = 6.0012;
+  again.detector_boot_t_s = 6.0;
+  again.first_sent_t_s = 6.002;
+  o.lgmd_params.uploads.push_back(again);
+  EXPECT_TRUE(judge(PassCriteria{}, o).passed);
+  EXPECT_NEAR(again.without_set_s(), 0.0143, 1e-9);
+  const std::string j = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
+  EXPECT_NE(j.find("\"reason\": \"detector reboot\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"detector_boot_t_s\": 6.0000"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"without_set_s\": 0.0143"), std::string::npos) << j;
+
+  // Still within its retries when the trial ended: reported, not a failure.
+  TrialOutcome pending = o;
+  pending.lgmd_params.uploads.back().acked = false;
+  EXPECT_TRUE(judge(PassCriteria{}, pending).passed);
+  // Rejected after the reboot: the failure names the second upload.
+  TrialOutcome rejected = o;
+  rejected.lgmd_params.uploads.back().ack.params_crc = 0x0BAD;
+  const auto v = judge(PassCriteria{}, rejected);
+  ASSERT_FALSE(v.passed);
+  EXPECT_NE(v.reasons[0].find("set seq 2 (sent after a detector reboot): the detector acknowledged other parameters"),
+            std::string::npos)
+      << v.reasons[0];
 }
 
 }  // namespace

@@ -167,11 +167,10 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
                                now + spacing_ns / 1000 + 1, spacing_ns, error))
           return fail("sending the parameter set: " + error);
       }
-      if (upload->record().acked && !upload->record().accepted())
-        return fail(upload->record().failure());
-      if (!upload->record().acked && now >= upload->deadline_us()) return fail(upload->record().failure());
+      if (!upload->record().accepted()) return fail(upload->record().failure());
+      if (!upload->record().last().acked && now >= upload->deadline_us()) return fail(upload->record().failure());
     }
-    const bool params_ready = !upload || upload->record().accepted();
+    const bool params_ready = !upload || (upload->record().last().acked && upload->record().accepted());
     if (params_ready && !injector.started() && sensor.stats().resets > 0 && sensor.mode().supported &&
         now >= sensor.last_access_us() + kConfigQuietUs) {
       const cam::SensorMode m = sensor.mode();

@@ -2,6 +2,7 @@
 // What happened in a trial, as the rig observed it (the facts a verdict is
 // judged on). Filled by the trial loop; judged by verdict.hpp.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "protocols/detector_link.hpp"
@@ -65,28 +66,48 @@ struct ModeChange {
   protocols::FlightMode mode = protocols::FlightMode::disarmed;
 };
 
-// lgmd.params: the parameter set sent to the detector and its ack
-// (param_upload.hpp).
-struct ParamUploadRecord {
-  bool requested = false;
-  std::string source;         // the parameter file, or "inline in FILE:LINE"
-  uint32_t seq = 0;
-  uint16_t sent_crc = 0;
+// lgmd.params: one upload of the parameter set, at the trial's start or
+// after the detector was seen to reboot (param_upload.hpp).
+struct ParamUploadAttempt {
+  std::string reason;         // "start", or "detector reboot"
+  uint32_t seq = 0;           // each upload its own, so an ack answers exactly one
+  // A reboot: when the detector's heartbeat said it had restarted (arrival
+  // time), and when it booted by its own account (arrival - uptime_us).
+  double reboot_seen_t_s = -1;
+  double detector_boot_t_s = -1;
+  double first_sent_t_s = -1;  // < 0: not sent yet
   uint32_t attempts = 0;
-  uint32_t retry_ms = 0;      // between attempts
+  bool gave_up = false;        // every attempt sent and the last one's retry time passed, no ack
   bool acked = false;
   double acked_t_s = 0;
   protocols::LgmdParamAck ack{};
-  std::string field;          // the rejected field's name ("none" when accepted)
-  // The parameters sent, name -> value as text (the acknowledged set when
-  // accepted with a matching CRC).
-  std::vector<std::pair<std::string, std::string>> parameters;
+  std::string field;           // the rejected field's name ("none" when accepted)
 
-  bool accepted() const {
+  bool accepted(uint16_t sent_crc) const {
     return acked && ack.result == protocols::ParamAckResult::accepted && ack.params_crc == sent_crc &&
            ack.applied_seq == seq;
   }
-  // Empty when accepted; otherwise why not, for the verdict.
+  // A reboot's upload, acknowledged: how long the detector flew its
+  // compiled-in parameters (boot to ack); < 0 otherwise.
+  double without_set_s() const { return acked && detector_boot_t_s >= 0 ? acked_t_s - detector_boot_t_s : -1; }
+};
+
+struct ParamUploadRecord {
+  bool requested = false;
+  std::string source;         // the parameter file, or "inline in FILE:LINE"
+  uint16_t sent_crc = 0;
+  uint32_t retry_ms = 0;      // between attempts
+  // The parameters sent, name -> value as text (the acknowledged set when
+  // accepted with a matching CRC).
+  std::vector<std::pair<std::string, std::string>> parameters;
+  std::vector<ParamUploadAttempt> uploads;  // the first at t = 0, one more per detector reboot seen
+
+  // The upload under way or last made (uploads is never empty once requested).
+  const ParamUploadAttempt& last() const { return uploads.back(); }
+  // Every upload that had its chance was accepted; one still within its
+  // retries when the trial ended is not held against it (it is in the verdict).
+  bool accepted() const;
+  // Empty when accepted; otherwise why not (the first upload that failed), for the verdict.
   std::string failure() const;
 };
 

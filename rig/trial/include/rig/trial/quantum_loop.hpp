@@ -4,7 +4,8 @@
 //   sense        the emulators' physical faces from the true state at t
 //   camera       a frame whose VSYNC falls in the quantum, rendered at t
 //   link_to_fc   the detector -> FC bytes the link model delivers by t + q
-//   link_to_det  lgmd.params: the parameter set (sent, resent until acked)
+//   link_to_det  lgmd.params: the parameter set (sent, resent until acked,
+//                uploaded again after a detector reboot)
 //                and the FC -> detector bytes the link delivers by t + q
 //   run_firmware both firmwares run the quantum at once (Lockstep)
 //   take_outputs the detector's bytes into the link model, the FC's console,
@@ -92,7 +93,7 @@ class QuantumLoop {
   LoopTiming timing_;
   size_t collisions_seen_ = 0;
   uint64_t status_reports_seen_ = 0;
-  protocols::DetectorLinkDecoder ack_rx_;  // lgmd.params: the acks as the line delivers them to the FC
+  protocols::DetectorLinkDecoder ack_rx_;  // lgmd.params: acks and heartbeats as the line delivers them to the FC
   volatile sig_atomic_t* interrupt_;
 };
 
