@@ -272,7 +272,18 @@ void FlightController::execute(const console::Command& c) {
   };
   switch (c.kind) {
     case CommandKind::empty: return;
-    case CommandKind::invalid: reply_error(c.error); return;
+    case CommandKind::invalid:
+      console_.text("error: ").text(c.error);
+      if (c.arg != nullptr) {
+        console_.text(": '");
+        for (size_t i = 0; i < c.arg_len && i < 24; ++i) {
+          const char ch[2] = {c.arg[i], '\0'};
+          console_.text(ch);
+        }
+        console_.text(c.arg_len > 24 ? "...'" : "'");
+      }
+      console_.send(console_uart_);
+      return;
     case CommandKind::arm:
       if (!sequencer_.request_arm()) { reply_error("arm: already armed or flying"); return; }
       console_.text("ok arm: arming once the pre-arm checks pass (failsafe flags now ")

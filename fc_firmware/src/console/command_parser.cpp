@@ -1,5 +1,7 @@
 #include "fc/console/command_parser.hpp"
 
+#include "fc/console/decimal.hpp"
+
 namespace fc::console {
 namespace {
 
@@ -16,25 +18,15 @@ struct Cursor {
     len = static_cast<size_t>(p - start);
     return len > 0;
   }
+  // The next word as a number (n == 0: there is none).
+  DecimalStatus number(float& out, const char*& w, size_t& n) {
+    if (!word(w, n)) return DecimalStatus::not_decimal;
+    return parse_decimal(w, n, out);
+  }
   bool number(float& out) {
     const char* w;
     size_t n;
-    if (!word(w, n)) return false;
-    size_t i = 0;
-    bool neg = false;
-    if (w[i] == '-' || w[i] == '+') { neg = w[i] == '-'; ++i; }
-    float v = 0.0f, scale = 1.0f;
-    bool digits = false, frac = false;
-    for (; i < n; ++i) {
-      if (w[i] == '.' && !frac) { frac = true; continue; }
-      if (w[i] < '0' || w[i] > '9') return false;
-      digits = true;
-      if (frac) { scale *= 0.1f; v += static_cast<float>(w[i] - '0') * scale; }
-      else v = v * 10.0f + static_cast<float>(w[i] - '0');
-    }
-    if (!digits) return false;
-    out = neg ? -v : v;
-    return true;
+    return number(out, w, n) == DecimalStatus::ok;
   }
 };
 
@@ -113,7 +105,21 @@ Command parse_command(const char* line, size_t n) {
     if (!set && !equals(w, len, "get")) return invalid("usage: param list | param get NAME | param set NAME VALUE");
     if (!cur.word(c.name, c.name_len)) return invalid(set ? "usage: param set NAME VALUE" : "usage: param get NAME");
     if (set) {
-      if (!numbers(cur, c, 1)) return invalid("usage: param set NAME VALUE (VALUE: a number, no exponent)");
+      const char* v;
+      size_t v_len;
+      const DecimalStatus st = cur.number(c.value[0], v, v_len);
+      if (v_len == 0) return invalid("usage: param set NAME VALUE");
+      if (st != DecimalStatus::ok) {
+        // Short enough for the console's 120-character line with the word after it.
+        c = invalid(st == DecimalStatus::out_of_range ? "param set: beyond the float range (+-3.40282e38)"
+                    : st == DecimalStatus::too_small
+                        ? "param set: too small for a float (not 0, below 1.17549e-38)"
+                        : "param set: not a decimal number (sign, digits, fraction, exponent: -2.5e-3)");
+        c.arg = v;
+        c.arg_len = v_len;
+        return c;
+      }
+      if (!cur.at_end()) return invalid("usage: param set NAME VALUE");
       c.kind = CommandKind::param_set;
     } else {
       if (!cur.at_end()) return invalid("usage: param get NAME");

@@ -88,7 +88,8 @@ TEST(ConsoleParams, GetSetAndListWithRangesAndUnitsOnTheGroundOnly) {
     // Before the "arm" SimVehicle types at boot: the FC is still on the ground.
     const std::string lines =
         "mission hover 1.00\nparam get vel_kp\nparam set vel_kp 2.5\nparam set vel_kp 11\n"
-        "param set bogus 1\nparam get inertia_xx_kgm2\nparam list\n";
+        "param set bogus 1\nparam get inertia_xx_kgm2\nparam set vel_kp 25E-1\nparam set vel_kp 2.5e\n"
+        "param list\n";
     s.console_uart.inject(reinterpret_cast<const uint8_t*>(lines.data()), lines.size(), 0);
   });
   v.run_until_us(1000000);
@@ -98,6 +99,11 @@ TEST(ConsoleParams, GetSetAndListWithRangesAndUnitsOnTheGroundOnly) {
   EXPECT_NE(out.find("error: param set vel_kp: 11.0000 1/s out of range [0.0000, 10.0000]"), std::string::npos) << out;
   EXPECT_NE(out.find("error: param: no parameter named 'bogus' (param list shows them)"), std::string::npos) << out;
   EXPECT_NE(out.find("ok param inertia_xx_kgm2 = 0.0080 kg m^2 [0.0001, 0.5000]"), std::string::npos) << out;
+  const std::string set_ok = "ok param set vel_kp = 2.5000 1/s [0.0000, 10.0000]";
+  EXPECT_NE(out.find(set_ok, out.find(set_ok) + 1), std::string::npos) << "25E-1 is read: " << out;
+  EXPECT_NE(out.find("error: param set: not a decimal number (sign, digits, fraction, exponent: -2.5e-3): '2.5e'"),
+            std::string::npos)
+      << out;
   // The list: every entry of the one table, paced through the 1 KiB queue, none dropped.
   for (size_t i = 0; i < fc::kParamCount; ++i)
     EXPECT_NE(out.find(std::string("param ") + fc::kParamTable[i].name + " = "), std::string::npos)

@@ -36,7 +36,7 @@ TEST(ConsoleCommands, MistakesAreNamed) {
   EXPECT_STREQ(parse("fly").error, "unknown command (arm, avoid, mission, waypoint, param)");
   EXPECT_STREQ(parse("mission hover").error, "usage: mission hover ALT_M");
   EXPECT_STREQ(parse("mission hover 1.0 2.0").error, "usage: mission hover ALT_M");
-  EXPECT_STREQ(parse("mission hover 1e3").error, "usage: mission hover ALT_M");
+  EXPECT_STREQ(parse("mission hover 1x").error, "usage: mission hover ALT_M");
   EXPECT_STREQ(parse("mission orbit 1").error, "unknown mission kind (hover, forward, waypoints)");
   EXPECT_STREQ(parse("avoid maybe").error, "usage: avoid on|off");
   EXPECT_STREQ(parse("arm now").error, "arm takes no arguments");
@@ -53,10 +53,36 @@ TEST(ConsoleCommands, ParamCommandsParse) {
   EXPECT_EQ(std::string(c.name, c.name_len), "escape_vel_kp");
   EXPECT_FLOAT_EQ(c.value[0], -2.25f);
   for (const char* bad : {"param", "param list all", "param get", "param get a b", "param set vel_kp",
-                          "param set vel_kp 1e3", "param set vel_kp 1 2", "param put vel_kp 1"}) {
+                          "param set vel_kp 1 2", "param put vel_kp 1"}) {
     c = parse(bad);
     EXPECT_EQ(c.kind, CommandKind::invalid) << bad;
     EXPECT_NE(std::string(c.error).find("usage: param"), std::string::npos) << bad << ": " << c.error;
+  }
+}
+
+TEST(ConsoleCommands, ParamSetTakesExponentsAndNamesABadValue) {
+  auto c = parse("param set vel_kp 2.5E-1");
+  ASSERT_EQ(c.kind, CommandKind::param_set);
+  EXPECT_EQ(c.value[0], 0.25f);
+  EXPECT_EQ(parse("param set vel_kp 1e3").value[0], 1000.0f);
+  EXPECT_EQ(parse("mission hover 1.2e0").value[0], 1.2f);
+  struct Case {
+    const char* line;
+    const char* says;
+    const char* word;
+  } cases[] = {
+      {"param set vel_kp nan", "not a decimal number", "nan"},
+      {"param set vel_kp inf", "not a decimal number", "inf"},
+      {"param set vel_kp 0x10", "not a decimal number", "0x10"},
+      {"param set vel_kp 1.5abc", "not a decimal number", "1.5abc"},
+      {"param set vel_kp 1e39", "beyond the float range", "1e39"},
+      {"param set vel_kp -1e-40", "too small for a float", "-1e-40"},
+  };
+  for (const auto& k : cases) {
+    c = parse(k.line);
+    ASSERT_EQ(c.kind, CommandKind::invalid) << k.line;
+    EXPECT_NE(std::string(c.error).find(k.says), std::string::npos) << k.line << ": " << c.error;
+    EXPECT_EQ(std::string(c.arg, c.arg_len), k.word) << k.line;
   }
 }
 

@@ -41,10 +41,12 @@ struct Command {
   const char* name = nullptr;  // param get/set: the NAME, inside the parsed line
   size_t name_len = 0;
   const char* error = nullptr;  // invalid: what was wrong (static text)
+  const char* arg = nullptr;    // invalid: the word it was about, inside the parsed line, if any
+  size_t arg_len = 0;
 };
 
-// Parses one line (without its end-of-line). Numbers: optional sign,
-// digits, optional fraction (no exponents).
+// Parses one line (without its end-of-line). Numbers: decimal floats with
+// optional sign, fraction and exponent (decimal.hpp: 1, -0.5, 2.5E2, 1e-3).
 Command parse_command(const char* line, size_t n);
 
 }  // namespace fc::console
