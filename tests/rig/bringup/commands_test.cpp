@@ -14,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -215,23 +216,54 @@ TEST(MonitorCommand, AFifoIsReadToItsEnd) {
   std::filesystem::remove(fifo);
 }
 
+// A FILE* that hands the text written so far to `on_text` at every write
+// (unbuffered), so that a test acts the moment a command prints something.
+struct WatchedFile {
+  std::string text;
+  std::function<void(const std::string&)> on_text;
+  std::FILE* f = nullptr;
+  explicit WatchedFile(std::function<void(const std::string&)> cb) : on_text(std::move(cb)) {
+    cookie_io_functions_t fns{};
+    fns.write = [](void* cookie, const char* buf, size_t n) -> ssize_t {
+      auto* w = static_cast<WatchedFile*>(cookie);
+      w->text.append(buf, n);
+      w->on_text(w->text);
+      return static_cast<ssize_t>(n);
+    };
+    f = ::fopencookie(this, "w", fns);
+    if (f != nullptr) std::setvbuf(f, nullptr, _IONBF, 0);
+  }
+  ~WatchedFile() {
+    if (f != nullptr) std::fclose(f);
+  }
+};
+
+// No clock in it: the board sends once the monitor says its port is open,
+// and the interrupt comes once the monitor has printed the frame, both from
+// the monitor's own writes (--seconds only bounds a monitor that ignored the flag).
 TEST(MonitorCommand, StopsOnTheInterruptFlagWithCounts) {
   Pty pty;
   volatile std::sig_atomic_t stop = 0;
-  std::thread board([&] {
-    wait_until_raw(pty.master);
-    write_all(pty.master, test::attitude_packet(5));
-    std::this_thread::sleep_for(200ms);
-    stop = 1;  // what SIGINT's handler sets
+  bool sent = false;
+  WatchedFile err([&](const std::string& t) {
+    if (!sent && t.find(" as telemetry\n") != std::string::npos) {
+      sent = true;
+      write_all(pty.master, test::attitude_packet(5));
+    }
   });
-  Captured c;
-  CommandIo io = c.io();
-  io.stop = &stop;
-  const int rc = monitor_command({pty.slave, "--as", "telemetry"}, io);
-  board.join();
-  EXPECT_EQ(rc, exit_code::ok);
-  EXPECT_NE(c.stdout_text().find(" attitude time_ms=5 "), std::string::npos) << c.stdout_text();
-  EXPECT_NE(c.stdout_text().find("# telemetry: 1 good, 0 bad frames"), std::string::npos) << c.stdout_text();
+  WatchedFile out([&](const std::string& t) {
+    if (t.find(" attitude time_ms=5 ") != std::string::npos) stop = 1;  // what SIGINT's handler sets
+  });
+  ASSERT_NE(err.f, nullptr);
+  ASSERT_NE(out.f, nullptr);
+  const CommandIo io{out.f, err.f, &stop};
+  const int rc = monitor_command({pty.slave, "--as", "telemetry", "--seconds", "30"}, io);
+  EXPECT_TRUE(sent) << err.text;
+  EXPECT_EQ(rc, exit_code::ok) << err.text;
+  EXPECT_NE(out.text.find(" attitude time_ms=5 "), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("# telemetry: 1 good, 0 bad frames"), std::string::npos) << out.text;
+  // It stopped on the flag, not at the --seconds bound.
+  EXPECT_EQ(out.text.find(" in 30.0 s"), std::string::npos) << out.text;
 }
 
 TEST(MonitorCommand, BadCommandLinesExitTwoAndMissingDevicesOne) {
