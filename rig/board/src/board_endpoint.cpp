@@ -23,31 +23,83 @@ double thread_cpu_s() {
 
 }  // namespace
 
-BoardEndpoint::BoardEndpoint(BoardEndpointConfig config)
-    : config_(std::move(config)), machine_(config_.machine) {
+BoardEndpoint::BoardEndpoint(BoardEndpointConfig config) : config_(std::move(config)) {
   try {
-    machine_.load(emulators::stm32f4::read_elf(config_.image_path));
+    image_ = emulators::stm32f4::read_elf(config_.image_path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(config_.name + ": board image " + config_.image_path + ": " + e.what());
+  }
+  power_up();
+}
+
+void BoardEndpoint::power_up() {
+  // A fresh emulator is the chip at power-on: core reset from the vector
+  // table, RAM holding only what the image loads, every peripheral at its
+  // reset values.
+  machine_ = std::make_unique<emulators::stm32f4::Machine>(config_.machine);
+  try {
+    machine_->load(image_);
   } catch (const std::exception& e) {
     throw std::runtime_error(config_.name + ": board image " + config_.image_path + ": " + e.what());
   }
   for (int u = 1; u <= 6; ++u)
-    machine_.usart(u).on_tx([this, u](const emulators::stm32f4::TxByte& b) {
-      tx_[static_cast<size_t>(u - 1)].push_back(b);
+    machine_->usart(u).on_tx([this, u](const emulators::stm32f4::TxByte& b) {
+      emulators::stm32f4::TxByte shifted = b;
+      shifted.end_ps += origin_ps_;
+      tx_[static_cast<size_t>(u - 1)].push_back(shifted);
     });
-  machine_.tim1().on_output([this](const emulators::stm32f4::PwmOutput& o) {
+  machine_->tim1().on_output([this](const emulators::stm32f4::PwmOutput& o) {
     const uint64_t pulse_ps = o.driven ? o.high_ps : 0;
     const auto pulse_us = static_cast<uint16_t>(std::min<uint64_t>((pulse_ps + kPsPerUs / 2) / kPsPerUs, 0xFFFF));
-    const auto time_us = (o.from_ps + kPsPerUs - 1) / kPsPerUs;  // never early
+    const auto time_us = (origin_ps_ + o.from_ps + kPsPerUs - 1) / kPsPerUs;  // never early
     pwm_.push_back(ls::PwmEvent{static_cast<uint8_t>(o.channel - 1), pulse_us, time_us});
   });
-  machine_.on_semihost_output([this](emulators::stm32f4::semihost::Stream, std::string_view text) {
+  machine_->on_semihost_output([this](emulators::stm32f4::semihost::Stream, std::string_view text) {
     semihost_text_.append(text);
     constexpr size_t kKeep = 8192;
     if (semihost_text_.size() > kKeep) semihost_text_.erase(0, semihost_text_.size() - kKeep);
   });
+  for (size_t n = 0; n < i2c_.size(); ++n)
+    if (i2c_[n]) machine_->i2c(static_cast<int>(n + 1)).attach(i2c_[n].get());
+  power_ = Power::on;
 }
 
-bool BoardEndpoint::alive() const { return machine_.state() == RunState::running; }
+void BoardEndpoint::power_down() {
+  const uint64_t at_ps = origin_ps_ + machine_->now_ps();
+  for (auto& bus : i2c_)
+    if (bus) bus->power_lost(at_ps);
+  // What was on its way in is lost with the receiver; what the image had
+  // put out by the last quantum's end was taken with that quantum's Done.
+  rx_.clear();
+  for (auto& t : tx_) t.clear();
+  pwm_.clear();
+  power_ = Power::off;
+}
+
+void BoardEndpoint::attach_i2c(int bus, emulators::stm32f4::I2cBusDevices* devices) {
+  if (bus < 1 || bus > 3) throw std::invalid_argument(config_.name + ": no I2C" + std::to_string(bus) + " on the STM32F407 (1..3)");
+  auto& slot = i2c_[static_cast<size_t>(bus - 1)];
+  slot = devices != nullptr ? std::make_unique<ShiftedI2c>(origin_ps_, devices) : nullptr;
+  machine_->i2c(bus).attach(slot.get());
+}
+
+bool BoardEndpoint::ShiftedI2c::address(uint8_t addr7, bool read, uint64_t t_ps) {
+  open_ = true;
+  return devices_->address(addr7, read, t_ps + origin_ps_);
+}
+
+void BoardEndpoint::ShiftedI2c::stop(uint64_t t_ps) {
+  open_ = false;
+  devices_->stop(t_ps + origin_ps_);
+}
+
+void BoardEndpoint::ShiftedI2c::power_lost(uint64_t trial_ps) {
+  // The pull-ups take SDA high while SCL is high: the devices see a STOP.
+  if (open_) devices_->stop(trial_ps);
+  open_ = false;
+}
+
+bool BoardEndpoint::alive() const { return power_ != Power::off && machine_->state() == RunState::running; }
 
 bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
                                   uint32_t spacing_ns, std::string& error, uint8_t line_flags) {
@@ -55,6 +107,7 @@ bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, 
     error = config_.name + ": no USART" + std::to_string(usart) + " on the STM32F407 (1..6)";
     return false;
   }
+  if (power_ != Power::on) return true;  // no receiver runs: the bytes are lost on the line
   for (size_t i = 0; i < n; ++i) {
     const uint64_t complete_ps = first_us * kPsPerUs + static_cast<uint64_t>(i) * spacing_ns * 1000u;
     rx_.push_back(RxByte{usart, data[i], complete_ps, line_flags});
@@ -70,17 +123,30 @@ void BoardEndpoint::deliver_frame(const ls::FrameEvent&) {
 
 bool BoardEndpoint::failed(endpoint::QuantumResult& failure) {
   failure = {};
-  switch (machine_.state()) {
+  if (power_ == Power::off) {
+    failure.outcome = endpoint::Outcome::crashed;
+    failure.message = config_.name + ": board powered off at " + std::to_string(fault_ps_ / kPsPerUs) + " us";
+    return true;
+  }
+  if (power_ == Power::stuck) {
+    // Its CPU answers nothing from here on, and no wall clock can tell that
+    // in-process: the first grant after the hang names it.
+    failure.outcome = endpoint::Outcome::hung;
+    failure.message = config_.name + ": board CPU stuck since " + std::to_string(fault_ps_ / kPsPerUs) +
+                      " us (interrupts masked): no Done for the grant";
+    return true;
+  }
+  switch (machine_->state()) {
     case RunState::running:
       return false;
     case RunState::exited:
       failure.outcome = endpoint::Outcome::exited;
-      failure.exit_status = machine_.exit_status();
-      failure.message = config_.name + ": board image exited with status " + std::to_string(machine_.exit_status());
+      failure.exit_status = machine_->exit_status();
+      failure.message = config_.name + ": board image exited with status " + std::to_string(machine_->exit_status());
       return true;
     case RunState::error:
       failure.outcome = endpoint::Outcome::faulted;
-      failure.message = config_.name + ": board emulation stopped: " + machine_.error();
+      failure.message = config_.name + ": board emulation stopped: " + machine_->error();
       return true;
     case RunState::reset_requested:
       failure.outcome = endpoint::Outcome::faulted;
@@ -91,9 +157,9 @@ bool BoardEndpoint::failed(endpoint::QuantumResult& failure) {
 }
 
 bool BoardEndpoint::run_to(uint64_t t_ps, endpoint::QuantumResult& failure) {
-  if (t_ps > machine_.now_ps()) {
+  if (t_ps > origin_ps_ + machine_->now_ps()) {
     const double cpu0 = thread_cpu_s();
-    machine_.run_until_ps(t_ps);
+    machine_->run_until_ps(t_ps - origin_ps_);
     cpu_s_ += thread_cpu_s() - cpu0;
   }
   return !failed(failure);
@@ -102,7 +168,7 @@ bool BoardEndpoint::run_to(uint64_t t_ps, endpoint::QuantumResult& failure) {
 void BoardEndpoint::add_tx(uint8_t usart, const emulators::stm32f4::TxByte& b) {
   ls::Done& d = result_.done;
   const uint64_t time_us = b.end_ps / kPsPerUs;
-  const uint32_t spacing_ns = static_cast<uint32_t>((machine_.usart(usart).frame_ps() + 500) / 1000);
+  const uint32_t spacing_ns = static_cast<uint32_t>((machine_->usart(usart).frame_ps() + 500) / 1000);
   ls::ByteRun* last = d.n_tx_runs > 0 ? &d.tx_runs[d.n_tx_runs - 1] : nullptr;
   // A run goes on while its spacing gives each byte's time exactly.
   const bool continues = last != nullptr && last->usart == usart && last->count < 0xFFFF &&
@@ -134,8 +200,8 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
   // frame time).
   while (!rx_.empty()) {
     auto start_of = [&](const RxByte& b) {
-      const uint64_t frame_ps = machine_.usart(b.usart).frame_ps();
-      return b.complete_ps > frame_ps ? b.complete_ps - frame_ps : 0;
+      const uint64_t frame_ps = machine_->usart(b.usart).frame_ps();
+      return b.complete_ps > origin_ps_ + frame_ps ? b.complete_ps - frame_ps : origin_ps_;
     };
     auto first = std::min_element(rx_.begin(), rx_.end(),
                                   [&](const RxByte& a, const RxByte& b) { return start_of(a) < start_of(b); });
@@ -148,7 +214,7 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
     const uint32_t sr_errors = ((same->line_flags & ls::kLineFramingError) ? sr::FE : 0u) |
                                ((same->line_flags & ls::kLineNoise) ? sr::NF : 0u) |
                                ((same->line_flags & ls::kLineParityError) ? sr::PE : 0u);
-    machine_.usart(same->usart).receive(&same->value, 1, sr_errors);
+    machine_->usart(same->usart).receive(&same->value, 1, sr_errors);
     rx_.erase(same);
   }
   if (!run_to(end_ps, failure)) return false;
@@ -187,9 +253,69 @@ endpoint::QuantumResult BoardEndpoint::take_result() { return std::move(result_)
 endpoint::QuantumResult BoardEndpoint::shutdown() {
   endpoint::QuantumResult r;
   r.outcome = endpoint::Outcome::exited;
-  r.exit_status = machine_.state() == RunState::exited ? machine_.exit_status() : 0;
-  r.message = config_.name + ": board emulation ended at " + std::to_string(machine_.now_ps() / kPsPerUs) + " us";
+  r.exit_status = machine_->state() == RunState::exited ? machine_->exit_status() : 0;
+  r.message = config_.name + ": board emulation ended at " +
+              std::to_string((origin_ps_ + machine_->now_ps()) / kPsPerUs) + " us";
   return r;
+}
+
+bool BoardEndpoint::crash(std::string& how, std::string& error) {
+  error.clear();
+  if (power_ == Power::off) {
+    error = config_.name + " (board): already powered off";
+    return false;
+  }
+  // A power loss rather than a locked-up core: a Cortex-M in lockup keeps
+  // its timers running with the last compare values, and the scenario's
+  // crash promises an FC whose PWM stops, as a killed host process's does.
+  fault_ps_ = origin_ps_ + machine_->now_ps();
+  how = "board power removed at " + std::to_string(fault_ps_ / kPsPerUs) + " us: the core stopped after " +
+        std::to_string(machine_->instructions()) + " instructions, TIM1's outputs and the USARTs with it";
+  power_down();
+  return true;
+}
+
+bool BoardEndpoint::stop_answering(std::string& error) {
+  error.clear();
+  if (power_ != Power::on) {
+    error = config_.name + " (board): not running, cannot hang";
+    return false;
+  }
+  // The emulator is not run again: a CPU spinning with interrupts masked
+  // sends nothing more, and TIM1 holding its last compare values is what
+  // the rig's ESCs already hold from the last PWM events.
+  fault_ps_ = origin_ps_ + machine_->now_ps();
+  rx_.clear();
+  power_ = Power::stuck;
+  return true;
+}
+
+bool BoardEndpoint::restart(endpoint::TimeUs start_us, std::string& error) {
+  error.clear();
+  const uint64_t start_ps = start_us * kPsPerUs;
+  if (power_ != Power::off) {
+    if (start_ps < origin_ps_ + machine_->now_ps()) {
+      error = config_.name + " (board): restart at " + std::to_string(start_us) + " us is before its present, " +
+              std::to_string((origin_ps_ + machine_->now_ps()) / kPsPerUs) + " us";
+      return false;
+    }
+    fault_ps_ = origin_ps_ + machine_->now_ps();
+    power_down();
+  } else if (start_ps < fault_ps_) {
+    error = config_.name + " (board): restart at " + std::to_string(start_us) +
+            " us is before it was powered off, at " + std::to_string(fault_ps_ / kPsPerUs) + " us";
+    return false;
+  }
+  rx_.clear();
+  origin_ps_ = start_ps;
+  try {
+    power_up();
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  sequence_ = 0;
+  return true;
 }
 
 }  // namespace rig::board

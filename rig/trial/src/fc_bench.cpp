@@ -29,7 +29,7 @@ std::unique_ptr<rig::board::BoardEndpoint> FcBench::board_endpoint(const std::st
   board_i2c_.attach(io_.imu());
   board_i2c_.attach(io_.flow());
   board_i2c_.attach(io_.ranger());
-  fc->machine().i2c(fc::pinout::kSensorI2c).attach(&board_i2c_);
+  fc->attach_i2c(fc::pinout::kSensorI2c, &board_i2c_);
   return fc;
 }
 

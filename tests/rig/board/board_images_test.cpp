@@ -48,7 +48,7 @@ FcRun run_fc(uint64_t until_us, uint64_t type_at_us) {
   EXPECT_TRUE(i2c1.attach(flow));
   EXPECT_TRUE(i2c1.attach(ranger));
   rig::board::BoardEndpoint fc({"fc", image("fc-firmware.elf"), {}});
-  fc.machine().i2c(1).attach(&i2c1);
+  fc.attach_i2c(1, &i2c1);
   for (uint64_t t = 1000; t <= until_us; t += 1000) {
     if (t == type_at_us) {
       const std::string line = "arm\n";
@@ -117,6 +117,146 @@ TEST(BoardEndpointImages, FcBootsWithTheRigsSensorsAndDrivesItsEscs) {
     EXPECT_EQ(a.pwm[i].pulse_us, b.pwm[i].pulse_us);
     EXPECT_EQ(a.pwm[i].time_us, b.pwm[i].time_us);
   }
+}
+
+// Process faults on the board (docs/board_endpoint.md): a crash is a power
+// loss, a hang a stuck CPU named at the next grant, a restart a power-on
+// reset whose own clock starts at 0 at the trial time it is given.
+struct FcBoard {
+  emulators::mpu6050::Mpu6050Emulator imu{11};
+  emulators::px4flow::Px4FlowEmulator flow{12};
+  emulators::ranger::Srf02Emulator ranger{13};
+  rig::board::I2cTargetDevices i2c1;
+  rig::board::BoardEndpoint fc{{"fc", image("fc-firmware.elf"), {}}};
+  std::string console;
+  std::vector<uint64_t> console_us;  // each console byte's time
+  std::vector<ls::PwmEvent> pwm;
+  std::string failure;
+
+  FcBoard() {
+    EXPECT_TRUE(i2c1.attach(imu));
+    EXPECT_TRUE(i2c1.attach(flow));
+    EXPECT_TRUE(i2c1.attach(ranger));
+    fc.attach_i2c(1, &i2c1);
+  }
+  // 1 ms quanta from `from_us` to `to_us`; false at the first failure.
+  bool run(uint64_t from_us, uint64_t to_us) {
+    for (uint64_t t = from_us + 1000; t <= to_us; t += 1000) {
+      const rig::endpoint::QuantumResult q = rig::endpoint::run_until(fc, t);
+      if (!q.ok()) {
+        failure = q.message;
+        return false;
+      }
+      EXPECT_EQ(q.done.now_us, t);
+      const auto& bytes = q.tx[kConsoleUsart - 1];
+      console.append(bytes.begin(), bytes.end());
+      for (uint8_t i = 0; i < q.done.n_tx_runs; ++i)
+        if (q.done.tx_runs[i].usart == kConsoleUsart)
+          for (uint16_t b = 0; b < q.done.tx_runs[i].count; ++b)
+            console_us.push_back(ls::byte_time_us(q.done.tx_runs[i], b));
+      for (uint16_t i = 0; i < q.done.n_pwm_events; ++i) pwm.push_back(q.done.pwm_events[i]);
+    }
+    return true;
+  }
+  void type(const std::string& line, uint64_t first_us) {
+    std::string error;
+    EXPECT_TRUE(fc.deliver_usart(kConsoleUsart, reinterpret_cast<const uint8_t*>(line.data()), line.size(),
+                                 first_us, 86806, error))
+        << error;
+  }
+};
+
+constexpr const char* kBootLine = "fc: boot imu=ok flow=ok ranger=ok";
+
+TEST(BoardEndpointFaults, ACrashIsAPowerLoss) {
+  FcBoard b;
+  ASSERT_TRUE(b.run(0, 250'000)) << b.failure;
+  ASSERT_NE(b.console.find(kBootLine), std::string::npos) << b.console;
+  std::string how, error;
+  ASSERT_TRUE(b.fc.crash(how, error)) << error;
+  EXPECT_NE(how.find("board power removed at 250000 us"), std::string::npos) << how;
+  EXPECT_NE(how.find("TIM1"), std::string::npos) << how;
+  EXPECT_FALSE(b.fc.alive());
+  b.type("arm\n", 250'300);  // lost on the line: nothing receives it
+  const auto q = rig::endpoint::run_until(b.fc, 251'000);
+  EXPECT_EQ(q.outcome, rig::endpoint::Outcome::crashed);
+  EXPECT_NE(q.message.find("fc: board powered off at 250000 us"), std::string::npos) << q.message;
+  EXPECT_FALSE(b.fc.crash(how, error));
+  EXPECT_NE(error.find("already powered off"), std::string::npos) << error;
+}
+
+TEST(BoardEndpointFaults, AHangIsNamedAtTheNextGrant) {
+  FcBoard b;
+  ASSERT_TRUE(b.run(0, 250'000)) << b.failure;
+  std::string error;
+  ASSERT_TRUE(b.fc.stop_answering(error)) << error;
+  EXPECT_TRUE(b.fc.alive());  // stuck, not off
+  const auto q = rig::endpoint::run_until(b.fc, 251'000);
+  EXPECT_EQ(q.outcome, rig::endpoint::Outcome::hung);
+  EXPECT_NE(q.message.find("fc: board CPU stuck since 250000 us"), std::string::npos) << q.message;
+  EXPECT_EQ(b.fc.reply_timeout_ms(), 0u);  // no wall-clock wait stood behind it
+}
+
+struct RebootRun {
+  FcBoard b;
+  size_t bytes_before = 0;
+  uint64_t transactions_before = 0;
+  uint64_t first_byte_before_us = 0;
+};
+
+// Boots, crashes at 250 ms, powers on again at 400 ms, types "arm" at 700 ms.
+void reboot_run(RebootRun& r) {
+  ASSERT_TRUE(r.b.run(0, 250'000)) << r.b.failure;
+  ASSERT_FALSE(r.b.console_us.empty());
+  r.first_byte_before_us = r.b.console_us.front();
+  r.bytes_before = r.b.console.size();
+  r.transactions_before = r.b.i2c1.transactions();
+  std::string how, error;
+  ASSERT_TRUE(r.b.fc.crash(how, error)) << error;
+  ASSERT_TRUE(r.b.fc.restart(400'000, error)) << error;
+  EXPECT_TRUE(r.b.fc.alive());
+  EXPECT_EQ(r.b.fc.power_on_us(), 400'000u);
+  EXPECT_EQ(r.b.fc.machine().now_ps(), 0u);  // the image's own clock starts again
+  ASSERT_TRUE(r.b.run(400'000, 700'000)) << r.b.failure;
+  r.b.type("arm\n", 700'200);
+  ASSERT_TRUE(r.b.run(700'000, 800'000)) << r.b.failure;
+}
+
+TEST(BoardEndpointFaults, ARestartIsAPowerOnResetOnTheTrialClock) {
+  RebootRun a;
+  reboot_run(a);
+  if (HasFatalFailure()) return;
+  const std::string after = a.b.console.substr(a.bytes_before);
+  EXPECT_NE(after.find(kBootLine), std::string::npos) << after;
+  // The boot line comes as long after the power-on as after the first one:
+  // the image counts from 0, the rig maps that to the trial time.
+  EXPECT_EQ(a.b.console_us[a.bytes_before], a.first_byte_before_us + 400'000);
+  for (size_t i = a.bytes_before; i < a.b.console_us.size(); ++i) EXPECT_GE(a.b.console_us[i], 400'000u);
+  // The console's receiver and the sensor bus work again.
+  EXPECT_NE(after.find("ok arm"), std::string::npos) << after;
+  EXPECT_GT(a.b.i2c1.transactions(), a.transactions_before + 100);
+  EXPECT_EQ(a.b.i2c1.mismatches(), 0u);
+  bool driven_after = false;
+  for (const auto& e : a.b.pwm)
+    if (e.time_us >= 400'000 && e.pulse_us >= 1000 && e.pulse_us <= 2000) driven_after = true;
+  EXPECT_TRUE(driven_after);
+  for (const auto& e : a.b.pwm) EXPECT_TRUE(e.time_us <= 250'000 || e.time_us >= 400'000) << e.time_us;
+
+  RebootRun b;
+  reboot_run(b);
+  if (HasFatalFailure()) return;
+  EXPECT_EQ(a.b.console, b.b.console);
+  EXPECT_EQ(a.b.console_us, b.b.console_us);
+  EXPECT_EQ(a.b.pwm.size(), b.b.pwm.size());
+}
+
+TEST(BoardEndpointFaults, ARestartBeforeThePowerLossIsRefused) {
+  FcBoard b;
+  ASSERT_TRUE(b.run(0, 10'000)) << b.failure;
+  std::string how, error;
+  ASSERT_TRUE(b.fc.crash(how, error)) << error;
+  EXPECT_FALSE(b.fc.restart(5'000, error));
+  EXPECT_NE(error.find("before it was powered off, at 10000 us"), std::string::npos) << error;
 }
 
 }  // namespace

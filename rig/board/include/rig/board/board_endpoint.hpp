@@ -17,7 +17,16 @@
 // the waveform starts rounded up to the microsecond; 0 when the output is
 // not driven). The emulator has no bxCAN far side here: the Done's CAN
 // counts are 0, and a frame the image sends is never ACKed. I2C devices are
-// attached by the caller to machine().i2c(n) (see I2cTargetDevices).
+// attached with attach_i2c() (see I2cTargetDevices).
+//
+// Process faults act as on a real board (docs/board_endpoint.md): crash is a
+// loss of the board's power (the core stops, TIM1's outputs stop, nothing
+// more on the USARTs); stop_answering is a CPU stuck with interrupts masked
+// (the next grant reports the endpoint hung, at once, as no wall-clock wait
+// can tell it here); restart is a power-on reset: a fresh emulator with the
+// image as flashed, whose own clock starts at 0 at the trial time start_us.
+// Trial time = the power-on time + the emulator's time, in every time the
+// endpoint takes or gives (USART bytes, PWM events, I2C transactions).
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -41,8 +50,16 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // Loads the image (throws std::runtime_error naming the file and why when
   // it cannot be read or loaded).
   explicit BoardEndpoint(BoardEndpointConfig config);
+  BoardEndpoint(const BoardEndpoint&) = delete;  // the emulator's callbacks hold `this`
+  BoardEndpoint& operator=(const BoardEndpoint&) = delete;
 
-  emulators::stm32f4::Machine& machine() { return machine_; }
+  // The emulator powered now: restart() replaces it, so a reference is good
+  // until then. Its times count from power_on_us().
+  emulators::stm32f4::Machine& machine() { return *machine_; }
+  endpoint::TimeUs power_on_us() const { return origin_ps_ / emulators::stm32f4::kPsPerUs; }
+  // Puts `devices` on I2C bus 1..3, now and after every restart, with trial
+  // times (the emulator's own times shifted by the power-on time).
+  void attach_i2c(int bus, emulators::stm32f4::I2cBusDevices* devices);
   const std::string& image_path() const { return config_.image_path; }
 
   // FirmwareEndpoint
@@ -69,6 +86,9 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   endpoint::QuantumResult take_result() override;
   uint32_t reply_timeout_ms() const override { return 0; }
   endpoint::QuantumResult shutdown() override;
+  bool crash(std::string& how, std::string& error) override;
+  bool stop_answering(std::string& error) override;
+  bool restart(endpoint::TimeUs start_us, std::string& error) override;
 
   uint64_t frames_ignored() const { return frames_ignored_; }
 
@@ -79,12 +99,39 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
     uint64_t complete_ps;  // stop bit ends here
     uint8_t line_flags;    // protocols::lockstep::kLine*
   };
+  // Trial-time adapter in front of the caller's devices on one I2C bus; on a
+  // power loss an open transaction ends as the released lines end it (STOP).
+  class ShiftedI2c final : public emulators::stm32f4::I2cBusDevices {
+   public:
+    ShiftedI2c(const uint64_t& origin_ps, emulators::stm32f4::I2cBusDevices* devices)
+        : origin_ps_(origin_ps), devices_(devices) {}
+    bool address(uint8_t addr7, bool read, uint64_t t_ps) override;
+    bool write(uint8_t byte, uint64_t t_ps) override { return devices_->write(byte, t_ps + origin_ps_); }
+    uint8_t read(uint64_t t_ps) override { return devices_->read(t_ps + origin_ps_); }
+    void read_acked(bool ack, uint64_t t_ps) override { devices_->read_acked(ack, t_ps + origin_ps_); }
+    void stop(uint64_t t_ps) override;
+    void power_lost(uint64_t trial_ps);
+
+   private:
+    const uint64_t& origin_ps_;
+    emulators::stm32f4::I2cBusDevices* devices_;
+    bool open_ = false;
+  };
+  enum class Power : uint8_t { on, off, stuck };
+
+  void power_up();
+  void power_down();
   bool run_to(uint64_t t_ps, endpoint::QuantumResult& failure);
   bool failed(endpoint::QuantumResult& failure);
   void add_tx(uint8_t usart, const emulators::stm32f4::TxByte& b);
 
   BoardEndpointConfig config_;
-  emulators::stm32f4::Machine machine_;
+  emulators::stm32f4::ElfImage image_;  // as flashed: every power-up loads it again
+  std::unique_ptr<emulators::stm32f4::Machine> machine_;
+  uint64_t origin_ps_ = 0;  // trial time of the power-up: the emulator's time 0
+  Power power_ = Power::on;
+  uint64_t fault_ps_ = 0;   // trial time of the crash or the hang
+  std::array<std::unique_ptr<ShiftedI2c>, 3> i2c_;
   endpoint::BusHandler bus_handler_;
   std::deque<RxByte> rx_;  // by time, per deliver_usart order within a USART
   std::array<std::vector<emulators::stm32f4::TxByte>, 6> tx_;
