@@ -100,9 +100,16 @@ bool ProcessFaultInjector::hang_detected(size_t k, const endpoint::QuantumResult
   Slot& s = slots_[k];
   if (s.phase != Phase::stopped || q.outcome != endpoint::Outcome::hung) return false;
   ProcessFaultRecord& r = records_[static_cast<size_t>(s.record)];
-  r.what = "stopped at " + seconds(us_of(r.applied_s)) + "; the rig's hang detector named it: no Done for the grant to " +
-           seconds(granted_to_us) + " within " + std::to_string(reply_timeout_ms) +
-           " ms of wall time; killed and left out of the lockstep from then on";
+  if (reply_timeout_ms > 0) {
+    r.what = "stopped at " + seconds(us_of(r.applied_s)) + "; the rig's hang detector named it: no Done for the grant to " +
+             seconds(granted_to_us) + " within " + std::to_string(reply_timeout_ms) +
+             " ms of wall time; killed and left out of the lockstep from then on";
+  } else {
+    // An in-process endpoint (a board image) has no wall-clock wait: it
+    // reports its stuck CPU at the first grant.
+    r.what = "stopped at " + seconds(us_of(r.applied_s)) + "; the rig's hang detector named it: no Done for the grant to " +
+             seconds(granted_to_us) + " (" + q.message + "); left out of the lockstep from then on";
+  }
   lockstep.set_active(k, false);
   s.phase = Phase::gone;
   ++hangs_named_;

@@ -211,12 +211,6 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   // Mapped by both sides now: a crash cannot leak it. A detector that will
   // reboot maps it again by name, so then it lives until the trial ends.
   if (sc.processes.detector != scenario::ProcessFaultKind::reboot) det_bench->io().unlink_shm();
-  if (sc.processes.fc != scenario::ProcessFaultKind::none && !options.fc_board_image.empty()) {
-    error = std::string("processes.fc: ") + scenario::to_string(sc.processes.fc) +
-            " is not supported with a board image (--firmware fc=board): only a host firmware process can be crashed, "
-            "stopped or restarted by the rig";
-    return std::nullopt;
-  }
   ProcessFaultInjector process_faults(sc.processes);
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench->io().bus_handler());

@@ -14,3 +14,10 @@ target_link_libraries(rig_board_image_tests PRIVATE rig_board emulator_mpu6050 e
 target_compile_definitions(rig_board_image_tests PRIVATE RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
 rig_warnings(rig_board_image_tests)
 gtest_discover_tests(rig_board_image_tests PROPERTIES LABELS board)
+
+# Process faults on the FC board image in short trials (label board: the
+# image; trial: lgmd-rig with the host detector).
+add_test(NAME trial.board_process_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_process_faults)
+set_tests_properties(trial.board_process_faults PROPERTIES LABELS "board;trial" TIMEOUT 900)

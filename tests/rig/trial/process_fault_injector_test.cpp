@@ -141,6 +141,23 @@ TEST(ProcessFaultInjector, AnFcCrashStopsItsPulsesAndAHangKeepsThem) {
   EXPECT_EQ(inj.counters()[1], (std::pair<std::string, uint64_t>{"process_hangs_named", 1}));
 }
 
+TEST(ProcessFaultInjector, AHangNamedWithoutAWallBoundSaysWhatTheEndpointReported) {
+  // An in-process endpoint (a board image, reply_timeout_ms 0) names its
+  // stuck CPU at the first grant: no wall time in the record, its words are.
+  Rig r;
+  rt::ProcessFaultInjector inj(faults(ProcessFaultKind::hang, ProcessFaultKind::none, 0.002));
+  r.at(inj, 2000);
+  ep::QuantumResult hung;
+  hung.outcome = ep::Outcome::hung;
+  hung.message = "fc: board CPU stuck since 2000 us (interrupts masked): no Done for the grant";
+  EXPECT_TRUE(inj.hang_detected(rt::ProcessFaultInjector::kFc, hung, 4000, 0, r.lockstep));
+  const std::string& what = inj.records()[0].what;
+  EXPECT_NE(what.find("hang detector named it"), std::string::npos) << what;
+  EXPECT_NE(what.find("board CPU stuck since 2000 us"), std::string::npos) << what;
+  EXPECT_EQ(what.find("wall time"), std::string::npos) << what;
+  EXPECT_EQ(what.find("killed"), std::string::npos) << what;
+}
+
 TEST(ProcessFaultInjector, ARebootIsOffForItsDownTimeThenRestartsAtThatBoundary) {
   Rig r;
   rt::ProcessFaultInjector inj(faults(ProcessFaultKind::none, ProcessFaultKind::reboot, 0.004, 0.003));

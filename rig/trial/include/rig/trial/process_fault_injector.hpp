@@ -16,6 +16,9 @@
 //   reboot  the firmware is killed, off for reboot_down_s (an FC's PWM
 //           stops), then started again with its clock at that time; it runs
 //           its start-up and rejoins the lockstep and its links.
+// A board image (rig/board) takes them as a board would: a power loss, a
+// CPU stuck with interrupts masked (named at the next grant, without a wall
+// clock wait), a power-on reset.
 // Every fault is recorded (when it struck, what happened) and counted; one
 // that never struck is named in faults_not_applied.
 #include <array>
@@ -40,7 +43,7 @@ class ProcessFaultInjector {
   explicit ProcessFaultInjector(const scenario::ProcessFaults& faults);
 
   // What is due at the boundary now_us; false with `error` when an endpoint
-  // could not do it (a board image cannot be crashed by the rig).
+  // could not do it.
   bool apply_due(TimeUs now_us, const std::array<endpoint::FirmwareEndpoint*, 2>& endpoints,
                  endpoint::Lockstep& lockstep, MotorHarness& motors, std::string& error);
   // A fault of endpoint k strikes at or before t_us and has not yet: the
