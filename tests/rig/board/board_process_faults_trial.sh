@@ -67,6 +67,10 @@ boots = [float(m.group(1)) for m in re.finditer(r"^([0-9.]+)\S*\s.*fc: boot imu=
 check(len(boots) == 2, "FC reboot: booted twice " + str(boots))
 if len(boots) == 2:
     check(abs((boots[1] - 0.6) - boots[0]) < 1e-3, "FC reboot: the boot line as long after the power-on (%s)" % boots)
+# The image's own clock (its console's t=...ms) starts again from 0 at the power-on.
+own = re.findall(r"^([0-9.]+) fc: t=(\d+)ms mode disarmed", open(f"{work}/reboot/console_fc.log").read(), re.M)
+check(len(own) == 2 and own[0][1] == own[1][1] and abs(float(own[1][0]) - float(own[0][0]) - 0.6) < 1e-6,
+      "FC reboot: the image's own clock restarts from 0 at the power-on " + str(own))
 sys.exit(0 if ok else 1)
 PY
 for f in timeline.csv link_detector_fc.log console_fc.log lgmd-detector.stderr; do
