@@ -81,7 +81,22 @@ void expect_rig_death_takes_firmware(int signal_to_rig, bool clean_exit_ok) {
   const bool killed = WIFSIGNALED(fw_status) && WTERMSIG(fw_status) == SIGKILL;
   const bool returned = WIFEXITED(fw_status) && WEXITSTATUS(fw_status) == 0;
   EXPECT_TRUE(killed || (clean_exit_ok && returned)) << "firmware wait status " << fw_status;
-  EXPECT_NE(stat(l.pty.c_str(), &st), 0) << l.pty << " outlived the rig";
+  // The PTY goes once the last holder's files are closed, which the kernel
+  // may finish a little after the holder was reaped (bounded here by 5 s of
+  // wall time, as the reaping is). Its number may meanwhile be handed to a
+  // new PTY of another process (tests run in parallel): that one was created
+  // later, so its ctime differs from the rig's PTY.
+  bool gone = false, reused = false;
+  for (int i = 0; i < 5000 && !gone && !reused; ++i) {
+    struct stat after {};
+    gone = stat(l.pty.c_str(), &after) != 0;
+    reused = !gone && (after.st_ctim.tv_sec != st.st_ctim.tv_sec || after.st_ctim.tv_nsec != st.st_ctim.tv_nsec);
+    if (!gone && !reused) {
+      timespec ts{0, 1000000};
+      nanosleep(&ts, nullptr);
+    }
+  }
+  EXPECT_TRUE(gone || reused) << l.pty << " outlived the rig";
 }
 
 }  // namespace
