@@ -49,6 +49,10 @@ std::vector<TimedByte> timed_tx(const rp::QuantumResult& r, uint8_t usart) {
   return out;
 }
 
+uint32_t le32(const uint8_t* p) {
+  return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
+}
+
 uint64_t le64(const uint8_t* p) {
   uint64_t v = 0;
   for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
@@ -405,7 +409,7 @@ TEST(FirmwareProcess, CameraFramesArriveThroughSharedMemoryAtTheirTime) {
     out.insert(out.end(), r.tx[0].begin(), r.tx[0].end());
   }
   ASSERT_EQ(out.size(), 2u * 24u);
-  auto u32 = [&](size_t at) { return static_cast<uint32_t>(le64(&out[at]) & 0xFFFFFFFFu); };
+  auto u32 = [&](size_t at) { return le32(&out[at]); };  // reads 4 bytes: the last field ends the buffer
   EXPECT_EQ(u32(0), 1u);
   EXPECT_EQ(le64(&out[4]), 300u);
   EXPECT_GE(le64(&out[12]), 300u);
@@ -415,7 +419,7 @@ TEST(FirmwareProcess, CameraFramesArriveThroughSharedMemoryAtTheirTime) {
   EXPECT_EQ(le64(&out[28]), 700u);
   EXPECT_GE(le64(&out[36]), 700u);
   EXPECT_LT(le64(&out[36]), 710u);
-  EXPECT_EQ(u32(44) & 0xFFFFu, 384u);
+  EXPECT_EQ(u32(44), 384u);
 }
 
 // Once the firmware has mapped the camera (it said Hello) its name is gone
