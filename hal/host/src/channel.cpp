@@ -1,7 +1,6 @@
 #include "hal/host/channel.hpp"
 
 #include <poll.h>
-#include <sched.h>
 #include <sys/socket.h>
 
 #include <cerrno>
@@ -152,8 +151,9 @@ long Channel::recv_ringed(uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* 
   if (r != kEmpty) return r;
   if (peer_closed_) return 0;
   if (timeout_ms == 0) return -1;
-  // Spin on memory: no system call until the budget is spent, and a yield
-  // now and then for a process that is runnable on this core.
+  // Spin on memory: no system call until the budget is spent, and no
+  // sched_yield either (beside CPU-bound work a yield gives the core away
+  // for a time slice; docs/lockstep.md, "Wall time").
   if (spin != nullptr) {
     if (const uint64_t budget = spin->budget_ns(); budget > 0) {
       const uint64_t start_ns = wall_now_ns();
@@ -164,10 +164,7 @@ long Channel::recv_ringed(uint8_t* out, size_t cap, int timeout_ms, SpinPolicy* 
           spin->record(true, wall_now_ns() - start_ns);
           return r;
         }
-        if ((i & 63) == 0) {
-          if (wall_now_ns() >= until) break;
-          sched_yield();
-        }
+        if ((i & 63) == 0 && wall_now_ns() >= until) break;
         cpu_relax();
       }
       spin->record(false, budget);

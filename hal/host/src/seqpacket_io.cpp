@@ -1,7 +1,6 @@
 #include "seqpacket_io.hpp"
 
 #include <poll.h>
-#include <sched.h>
 #include <sys/socket.h>
 
 #include <cerrno>
@@ -67,9 +66,8 @@ long spin_recv_packet(int fd, uint8_t* out, size_t cap, uint64_t spin_ns) {
     if (r >= 0) return static_cast<long>(r);
     if (errno == ECONNRESET) return 0;
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) return -1;
-    // Lets a process that is runnable on this core (the rig, the other
-    // firmware) go first; with nothing else to run it returns at once.
-    sched_yield();
+    // No sched_yield here: beside CPU-bound work a yield hands the core
+    // away for a whole time slice (docs/lockstep.md, "Wall time").
   } while (wall_now_ns() < until);
   return -2;
 }

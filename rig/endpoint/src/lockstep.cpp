@@ -1,7 +1,6 @@
 #include "rig/endpoint/lockstep.hpp"
 
 #include <poll.h>
-#include <sched.h>
 
 #include <cerrno>
 #include <ctime>
@@ -91,10 +90,8 @@ std::vector<QuantumResult> Lockstep::run_until(TimeUs end_us) {
           got = pr > 0;
         }
         if (got) break;
-        if (!all_ringed || (k & 63) == 0) {
-          if (now_ns() >= until) break;
-          sched_yield();  // a firmware runnable on this core goes first
-        }
+        // No sched_yield: see docs/lockstep.md, "Wall time".
+        if ((!all_ringed || (k & 63) == 0) && now_ns() >= until) break;
         __builtin_ia32_pause();
       }
       spin_.record(got, now_ns() - start_ns);
