@@ -8,13 +8,6 @@ namespace rig::trial {
 
 namespace {
 
-bool inside(const scenario::Windows& ws, double t_s) {
-  return std::any_of(ws.begin(), ws.end(), [&](const auto& w) { return t_s >= w[0] && t_s < w[1]; });
-}
-
-// Divided, not multiplied by 1e-6: 200000 us is then exactly 0.2 s, as a window edge reads.
-double seconds(uint64_t us) { return static_cast<double>(us) / 1e6; }
-
 // Separate streams per fault (golden-ratio spacing, as the sensor streams).
 uint64_t derive(uint64_t seed, uint64_t salt) { return seed * 0x9E3779B97F4A7C15ull + salt; }
 
@@ -27,17 +20,18 @@ BusFaultInjector::BusFaultInjector(const scenario::SensorBusFaults& faults, uint
       corruption_rng_(derive(seed, 3)),
       babble_rng_(derive(seed, 4)),
       nack_rng_(derive(seed, 5)),
-      counts_{
-          {"frame_loss_rate", "sensor_bus_frames_lost", f_.frame_loss_rate > 0},
-          {"frame_delay_rate", "sensor_bus_responses_delayed", f_.frame_delay_rate > 0},
-          {"corruption_rate", "sensor_bus_frames_corrupted", f_.corruption_rate > 0},
-          {"bus_off_windows", "sensor_bus_bus_off_frames", !f_.bus_off_windows_s.empty()},
-          {"babbling", "sensor_bus_babble_frames_hit", f_.babbling.any()},
-          {"i2c.nack_rate", "sensor_bus_i2c_nacks", f_.i2c.nack_rate > 0},
-          {"i2c.stuck_windows", "sensor_bus_i2c_stuck_transfers", !f_.i2c.stuck_windows_s.empty()},
-          {"i2c.clock_stretch_windows", "sensor_bus_i2c_stretched_transfers",
-           !f_.i2c.clock_stretch_windows_s.empty()},
-      } {}
+      tally_("sensor_bus.faults.",
+             {
+                 {"frame_loss_rate", "sensor_bus_frames_lost", f_.frame_loss_rate > 0},
+                 {"frame_delay_rate", "sensor_bus_responses_delayed", f_.frame_delay_rate > 0},
+                 {"corruption_rate", "sensor_bus_frames_corrupted", f_.corruption_rate > 0},
+                 {"bus_off_windows", "sensor_bus_bus_off_frames", !f_.bus_off_windows_s.empty()},
+                 {"babbling", "sensor_bus_babble_frames_hit", f_.babbling.any()},
+                 {"i2c.nack_rate", "sensor_bus_i2c_nacks", f_.i2c.nack_rate > 0},
+                 {"i2c.stuck_windows", "sensor_bus_i2c_stuck_transfers", !f_.i2c.stuck_windows_s.empty()},
+                 {"i2c.clock_stretch_windows", "sensor_bus_i2c_stretched_transfers",
+                  !f_.i2c.clock_stretch_windows_s.empty()},
+             }) {}
 
 bool BusFaultInjector::draw(std::mt19937_64& rng, double p) {
   if (p <= 0) return false;
@@ -45,7 +39,7 @@ bool BusFaultInjector::draw(std::mt19937_64& rng, double p) {
 }
 
 void BusFaultInjector::outage(TimeUs at_us) {
-  if (first_outage_s_ < 0) first_outage_s_ = seconds(at_us);
+  if (first_outage_s_ < 0) first_outage_s_ = window_seconds(at_us);
 }
 
 BusFaultInjector::TimeUs BusFaultInjector::frame_time_us(const protocols::CanFrame& frame) {
@@ -62,40 +56,40 @@ bool BusFaultInjector::beats(uint32_t babbler_id, const protocols::CanFrame& fra
 
 BusFaultInjector::Fate BusFaultInjector::frame(const protocols::CanFrame& fr, TimeUs at_us, bool response) {
   Fate fate;
-  const double t_s = seconds(at_us);
-  if (inside(f_.bus_off_windows_s, t_s)) {
-    ++counts_[bus_off].n;
+  const double t_s = window_seconds(at_us);
+  if (in_windows(f_.bus_off_windows_s, t_s)) {
+    tally_.strike(bus_off);
     outage(at_us);
     fate.lost = true;
     return fate;
   }
   const auto& b = f_.babbling;
-  if (b.any() && inside(b.windows_s, t_s) && beats(b.id, fr)) {
+  if (b.any() && in_windows(b.windows_s, t_s) && beats(b.id, fr)) {
     // The share of the bus its frames take; at 1 or more it never lets go.
     protocols::CanFrame babble;
     babble.extended = false;
     babble.id = b.id;
     babble.dlc = 8;
-    const double busy = b.rate_hz * seconds(frame_time_us(babble));
+    const double busy = b.rate_hz * window_seconds(frame_time_us(babble));
     if (busy >= 1.0) {
-      ++counts_[babbling].n;
+      tally_.strike(babbling);
       ++babble_blocked_;
       outage(at_us);
       fate.lost = true;
       return fate;
     }
     if (draw(babble_rng_, busy)) {
-      ++counts_[babbling].n;
+      tally_.strike(babbling);
       fate.delay_us += frame_time_us(babble);  // one babble frame goes first
     }
   }
   if (draw(loss_rng_, f_.frame_loss_rate)) {
-    ++counts_[loss].n;
+    tally_.strike(loss);
     fate.lost = true;
     return fate;
   }
   if (draw(corruption_rng_, f_.corruption_rate)) {
-    ++counts_[corruption].n;
+    tally_.strike(corruption);
     int tries = 0;
     do {
       fate.delay_us += frame_time_us(fr) + (kErrorFrameBits * 1'000'000ull + kBitrate_bps - 1) / kBitrate_bps;
@@ -105,7 +99,7 @@ BusFaultInjector::Fate BusFaultInjector::frame(const protocols::CanFrame& fr, Ti
   protocols::SensorCanId id;
   if (response && protocols::parse_sensor_can_id(fr, id) && id.segment == 0 &&
       draw(delay_rng_, f_.frame_delay_rate)) {
-    ++counts_[delay].n;
+    tally_.strike(delay);
     fate.delay_us += static_cast<TimeUs>(f_.frame_delay_us);
   }
   return fate;
@@ -123,34 +117,25 @@ rig::sensor_bus::DeviceFault BusFaultInjector::fault_for(const protocols::Sensor
   rig::sensor_bus::DeviceFault out;
   const auto& i = f_.i2c;
   if (q.op != protocols::SensorOp::i2c_transfer || (i.address != 0 && q.address != i.address)) return out;
-  const double t_s = seconds(now_us);
-  if (inside(i.stuck_windows_s, t_s)) {
-    ++counts_[i2c_stuck].n;
+  const double t_s = window_seconds(now_us);
+  if (in_windows(i.stuck_windows_s, t_s)) {
+    tally_.strike(i2c_stuck);
     outage(now_us);
     out.stuck = true;
   } else if (draw(nack_rng_, i.nack_rate)) {
-    ++counts_[i2c_nack].n;
+    tally_.strike(i2c_nack);
     out.nack_address = true;
-  } else if (inside(i.clock_stretch_windows_s, t_s)) {
-    ++counts_[i2c_stretch].n;
+  } else if (in_windows(i.clock_stretch_windows_s, t_s)) {
+    tally_.strike(i2c_stretch);
     out.response_delay_us = static_cast<uint64_t>(i.clock_stretch_us);
   }
   return out;
 }
 
 std::vector<std::pair<std::string, uint64_t>> BusFaultInjector::counters() const {
-  std::vector<std::pair<std::string, uint64_t>> out;
-  for (const auto& c : counts_)
-    if (c.configured) out.emplace_back(c.counter, c.n);
-  if (counts_[corruption].configured) out.emplace_back("sensor_bus_retransmissions", retransmissions_);
-  if (counts_[babbling].configured) out.emplace_back("sensor_bus_babble_blocked_frames", babble_blocked_);
-  return out;
-}
-
-std::vector<std::string> BusFaultInjector::not_applied() const {
-  std::vector<std::string> out;
-  for (const auto& c : counts_)
-    if (c.configured && c.n == 0) out.push_back(std::string("sensor_bus.faults.") + c.field);
+  auto out = tally_.counters();
+  if (tally_.configured(corruption)) out.emplace_back("sensor_bus_retransmissions", retransmissions_);
+  if (tally_.configured(babbling)) out.emplace_back("sensor_bus_babble_blocked_frames", babble_blocked_);
   return out;
 }
 

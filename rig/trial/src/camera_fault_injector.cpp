@@ -7,10 +7,6 @@ namespace rig::trial {
 
 namespace {
 
-bool inside(const scenario::Windows& ws, double t_s) {
-  return std::any_of(ws.begin(), ws.end(), [&](const auto& w) { return t_s >= w[0] && t_s < w[1]; });
-}
-
 enum : size_t { kDrop, kFrozen, kBlackout, kGain, kNoise, kJitter };
 
 // splitmix64's finaliser: frame k's jitter from (seed, k), no state.
@@ -23,16 +19,19 @@ uint64_t mix(uint64_t z) {
 }  // namespace
 
 CameraFaultInjector::CameraFaultInjector(const scenario::CameraFaults& faults, uint64_t seed)
-    : f_(faults), drop_rng_(seed), noise_rng_(seed ^ 0x5DEECE66Dull), jitter_seed_(mix(seed ^ 0x7A1D5EEDull)) {
-  counts_ = {
-      {"drop_rate", "camera_frames_dropped", f_.drop_rate > 0},
-      {"frozen_windows", "camera_frames_frozen", !f_.frozen_windows_s.empty()},
-      {"blackout_windows", "camera_frames_blacked_out", !f_.blackout_windows_s.empty()},
-      {"gain_steps", "camera_frames_gain_changed", !f_.gain_steps.empty()},
-      {"noise_sd", "camera_frames_noisy", f_.noise_sd > 0},
-      {"vsync_jitter_us", "camera_frames_jittered", f_.vsync_jitter_us > 0},
-  };
-}
+    : f_(faults),
+      drop_rng_(seed),
+      noise_rng_(seed ^ 0x5DEECE66Dull),
+      jitter_seed_(mix(seed ^ 0x7A1D5EEDull)),
+      tally_("camera.faults.",
+             {
+                 {"drop_rate", "camera_frames_dropped", f_.drop_rate > 0},
+                 {"frozen_windows", "camera_frames_frozen", !f_.frozen_windows_s.empty()},
+                 {"blackout_windows", "camera_frames_blacked_out", !f_.blackout_windows_s.empty()},
+                 {"gain_steps", "camera_frames_gain_changed", !f_.gain_steps.empty()},
+                 {"noise_sd", "camera_frames_noisy", f_.noise_sd > 0},
+                 {"vsync_jitter_us", "camera_frames_jittered", f_.vsync_jitter_us > 0},
+             }) {}
 
 int64_t CameraFaultInjector::vsync_offset_us(uint64_t frame_index) const {
   if (f_.vsync_jitter_us == 0) return 0;
@@ -42,30 +41,30 @@ int64_t CameraFaultInjector::vsync_offset_us(uint64_t frame_index) const {
 }
 
 bool CameraFaultInjector::apply(uint64_t vsync_us, cv::Mat& gray, int64_t vsync_offset_us) {
-  const double t_s = static_cast<double>(vsync_us) * 1e-6;
-  if (vsync_offset_us != 0) ++counts_[kJitter].n;  // a dropped frame's VSYNC moved too
+  const double t_s = window_seconds(vsync_us);
+  if (vsync_offset_us != 0) tally_.strike(kJitter);  // a dropped frame's VSYNC moved too
   if (f_.drop_rate > 0) {
     std::bernoulli_distribution dropped(f_.drop_rate);
     if (dropped(drop_rng_)) {
-      ++counts_[kDrop].n;
+      tally_.strike(kDrop);
       return false;
     }
   }
-  if (inside(f_.frozen_windows_s, t_s) && !last_delivered_.empty()) {
+  if (in_windows(f_.frozen_windows_s, t_s) && !last_delivered_.empty()) {
     last_delivered_.copyTo(gray);  // the sensor repeats itself: nothing else changes it
-    ++counts_[kFrozen].n;
+    tally_.strike(kFrozen);
     return true;
   }
-  if (inside(f_.blackout_windows_s, t_s)) {
+  if (in_windows(f_.blackout_windows_s, t_s)) {
     gray.setTo(0);
-    ++counts_[kBlackout].n;
+    tally_.strike(kBlackout);
   } else {
     double gain = 1.0;
     for (const auto& g : f_.gain_steps)
       if (t_s >= g.from_s) gain = g.gain;
     if (gain != 1.0) {
       gray.convertTo(gray, CV_8UC1, gain);  // saturates at 0 and 255
-      ++counts_[kGain].n;
+      tally_.strike(kGain);
     }
   }
   if (f_.noise_sd > 0) {
@@ -75,24 +74,10 @@ bool CameraFaultInjector::apply(uint64_t vsync_us, cv::Mat& gray, int64_t vsync_
       for (int c = 0; c < gray.cols; ++c)
         row[c] = static_cast<uint8_t>(std::clamp(std::lround(row[c] + noise(noise_rng_)), 0L, 255L));
     }
-    ++counts_[kNoise].n;
+    tally_.strike(kNoise);
   }
   gray.copyTo(last_delivered_);
   return true;
-}
-
-std::vector<std::pair<std::string, uint64_t>> CameraFaultInjector::counters() const {
-  std::vector<std::pair<std::string, uint64_t>> out;
-  for (const auto& c : counts_)
-    if (c.configured) out.emplace_back(c.counter, c.n);
-  return out;
-}
-
-std::vector<std::string> CameraFaultInjector::not_applied() const {
-  std::vector<std::string> out;
-  for (const auto& c : counts_)
-    if (c.configured && c.n == 0) out.push_back(std::string("camera.faults.") + c.field);
-  return out;
 }
 
 }  // namespace rig::trial

@@ -4,7 +4,7 @@ rig_warnings(rig_trial_test)
 gtest_discover_tests(rig_trial_test PROPERTIES LABELS unit)
 
 add_executable(rig_trial_faults_test link_faults_test.cpp sensor_fault_injector_test.cpp camera_fault_injector_test.cpp
-  process_fault_injector_test.cpp bus_fault_injector_test.cpp param_upload_test.cpp)
+  process_fault_injector_test.cpp bus_fault_injector_test.cpp param_upload_test.cpp fault_tally_test.cpp)
 target_link_libraries(rig_trial_faults_test PRIVATE rig_trial GTest::gtest_main)
 target_compile_definitions(rig_trial_faults_test PRIVATE RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_trial_faults_test)

@@ -43,7 +43,7 @@ TEST(CameraFaults, FrozenBlackoutAndGainInTheirWindows) {
   CameraFaultInjector inj(f, 1);
   cv::Mat last_out;  // what the previous frame delivered
   for (int k = 0; k < 30; ++k) {
-    const double t = static_cast<double>(k) * kPeriodUs * 1e-6;
+    const double t = static_cast<double>(k) * kPeriodUs / 1e6;
     cv::Mat m = scene(k);
     ASSERT_TRUE(inj.apply(static_cast<uint64_t>(k) * kPeriodUs, m));
     if (t >= 0.2 && t < 0.3) {

@@ -30,7 +30,7 @@ struct Bench {
     for (uint64_t t = 0; t < static_cast<uint64_t>(end_s * 1e6); t += kQuantumUs) {
       SensorTruth truth = calm();
       inj.apply(t, truth, imu, flow, ranger);
-      probe(static_cast<double>(t) * 1e-6, truth);
+      probe(static_cast<double>(t) / 1e6, truth);  // as a window edge reads, see fault_tally.hpp
     }
   }
 };
@@ -52,6 +52,20 @@ TEST(SensorFaults, NothingConfiguredChangesNothingAndCountsNothing) {
   });
   EXPECT_TRUE(inj.counters().empty());
   EXPECT_TRUE(inj.not_applied().empty());
+}
+
+TEST(SensorFaults, AWindowOpensOnTheQuantumItsEdgeNames) {
+  // 0.07 s is one of the edges that 70000 * 1e-6 misses by an ulp.
+  rig::scenario::SensorFaults f;
+  f.imu.stuck_windows_s = {{0.07, 0.09}};
+  Bench b;
+  SensorFaultInjector inj(f, 1, kQuantumUs);
+  for (uint64_t t_us = 0; t_us < 100'000; t_us += kQuantumUs) {
+    SensorTruth truth = b.calm();
+    inj.apply(t_us, truth, b.imu, b.flow, b.ranger);
+    EXPECT_EQ(b.imu.faults().frozen_data, t_us >= 70'000 && t_us < 90'000) << t_us << " us";
+  }
+  EXPECT_EQ(counter(inj, "sensor_imu_stuck_quanta"), 10u);
 }
 
 TEST(SensorFaults, ImuWindowsBiasNoiseAndSaturation) {

@@ -20,6 +20,7 @@
 #include "protocols/can_frame.hpp"
 #include "rig/scenario/bus_faults.hpp"
 #include "rig/sensor_bus/sensor_bus_server.hpp"
+#include "rig/trial/fault_tally.hpp"
 
 namespace rig::trial {
 
@@ -59,23 +60,17 @@ class BusFaultInjector final : public rig::sensor_bus::TransactionFaults {
   // stuck window, a babbler that takes the whole bus), seconds; < 0: none.
   double first_outage_s() const { return first_outage_s_; }
   // The configured faults that never struck, as scenario fields ("sensor_bus.faults.corruption_rate").
-  std::vector<std::string> not_applied() const;
+  std::vector<std::string> not_applied() const { return tally_.not_applied(); }
 
  private:
-  enum Field { loss, delay, corruption, bus_off, babbling, i2c_nack, i2c_stuck, i2c_stretch, kFields };
-  struct Count {
-    const char* field;    // scenario field under sensor_bus.faults.
-    const char* counter;  // verdict counter name
-    bool configured;
-    uint64_t n = 0;
-  };
+  enum Field { loss, delay, corruption, bus_off, babbling, i2c_nack, i2c_stuck, i2c_stretch };
   Fate frame(const protocols::CanFrame& frame, TimeUs at_us, bool response);
   bool draw(std::mt19937_64& rng, double p);
   void outage(TimeUs at_us);
 
   scenario::SensorBusFaults f_;
   std::mt19937_64 loss_rng_, delay_rng_, corruption_rng_, babble_rng_, nack_rng_;
-  Count counts_[kFields];
+  FaultTally tally_;  // indexed by Field
   uint64_t retransmissions_ = 0;
   uint64_t babble_blocked_ = 0;
   double first_outage_s_ = -1;

@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "rig/scenario/sensor_faults.hpp"
+#include "rig/trial/fault_tally.hpp"
 
 namespace rig::trial {
 
@@ -34,21 +35,15 @@ class CameraFaultInjector {
   int64_t vsync_offset_us(uint64_t frame_index) const;
 
   const scenario::CameraFaults& faults() const { return f_; }
-  std::vector<std::pair<std::string, uint64_t>> counters() const;
-  std::vector<std::string> not_applied() const;  // "camera.faults.noise_sd", ...
+  std::vector<std::pair<std::string, uint64_t>> counters() const { return tally_.counters(); }
+  std::vector<std::string> not_applied() const { return tally_.not_applied(); }  // "camera.faults.noise_sd", ...
 
  private:
-  struct Count {
-    const char* field;
-    const char* counter;
-    bool configured;
-    uint64_t n = 0;
-  };
   scenario::CameraFaults f_;
   std::mt19937_64 drop_rng_, noise_rng_;
   uint64_t jitter_seed_;
   cv::Mat last_delivered_;
-  std::vector<Count> counts_;  // in the order: drop, frozen, blackout, gain, noise, vsync jitter
+  FaultTally tally_;  // in the order: drop, frozen, blackout, gain, noise, vsync jitter
 };
 
 }  // namespace rig::trial

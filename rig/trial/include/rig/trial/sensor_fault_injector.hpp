@@ -16,6 +16,7 @@
 #include "emulators/px4flow/px4flow_emulator.hpp"
 #include "emulators/ranger/srf02_emulator.hpp"
 #include "rig/scenario/sensor_faults.hpp"
+#include "rig/trial/fault_tally.hpp"
 
 namespace rig::trial {
 
@@ -36,25 +37,17 @@ class SensorFaultInjector {
              emulators::px4flow::Px4FlowEmulator& flow, emulators::ranger::Srf02Emulator& ranger);
 
   // Per configured fault: ("sensor_imu_stuck_quanta", n), ... (only the configured ones).
-  std::vector<std::pair<std::string, uint64_t>> counters() const;
+  std::vector<std::pair<std::string, uint64_t>> counters() const { return tally_.counters(); }
   // The configured faults whose count is 0, as scenario fields ("sensors.imu.stuck_windows").
-  std::vector<std::string> not_applied() const;
+  std::vector<std::string> not_applied() const { return tally_.not_applied(); }
 
  private:
-  struct Count {
-    const char* field;    // scenario field under sensors.
-    const char* counter;  // verdict counter name
-    bool configured;
-    uint64_t n = 0;
-  };
-  Count& count(const char* field);
-
   scenario::SensorFaults f_;
   uint64_t quantum_us_;
   std::mt19937_64 spike_rng_;
   uint64_t spike_until_us_ = 0;
   emulators::mpu6050::NoiseModel imu_default_noise_;
-  std::vector<Count> counts_;
+  FaultTally tally_;
 };
 
 }  // namespace rig::trial
