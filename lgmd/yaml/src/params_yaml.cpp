@@ -46,6 +46,70 @@ bool parse_enum(const std::string& text, Enum& out, std::string& names, uint8_t 
 
 }  // namespace
 
+bool set_param(const std::string& key, const std::string& value, Params& params, std::string& error) {
+  // Errors quote a key or value only when it looks like one (a file that is
+  // not a parameter file is never echoed).
+  const std::string prefix = "key " + yaml_input::shown(key) + ": ";
+  Params out = params;
+  bool known = false;
+  for (const FloatParamSpec& spec : kFloatParams) {
+    if (key != spec.name) continue;
+    known = true;
+    double v = 0.0;
+    if (!parse_float(value, v)) {
+      error = prefix + yaml_input::shown(value) + " is not a finite number";
+      return false;
+    }
+    if (v < static_cast<double>(spec.min) || v > static_cast<double>(spec.max)) {
+      std::ostringstream os;
+      os << prefix << value << " out of range [" << spec.min << ", " << spec.max << "] ("
+         << spec.unit << ")";
+      error = os.str();
+      return false;
+    }
+    out.*spec.member = static_cast<float>(v);
+  }
+  for (const IntParamSpec& spec : kIntParams) {
+    if (key != spec.name) continue;
+    known = true;
+    double v = 0.0;
+    if (!parse_float(value, v) || v != std::floor(v)) {
+      error = prefix + yaml_input::shown(value) + " is not an integer";
+      return false;
+    }
+    if (v < spec.min || v > spec.max) {
+      std::ostringstream os;
+      os << prefix << value << " out of range [" << int{spec.min} << ", " << int{spec.max}
+         << "] (" << spec.unit << ")";
+      error = os.str();
+      return false;
+    }
+    out.*spec.member = static_cast<uint8_t>(v);
+  }
+  std::string names;
+  bool enum_ok = true;
+  if (key == "normalisation") {
+    known = true;
+    enum_ok = parse_enum(value, out.normalisation, names, 2);
+  } else if (key == "selectivity") {
+    known = true;
+    enum_ok = parse_enum(value, out.selectivity, names, kSelectivityCount);
+  } else if (key == "escape_policy") {
+    known = true;
+    enum_ok = parse_enum(value, out.escape_policy, names, 2);
+  }
+  if (!enum_ok) {
+    error = prefix + yaml_input::shown(value) + " is not one of " + names;
+    return false;
+  }
+  if (!known) {
+    error = prefix + "unknown parameter";
+    return false;
+  }
+  params = out;
+  return true;
+}
+
 bool parse_params_yaml(const std::string& text, const std::string& source_name,
                        Params& params, std::string& error) {
   std::vector<std::string> problems;
@@ -69,8 +133,6 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       return false;
     }
     const std::string key = kv.first.Scalar();
-    // Errors quote a key or value only when it looks like one (a file that
-    // is not a parameter file is never echoed).
     const std::string prefix = loc + ": key " + yaml_input::shown(key) + ": ";
     if (!seen.insert(key).second) {
       error = prefix + "given twice";
@@ -81,59 +143,8 @@ bool parse_params_yaml(const std::string& text, const std::string& source_name,
       return false;
     }
     const std::string value = kv.second.Scalar();
-    bool known = false;
-    for (const FloatParamSpec& spec : kFloatParams) {
-      if (key != spec.name) continue;
-      known = true;
-      double v = 0.0;
-      if (!parse_float(value, v)) {
-        error = prefix + yaml_input::shown(value) + " is not a finite number";
-        return false;
-      }
-      if (v < static_cast<double>(spec.min) || v > static_cast<double>(spec.max)) {
-        std::ostringstream os;
-        os << prefix << value << " out of range [" << spec.min << ", " << spec.max << "] ("
-           << spec.unit << ")";
-        error = os.str();
-        return false;
-      }
-      out.*spec.member = static_cast<float>(v);
-    }
-    for (const IntParamSpec& spec : kIntParams) {
-      if (key != spec.name) continue;
-      known = true;
-      double v = 0.0;
-      if (!parse_float(value, v) || v != std::floor(v)) {
-        error = prefix + yaml_input::shown(value) + " is not an integer";
-        return false;
-      }
-      if (v < spec.min || v > spec.max) {
-        std::ostringstream os;
-        os << prefix << value << " out of range [" << int{spec.min} << ", " << int{spec.max}
-           << "] (" << spec.unit << ")";
-        error = os.str();
-        return false;
-      }
-      out.*spec.member = static_cast<uint8_t>(v);
-    }
-    std::string names;
-    bool enum_ok = true;
-    if (key == "normalisation") {
-      known = true;
-      enum_ok = parse_enum(value, out.normalisation, names, 2);
-    } else if (key == "selectivity") {
-      known = true;
-      enum_ok = parse_enum(value, out.selectivity, names, kSelectivityCount);
-    } else if (key == "escape_policy") {
-      known = true;
-      enum_ok = parse_enum(value, out.escape_policy, names, 2);
-    }
-    if (!enum_ok) {
-      error = prefix + yaml_input::shown(value) + " is not one of " + names;
-      return false;
-    }
-    if (!known) {
-      error = prefix + "unknown parameter";
+    if (!set_param(key, value, out, error)) {
+      error = loc + ": " + error;
       return false;
     }
   }

@@ -228,8 +228,7 @@ namespace {
 // lgmd.params: a path to a parameter file (relative to the scenario) or a
 // mapping of parameter: value. Both are read by lgmd's own loader (the one
 // range table, lgmd/params.hpp) onto the detector's compiled-in flight set;
-// an inline key is handed to it on its own line number, so that its errors
-// name the scenario's file and line.
+// an inline key's error names the line of that key in the scenario.
 void read_lgmd_params(Fields& f, const std::string& scenario_file, LgmdSpec& out) {
   const YAML::Node node = f.node("params");
   lgmd::Params p = detector::flight_model_params();
@@ -243,15 +242,12 @@ void read_lgmd_params(Fields& f, const std::string& scenario_file, LgmdSpec& out
     out.params_source = file;
   } else if (node.IsMap()) {
     for (const auto& kv : node) {
-      if (!kv.second.IsScalar()) {
-        f.error("params", "line " + std::to_string(kv.first.Mark().line + 1) +
-                              ": a parameter's value must be a number or a name");
+      if (!kv.first.IsScalar() || !kv.second.IsScalar()) {
+        f.error_at(kv.first.Mark(), "params", "a parameter's name and value must be a name and a number or a name");
         return;
       }
-      const std::string text = std::string(static_cast<size_t>(std::max(0, kv.first.Mark().line)), '\n') +
-                               kv.first.Scalar() + ": " + kv.second.Scalar() + "\n";
-      if (!lgmd::parse_params_yaml(text, scenario_file, p, error)) {
-        f.error("params", error);
+      if (!lgmd::set_param(kv.first.Scalar(), kv.second.Scalar(), p, error)) {
+        f.error_at(kv.first.Mark(), "params", error);
         return;
       }
     }

@@ -53,6 +53,11 @@ void Fields::error(const std::string& key, const std::string& message) {
   diag_->errors.push_back(where(key) + ": " + message);
 }
 
+void Fields::error_at(const YAML::Mark& mark, const std::string& key, const std::string& message) {
+  const std::string line = mark.is_null() ? "?" : std::to_string(mark.line + 1);
+  diag_->errors.push_back(file_ + ":" + line + ": " + field_path(key) + ": " + message);
+}
+
 bool Fields::has(const std::string& key) const {
   return map_.IsMap() && map_[key].IsDefined() && !map_[key].IsNull();
 }

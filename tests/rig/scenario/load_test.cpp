@@ -330,6 +330,20 @@ TEST_F(ScenarioLgmdParams, AnInlineValueOutOfRangeNamesTheScenarioLineAndKey) {
   EXPECT_NE(diag.errors[0].find("s.yaml:7"), std::string::npos) << diag.errors[0];
   EXPECT_NE(diag.errors[0].find("c2"), std::string::npos) << diag.errors[0];
   EXPECT_NE(diag.errors[0].find("0.001"), std::string::npos) << "the range: " << diag.errors[0];
+  // The location once, at the key's own line, then the field and the key.
+  EXPECT_EQ(diag.errors[0].rfind(write_path() + ":7: lgmd.params: key 'c2': 0 out of range", 0), 0u)
+      << diag.errors[0];
+  EXPECT_EQ(diag.errors[0].find("s.yaml"), diag.errors[0].rfind("s.yaml")) << diag.errors[0];
+}
+
+TEST_F(ScenarioLgmdParams, AnInlineValueIsReadAsItsTextNotReparsed) {
+  // A quoted value holding YAML syntax is one bad number, not a syntax error.
+  Diagnostics diag;
+  EXPECT_FALSE(load(std::string(kHead) + "lgmd:\n  params:\n    t_s: \"4: [0\"\n", diag).has_value());
+  ASSERT_EQ(diag.errors.size(), 1u) << diag.joined();
+  const std::string want =
+      write_path() + ":6: lgmd.params: key 't_s': (a 5-character text, not shown) is not a finite number";
+  EXPECT_EQ(diag.errors[0], want);
 }
 
 TEST_F(ScenarioLgmdParams, ABadFileNamesItsOwnLine) {

@@ -20,6 +20,12 @@ bool load_params_yaml(const std::string& path, Params& params, std::string& erro
 bool parse_params_yaml(const std::string& text, const std::string& source_name,
                        Params& params, std::string& error);
 
+// One parameter by its key from its text, as a file's entry is read (the
+// same names, ranges and enum names); `error` then reads "key 'NAME': what",
+// without a location, for a caller that knows where the entry came from
+// (a scenario's inline lgmd.params). `params` is left unchanged on error.
+bool set_param(const std::string& key, const std::string& value, Params& params, std::string& error);
+
 // Every parameter as YAML (the loader reads it back to the same Params).
 std::string params_to_yaml(const Params& params);
 

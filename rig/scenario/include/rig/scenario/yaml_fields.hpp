@@ -60,6 +60,9 @@ class Fields {
   YAML::Node node(const std::string& key);
 
   void error(const std::string& key, const std::string& message);
+  // The same at a line inside the field's value (an entry of a nested map
+  // read by another module's loader): "file:LINE: path.key: message".
+  void error_at(const YAML::Mark& mark, const std::string& key, const std::string& message);
   // Reports unknown keys; call once after reading every field.
   void finish();
 
