@@ -1,5 +1,5 @@
 // mavlink_sample PORT: sends a fixed set of telemetry messages through
-// MavlinkStream to 127.0.0.1:PORT, for mavlink_decode_test.mjs to decode
+// MavlinkStream to 127.0.0.1:PORT, for mavlink_decode_test.cjs to decode
 // with an independent MAVLink library. The values here are repeated in the
 // script, which converts them to NED itself.
 #include <chrono>

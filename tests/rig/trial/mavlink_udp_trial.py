@@ -18,27 +18,18 @@ import csv
 import json
 import os
 import select
-import shutil
 import socket
 import struct
 import subprocess
 import sys
 
-rig, work = sys.argv[1], sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "support", "scripts"))
+from trial_checks import Checks, fresh_workdir, hover_scenario  # noqa: E402
 
-
-def check(what, ok):
-    if not ok:
-        failures.append(what)
-
-
-scenario = os.path.join(work, "hover.yaml")
-with open(scenario, "w") as f:
-    f.write("name: mavlink-hover\nduration_s: 3\nseed: 5\n"
-            "mission: {kind: hover, start_m: [-2, 0, 0], altitude_m: 1.0}\n")
+rig, work = sys.argv[1], fresh_workdir(sys.argv[2])
+checks = Checks()
+check = checks.check
+scenario = hover_scenario(work, "mavlink-hover", seed=5)
 
 # common.xml: CRC_EXTRA and full payload length of each message the rig sends.
 MESSAGES = {0: ("HEARTBEAT", 50, 9), 1: ("SYS_STATUS", 124, 31), 30: ("ATTITUDE", 39, 28),
@@ -117,7 +108,7 @@ last_seq = None
 for i, d in enumerate(datagrams):
     r = decode(d)
     if isinstance(r, str):
-        failures.append(f"datagram {i}: {r}")
+        checks.fail(f"datagram {i}: {r}")
         continue
     msgid, seq, p = r
     check(f"datagram {i}: seq {seq} after {last_seq}", last_seq is None or seq == (last_seq + 1) % 256)
@@ -166,8 +157,5 @@ check(f"nobody listening: {c.get('mavlink_udp_datagrams_failed')} failed counted
 check("nobody listening: sent + failed is every frame",
       c.get("mavlink_udp_datagrams_sent", 0) + c.get("mavlink_udp_datagrams_failed", 0) == len(datagrams))
 
-for f in failures:
-    print("FAIL:", f)
-print(f"{len(datagrams)} datagrams decoded, {dict(sorted(seen.items()))}, {len(potentials)} sets of potentials;"
-      f" {len(failures)} failures")
-sys.exit(1 if failures else 0)
+checks.finish(f"{len(datagrams)} datagrams decoded, {dict(sorted(seen.items()))},"
+              f" {len(potentials)} sets of potentials")

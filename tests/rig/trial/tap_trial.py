@@ -16,25 +16,16 @@ import json
 import os
 import re
 import select
-import shutil
 import subprocess
 import sys
 
-rig, work = sys.argv[1], sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "support", "scripts"))
+from trial_checks import Checks, fresh_workdir, hover_scenario  # noqa: E402
 
-
-def check(what, ok):
-    if not ok:
-        failures.append(what)
-
-
-scenario = os.path.join(work, "hover.yaml")
-with open(scenario, "w") as f:
-    f.write("name: tap-hover\nduration_s: 3\nseed: 3\n"
-            "mission: {kind: hover, start_m: [-2, 0, 0], altitude_m: 1.0}\n")
+rig, work = sys.argv[1], fresh_workdir(sys.argv[2])
+checks = Checks()
+check = checks.check
+scenario = hover_scenario(work, "tap-hover", seed=3)
 
 
 def args(name, *extra):
@@ -53,7 +44,7 @@ def run_with_tap(name, read):
             fd = os.open(tap, os.O_RDONLY | os.O_NOCTTY | os.O_NONBLOCK)
             break
     if fd is None:
-        failures.append(f"{name}: no tap announced: {lines}")
+        checks.fail(f"{name}: no tap announced: {lines}")
     while fd is not None and read:
         # Reads while the trial runs; the PTY hangs up (EIO) when the rig ends.
         ready = select.select([fd], [], [], 0.05)[0]
@@ -110,7 +101,4 @@ for bad, want in ((f"radio={work}/r", "no link 'radio'"), (f"detector_fc={scenar
     r = subprocess.run(args("bad", "--tap", bad), capture_output=True, text=True)
     check(f"--tap {bad}: exit {r.returncode}, stderr {r.stderr!r}", r.returncode != 0 and want in r.stderr)
 
-for f in failures:
-    print("FAIL:", f)
-print(f"tap: {len(got)} bytes read live; {len(failures)} failures")
-sys.exit(1 if failures else 0)
+checks.finish(f"tap: {len(got)} bytes read live")
