@@ -6,9 +6,10 @@
 # Writes the set's manifest (lgmd-eval make-set), renders every stimulus with
 # lgmd-stimgen into a temporary folder (FFV1 AVIs, removed afterwards unless
 # --keep DIR), and prints, for the library default (lgmd::Params{}), the
-# detector's flight parameters (fixtures/lgmd/detector-flight.yaml), the
 # paper's plain spike rule (fixtures/lgmd/eval/paper-spikes*.yaml), the
-# sustained_rise candidate and any PARAMS files given: approaches detected, led by
+# former library default (old-default.yaml), the detector's flight
+# parameters (fixtures/lgmd/detector-flight.yaml), the sustained_rise
+# candidate and any PARAMS files given: approaches detected, led by
 # the right subfield, escapes away (opposite side) and not toward the object,
 # false alarms on distractors, mean and least warning time (time to contact
 # at confirmation). Default set: validation. A few minutes on 2 cores.
@@ -43,7 +44,8 @@ for set in $sets; do
   "$bin/lgmd-eval" run --set "$work/$set.txt" --videos "$work/$set" \
     --params default=default \
     --params paper-spikes="$here/fixtures/lgmd/eval/paper-spikes.yaml" \
-    --params paper-spikes-ts20="$here/fixtures/lgmd/eval/paper-spikes-ts20.yaml" \
+    --params paper-spikes-ts60="$here/fixtures/lgmd/eval/paper-spikes-ts60.yaml" \
+    --params old-default="$here/fixtures/lgmd/eval/old-default.yaml" \
     --params detector-flight="$here/fixtures/lgmd/detector-flight.yaml" \
     --params sustained-rise="$here/fixtures/lgmd/eval/sustained-rise.yaml" \
     "${extra[@]}"

@@ -324,11 +324,11 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
   // Kbar_{f-w}: w-1 slots back from Kbar_{f-1} in the ring.
   const uint8_t w = params_.rise_window;
   const float kbar_then =
-      kbar_hist_[(kbar_head_ + kMaxSpikeHistory - (w - 1u)) % kMaxSpikeHistory];
+      kbar_hist_[(kbar_head_ + kKbarHistory - (w - 1u)) % kKbarHistory];
   const bool rises = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_then &&
                      kbar_then >= params_.rise_floor * n_cell;
   const float kbar_before =
-      kbar_hist_[(kbar_head_ + kMaxSpikeHistory - (2u * w - 1u)) % kMaxSpikeHistory];
+      kbar_hist_[(kbar_head_ + kKbarHistory - (2u * w - 1u)) % kKbarHistory];
   const bool accelerates = (kbar - kbar_then) >= params_.accel_ratio * (kbar_then - kbar_before);
   const bool sustained = kbar > 0.0f && kbar >= params_.rise_ratio * kbar_then &&
                          kbar_then >= params_.rise_ratio * kbar_before &&
@@ -338,8 +338,9 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
     case Selectivity::rising_potential: res.rising = rises; break;
     case Selectivity::rising_accelerating: res.rising = rises && accelerates; break;
     case Selectivity::sustained_rise: res.rising = sustained; break;
+    case Selectivity::peak_rise: res.rising = peaks_rise(kbar, n_cell); break;
   }
-  kbar_head_ = static_cast<uint8_t>((kbar_head_ + 1u) % kMaxSpikeHistory);
+  kbar_head_ = static_cast<uint8_t>((kbar_head_ + 1u) % kKbarHistory);
   kbar_hist_[kbar_head_] = kbar;
   res.spike = kappa >= params_.t_s && !res.ffi_active && res.rising;
   if (res.spike) {
@@ -351,6 +352,22 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
   res.command = res.collision ? choose_escape(params_.escape_policy, res.u, res.d, res.l, res.r)
                               : EscapeCommand::none;
   return res;
+}
+
+bool Core::peaks_rise(float kbar, float n_cell) const {
+  // P0 over Kbar_f .. Kbar_{f-w+1}, P1 over Kbar_{f-w} .. Kbar_{f-2w+1},
+  // P2 over Kbar_{f-2w} .. Kbar_{f-3w+1}; ring slot k back from the head is Kbar_{f-1-k}.
+  const unsigned w = params_.rise_window;
+  float peak[3] = {kbar, 0.0f, 0.0f};
+  for (unsigned k = 0; k + 1u < 3u * w; ++k) {
+    const float v = kbar_hist_[(kbar_head_ + kKbarHistory - k) % kKbarHistory];
+    float& p = peak[(k + 1u) / w];
+    if (v > p) p = v;
+  }
+  if (!(peak[0] > 0.0f) || peak[0] < params_.rise_ratio * peak[1] || peak[1] < params_.rise_ratio * peak[2] ||
+      peak[2] < params_.rise_floor * n_cell)
+    return false;
+  return params_.accel_ratio == 0.0f || peak[0] * peak[2] >= params_.accel_ratio * peak[1] * peak[1];
 }
 
 }  // namespace lgmd::detail

@@ -87,10 +87,19 @@ TEST(LgmdModel, UniformBrightnessStepIsHeldOffByFfi) {
 }
 
 // A square that grows every frame spikes; with n_sp = 4 the collision comes
-// on the 4th spiking frame, and the command flees from the object.
+// on the 4th spiking frame, and the command flees from the object. The
+// frames were made for the frame-to-frame rising_potential rule (the former
+// default), which is set here: the square grows linearly (no looming law)
+// for 13 frames, less than the default peak_rise rule's three 5-frame
+// windows need (LoomingSquareCollidesAfterNspSpikesByDefault tests the
+// default).
 TEST(LgmdModel, GrowingSquareCollidesAfterNspSpikes) {
   Params p;
   p.t_s = 20.0f;
+  p.selectivity = lgmd::Selectivity::rising_potential;
+  p.rise_window = 1;
+  p.rise_smoothing = 0.5f;
+  p.rise_floor = 0.0f;
   Model m;
   ASSERT_TRUE(m.configure(p, 99, 72));
   int first_spike = -1, first_collision = -1;
@@ -113,11 +122,57 @@ TEST(LgmdModel, GrowingSquareCollidesAfterNspSpikes) {
   EXPECT_EQ(cmd, lgmd::EscapeCommand::right);
 }
 
+// The default calibration (peak_rise): a square looming at constant speed
+// (side ~ 1/(time to contact), contact at frame 44) spikes, collides on its
+// n_sp-th consecutive spike with its own (Left) subfield leading, and the
+// command flees from it; while it is still small and far it does not spike.
+TEST(LgmdModel, LoomingSquareCollidesAfterNspSpikesByDefault) {
+  const Params p;
+  ASSERT_EQ(p.selectivity, lgmd::Selectivity::peak_rise);
+  Model m;
+  ASSERT_TRUE(m.configure(p, 99, 72));
+  std::vector<bool> spikes;
+  int first_collision = -1;
+  lgmd::EscapeCommand cmd = lgmd::EscapeCommand::none;
+  for (int f = 0; f < 42 && first_collision < 0; ++f) {
+    const int side = int(3.0 / (1.0 - f / 44.0) + 0.5);
+    const FrameResult& r = m.process(square(99, 72, 22, 36, side).data(), 99);
+    spikes.push_back(r.spike);
+    if (r.collision) {
+      first_collision = f;
+      cmd = r.command;
+      EXPECT_GT(r.l, r.u);
+      EXPECT_GT(r.l, r.d);
+      EXPECT_GT(r.l, r.r);
+    }
+  }
+  ASSERT_GE(first_collision, 15);  // three 5-frame windows of history first
+  // The collision is the n_sp-th spike in a row: frames c-3..c spiked, c-4 did not.
+  for (int k = 0; k < p.n_sp; ++k) EXPECT_TRUE(spikes[size_t(first_collision - k)]) << k;
+  EXPECT_FALSE(spikes[size_t(first_collision - p.n_sp)]);
+  EXPECT_EQ(cmd, lgmd::EscapeCommand::right);
+}
+
+// peak_rise: a square sliding in from the left edge at constant speed and
+// size (its potential steps up as it enters, then stays flat) never
+// collides; the plain model (selectivity off) collides on the same frames.
+TEST(LgmdModel, PeakRiseRejectsASquareSlidingIn) {
+  for (auto sel : {lgmd::Selectivity::peak_rise, lgmd::Selectivity::off}) {
+    Params p;
+    p.selectivity = sel;
+    Model m;
+    ASSERT_TRUE(m.configure(p, 99, 72));
+    bool collided = false;
+    for (int f = 0; f < 40; ++f) collided |= m.process(square(99, 72, -10 + 2 * f, 36, 20).data(), 99).collision;
+    EXPECT_EQ(collided, sel == lgmd::Selectivity::off) << lgmd::to_string(sel);
+  }
+}
+
 // The selectivity rule: a square that shrinks (recedes) never passes it; with
 // the rule off the same frames collide.
 TEST(LgmdModel, SelectivityRejectsShrinking) {
   for (auto sel : {lgmd::Selectivity::rising_potential, lgmd::Selectivity::sustained_rise,
-                   lgmd::Selectivity::off}) {
+                   lgmd::Selectivity::peak_rise, lgmd::Selectivity::off}) {
     Params p;
     p.t_s = 20.0f;
     p.selectivity = sel;

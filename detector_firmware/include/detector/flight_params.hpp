@@ -1,14 +1,15 @@
 #pragma once
-// The C-LGMD parameters the detector board flies with (compiled in: no
-// message carries parameters to the board).
+// The C-LGMD parameters the detector board flies with (compiled in; a set
+// can be sent over the link, docs/protocols.md "LgmdParamSet").
 //
-// They depart from lgmd::Params{} (calibrated on video stimuli, docs/lgmd.md)
-// in the selectivity rule and T_s only, because the video calibration cannot
-// fly. Its rule, Kbar_f >= 1.2 Kbar_{f-1} for n_sp = 4 frames, is a
-// time-to-contact threshold: an object approaching at constant speed excites
-// K ~ 1/tau^3, so the frame-to-frame ratio is about 1 + 3/(fps tau), and 1.2
-// at 30 fps needs tau < 0.5 s (camera to object). In the rig's hovering and
-// arena flights that confirmed every collision after contact, or never.
+// They depart from lgmd::Params{} (the peak_rise rule, calibrated on the
+// generated video stimuli, docs/lgmd.md) in the selectivity rule and T_s,
+// because in the rig's whole-system trials the video default does not fly:
+// with it in this firmware 5 of the 12 arena trials of trial.arena_margin
+// collided without a single escape (cruising at 0.5 m/s, the vehicle's own
+// motion over the textured arena gives a large, noisy K on which the
+// obstacle's window peaks do not rise 1.2x three windows running) and the
+// hovering sweep lost trials too (docs/lgmd.md, "Evaluation").
 //
 // Flight rule (docs/detector.md, "Departures and limits"): rising_accelerating
 // over 4-frame windows, Kbar_f >= 1.2 Kbar_{f-4} and the rise not smaller
@@ -18,10 +19,10 @@
 // Measured on recorded flights (scripts/lgmd-lead-time.sh; the figures are in
 // docs/detector.md): collisions confirmed before contact in the hovering test
 // and the arena flights, no confirmation on dr, lr, dth or grating, da/la at
-// frame 24. What it gives
-// up: big objects (0.4 of the view) sliding in from an edge can confirm
-// (8 of the 16 translating distractors of tests/lgmd/test_distractors.cpp,
-// which tests the video defaults).
+// frame 24. What it gives up: big objects (0.4 of the view) sliding in from
+// an edge can confirm (8 of the 16 translating distractors of
+// tests/lgmd/test_distractors.cpp, which tests the library default), and on
+// the evaluation's training set 10 of 34 distractors confirm.
 #include "lgmd/params.hpp"
 
 namespace detector {

@@ -112,10 +112,12 @@ class Core {
   uint8_t newest_ = 0;  // index into st_.lum of L_{f-1}
   const char* error_ = "not configured";
   FrameResult result_{};
-  // Kbar of the last kMaxSpikeHistory frames (ring; kbar_hist_[kbar_head_] is
-  // Kbar_{f-1}); frames before the first count as 0. Holds Kbar_{f-2w} for
+  // The peak_rise rule on this frame's Kbar and the ring (params.hpp).
+  bool peaks_rise(float kbar, float n_cell) const;
+  // Kbar of the last kKbarHistory frames (ring; kbar_hist_[kbar_head_] is
+  // Kbar_{f-1}); frames before the first count as 0. Holds Kbar_{f-3w+1} for
   // rise_window w <= kMaxRiseWindow.
-  float kbar_hist_[kMaxSpikeHistory] = {};
+  float kbar_hist_[kKbarHistory] = {};
   uint8_t kbar_head_ = 0;
   uint32_t frame_count_ = 0;
   uint32_t faults_ = 0;  // process() calls refused (not configured, null input)

@@ -64,8 +64,20 @@ enum class Selectivity : uint8_t {
   // running. Unlike rising_accelerating it compares no differences of
   // differences, which the sub-pixel saw-tooth of small objects breaks.
   sustained_rise = 3,
+  // sustained_rise on window peaks: with P0, P1, P2 the largest Kbar of the
+  // current, previous and third w-frame window (w = rise_window),
+  // P0 >= rise_ratio * P1, P1 >= rise_ratio * P2, P2 >= rise_floor * n_cell,
+  // and, unless accel_ratio is 0, P0 * P2 >= accel_ratio * P1^2 (the window
+  // ratio does not shrink by more than accel_ratio). A window's peak follows
+  // the envelope of K, so the frame-to-frame saw-tooth of a small object's
+  // K (its edges move less than a pixel a frame at 99x72, and a rendered
+  // camera adds +-30 %) does not break the rise; an object sliding in from an
+  // edge plateaus (its window peaks stop rising) or rises ever more slowly
+  // (the ratio test), while a looming one's ratio grows. docs/lgmd.md derives
+  // the time to contact it guarantees.
+  peak_rise = 4,
 };
-inline constexpr uint8_t kSelectivityCount = 4;
+inline constexpr uint8_t kSelectivityCount = 5;
 
 constexpr const char* to_string(Normalisation n) {
   return n == Normalisation::tanh_reading ? "tanh_reading" : "sigmoid_classic";
@@ -77,7 +89,8 @@ constexpr const char* to_string(Selectivity s) {
   return s == Selectivity::off                   ? "off"
          : s == Selectivity::rising_potential    ? "rising_potential"
          : s == Selectivity::rising_accelerating ? "rising_accelerating"
-                                                 : "sustained_rise";
+         : s == Selectivity::sustained_rise      ? "sustained_rise"
+                                                 : "peak_rise";
 }
 
 struct Params {
@@ -112,30 +125,33 @@ struct Params {
 
   // -- Spikes and collision (seed eq. 15-16) -----------------------------------
   // T_s: spike threshold on kappa.  [kappa units, 0-255 scale], 0..255.
-  // Calibrated (docs/lgmd.md) for small off-centre approaching objects.
-  float t_s = 60.0f;
+  // Calibrated with the selectivity rule on the training set (docs/lgmd.md).
+  float t_s = 15.0f;
   // n_sp: a collision needs this many consecutive spiking frames.  [frames], 1..32.
   // Source: Colias board code.
   uint8_t n_sp = 4;
 
   // -- Selectivity (docs/lgmd_model.md "Known limits"; docs/lgmd.md) ----------
-  Selectivity selectivity = Selectivity::rising_potential;
+  Selectivity selectivity = Selectivity::peak_rise;
   // rise_ratio: a frame spikes only if Kbar_f >= rise_ratio * Kbar_{f-w}
   // (sustained_rise: over each of the two last windows).  [-], 1..10.
   float rise_ratio = 1.2f;
-  // rise_smoothing: weight of the newest K_f0 in Kbar (1: no smoothing).  [-], 0.05..1.
-  float rise_smoothing = 0.5f;
+  // rise_smoothing: weight of the newest K_f0 in Kbar (1: no smoothing; peak_rise's
+  // window peaks already follow the envelope of K).  [-], 0.05..1.
+  float rise_smoothing = 1.0f;
   // rise_window: the rise is measured over this many frames,
-  // Kbar_f >= rise_ratio * Kbar_{f-rise_window} (1: frame to frame).  [frames], 1..16.
-  uint8_t rise_window = 1;
+  // Kbar_f >= rise_ratio * Kbar_{f-rise_window} (1: frame to frame; peak_rise:
+  // the length of each of its three windows).  [frames], 1..16.
+  uint8_t rise_window = 5;
   // rise_floor: the potential the rise starts from (Kbar_{f-w}; sustained_rise:
   // Kbar_{f-2w}) must be at least rise_floor * n_cell, so that a rise out of
   // nothing (an onset: a bar entering the view) does not count as looming;
   // 0 accepts onsets.  [luminance units per cell], 0..1000.
-  float rise_floor = 0.0f;
+  float rise_floor = 0.02f;
   // accel_ratio: rising_accelerating needs the rise of Kbar to be at least this
-  // share of the previous rise (0 turns the acceleration test off).  [-], 0..10.
-  float accel_ratio = 1.0f;
+  // share of the previous rise; peak_rise: P0 * P2 >= accel_ratio * P1^2
+  // (0 turns the acceleration test off).  [-], 0..10.
+  float accel_ratio = 0.0f;
 
   // -- Escape (seed Algorithm 1) -----------------------------------------------
   EscapePolicy escape_policy = EscapePolicy::algorithm1_least;
@@ -185,8 +201,9 @@ struct IntParamSpec {
 };
 
 inline constexpr uint8_t kMaxSpikeHistory = 32;
-// rising_accelerating looks 2 windows back into a kMaxSpikeHistory-frame history.
-inline constexpr uint8_t kMaxRiseWindow = kMaxSpikeHistory / 2;
+inline constexpr uint8_t kMaxRiseWindow = 16;
+// peak_rise looks 3 windows back: the model keeps this many frames of Kbar.
+inline constexpr uint8_t kKbarHistory = 3 * kMaxRiseWindow;
 
 inline constexpr IntParamSpec kIntParams[] = {
     {"n_sp", &Params::n_sp, 1, kMaxSpikeHistory, "frames"},
