@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
     validation|training) sets=$1 ;;
     both) sets="training validation" ;;
     --keep) keep=${2:?--keep needs a folder}; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) [ -f "$1" ] || { echo "lgmd-eval.sh: no parameter file '$1'" >&2; exit 2; }; extra+=(--params "$1") ;;
   esac
   shift
