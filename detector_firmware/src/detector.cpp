@@ -153,6 +153,7 @@ void Detector::process_frame(const hal::FrameView& frame) {
   const uint32_t compute = board_.cycles().cycles() - c0;
   stats_.last_compute_cycles = compute;
   if (compute > stats_.max_compute_cycles) stats_.max_compute_cycles = compute;
+  stats_.total_compute_cycles += compute;
   ++stats_.frames_processed;
   ++model_frames_;
 

@@ -37,6 +37,7 @@
 #include <cstdint>
 
 #include "detector/detector_params.hpp"
+#include "detector/detector_stats.hpp"
 #include "detector/luma_downsample.hpp"
 #include "detector/param_message.hpp"
 #include "detector/ov7670_setup.hpp"
@@ -46,25 +47,6 @@
 #include "protocols/detector_link.hpp"
 
 namespace detector {
-
-struct DetectorStats {
-  uint32_t frames_captured = 0;    // frames taken from the camera port
-  uint32_t frames_processed = 0;   // frames that produced a result
-  uint32_t frames_rejected = 0;    // wrong size/format from the port
-  uint32_t results_sent = 0;
-  uint32_t heartbeats_sent = 0;
-  uint32_t link_tx_dropped = 0;    // frames the TX queue could not take
-  uint32_t camera_setups = 0;      // set-up attempts
-  uint32_t camera_setup_failures = 0;
-  uint32_t stalls = 0;             // times the camera went quiet
-  CameraSetupResult last_setup{};
-  uint32_t param_sets_received = 0;   // LgmdParamSet frames decoded on RX
-  uint32_t param_sets_applied = 0;    // accepted and applied (a model reset each)
-  uint32_t param_sets_rejected = 0;   // refused: the parameters in force stayed
-  uint32_t param_acks_sent = 0;
-  uint32_t last_compute_cycles = 0;
-  uint32_t max_compute_cycles = 0;
-};
 
 enum class DetectorInit : uint8_t {
   ok = 0,

@@ -249,6 +249,13 @@ uint32_t Machine::stack_high_water_bytes() const {
   return 0;
 }
 
+bool Machine::read_memory(uint32_t address, void* out, size_t n) const {
+  // Peripheral space goes through the models' callbacks, which a debugger's
+  // read must not trigger (a read of USART_DR would clear RXNE).
+  if (address >= 0x40000000u || uint64_t{address} + n > 0x40000000u) return false;
+  return core_->read(address, out, n);
+}
+
 void Machine::advance_models() {
   systick_.advance();
   for (auto& u : usart_) u->advance();

@@ -94,6 +94,10 @@ class Machine {
   // symbols), and the stack's size.
   uint32_t stack_high_water_bytes() const;
   uint32_t stack_bytes() const { return stack_top_ - stack_bottom_; }
+  // Reads guest memory as a debugger does over SWD (no peripheral side
+  // effects: flash, SRAM and CCM only); false for an address range that is
+  // not mapped memory.
+  bool read_memory(uint32_t address, void* out, size_t n) const;
   // Times the core was started (each return to the host costs a restart).
   uint64_t core_starts() const { return core_starts_; }
 
