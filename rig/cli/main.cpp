@@ -54,8 +54,9 @@ constexpr const char* kUsage =
     "                           (default: beside lgmd-rig)\n"
     "  --firmware KIND          run/sweep: host (default) or board for both firmwares, or per\n"
     "                           firmware: fc=board,detector=host (board: the .elf in the\n"
-    "                           STM32F407 emulator; detector=board is not available yet)\n"
-    "  --board-image fc=PATH    the FC's board image (default build-arm/bin/fc-firmware.elf)\n"
+    "                           STM32F407 emulator)\n"
+    "  --board-image WHO=PATH   run: a board image, fc=PATH or detector=PATH (default\n"
+    "                           build-arm/bin/fc-firmware.elf, build-arm/bin/lgmd-detector.elf)\n"
     "  --quantum-us N           run: lockstep quantum, a multiple of the 1 ms physics step\n"
     "                           (default 2000: one FC control cycle)\n"
     "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
@@ -125,6 +126,8 @@ struct Options {
   std::optional<uint64_t> max_collisions;
   bool fc_board = false;
   std::string fc_board_image = "build-arm/bin/fc-firmware.elf";
+  bool detector_board = false;
+  std::string detector_board_image = "build-arm/bin/lgmd-detector.elf";
   unsigned jobs = 0;  // sweep: 0 is the runner's default
 };
 
@@ -132,7 +135,6 @@ using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
 
 // --firmware host|board|fc=K,detector=K
 bool parse_firmware_kinds(const std::string& text, Options& o, std::string& error) {
-  bool detector_board = false;
   auto kind = [&](const std::string& k, bool& board) {
     if (k == "host" || k == "board") {
       board = k == "board";
@@ -142,7 +144,7 @@ bool parse_firmware_kinds(const std::string& text, Options& o, std::string& erro
     return false;
   };
   if (text == "host" || text == "board") {
-    o.fc_board = detector_board = text == "board";
+    o.fc_board = o.detector_board = text == "board";
   } else {
     size_t at = 0;
     while (at <= text.size()) {
@@ -154,14 +156,9 @@ bool parse_firmware_kinds(const std::string& text, Options& o, std::string& erro
         error = "--firmware '" + text + "': expected host, board or fc=KIND,detector=KIND";
         return false;
       }
-      if (!kind(item.substr(eq + 1), who == "fc" ? o.fc_board : detector_board)) return false;
+      if (!kind(item.substr(eq + 1), who == "fc" ? o.fc_board : o.detector_board)) return false;
       at = comma + 1;
     }
-  }
-  if (detector_board) {
-    error = "--firmware '" + text + "': detector=board is not available: the board endpoint does not feed "
-            "camera frames to the detector image's DCMI yet";
-    return false;
   }
   return true;
 }
@@ -193,11 +190,14 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       if (!parse_firmware_kinds(argv[++i], o, error)) return false;
     } else if (a == "--board-image") {
       const std::string v = argv[++i];
-      if (v.rfind("fc=", 0) != 0 || v.size() == 3) {
-        error = "--board-image '" + v + "': expected fc=PATH (detector images are not available yet)";
+      if (v.rfind("fc=", 0) == 0 && v.size() > 3) {
+        o.fc_board_image = v.substr(3);
+      } else if (v.rfind("detector=", 0) == 0 && v.size() > 9) {
+        o.detector_board_image = v.substr(9);
+      } else {
+        error = "--board-image '" + v + "': expected fc=PATH or detector=PATH";
         return false;
       }
-      o.fc_board_image = v.substr(3);
     } else if (a == "--seed") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], UINT64_MAX, v)) {
@@ -388,6 +388,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.fc_executable = dir + "/fc-firmware";
   t.detector_executable = dir + "/lgmd-detector";
   if (o.fc_board) t.fc_board_image = o.fc_board_image;
+  if (o.detector_board) t.detector_board_image = o.detector_board_image;
   // A first Ctrl-C (or SIGTERM) ends the trial at the next quantum with its
   // logs flushed and a verdict that says so; a second one ends the rig.
   static volatile sig_atomic_t interrupted = 0;
@@ -432,6 +433,18 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
               report->physics_s, report->render_s, report->firmware_s, report->fc_cpu_s,
               report->detector_cpu_s, report->other_s);
+  if (o.detector_board) {
+    const auto& c = report->detector_cycles;
+    if (c.read)
+      std::printf("  detector board: C-LGMD %.0f cycles per frame on the M4 (mean of %u frames, max %u; one "
+                  "emulated cycle per instruction: a lower bound)\n",
+                  c.mean(), c.frames_processed, c.max);
+    else
+      std::printf("  detector board: C-LGMD cycles per frame not read: %s\n", c.why_not.c_str());
+    for (const auto& [counter, n] : out.counters)
+      if (counter.rfind("detector_dcmi_", 0) == 0)
+        std::printf("  %s %llu\n", counter.c_str(), static_cast<unsigned long long>(n));
+  }
   if (o.mavlink_udp_port) {
     uint64_t sent = 0, failed = 0;
     for (const auto& [counter, n] : out.counters) {
@@ -483,9 +496,9 @@ int sweep(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
     return 2;
   }
-  if (o.fc_board) {
+  if (o.fc_board || o.detector_board) {
     // The campaign runner starts each trial with the common options only.
-    std::fprintf(stderr, "lgmd-rig sweep: --firmware fc=board is for `run` only; sweeps run host builds\n");
+    std::fprintf(stderr, "lgmd-rig sweep: --firmware board is for `run` only; sweeps run host builds\n");
     return 2;
   }
   return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, common_options(o, argv0));

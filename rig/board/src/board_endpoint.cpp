@@ -73,6 +73,11 @@ void BoardEndpoint::power_down() {
   rx_.clear();
   for (auto& t : tx_) t.clear();
   pwm_.clear();
+  if (camera_) frames_unreceived_ += camera_->drop_pending();
+  const auto& dcmi = machine_->dcmi().stats();
+  dcmi_before_.frames_sent += dcmi.frames_sent;
+  dcmi_before_.frames_captured += dcmi.frames_captured;
+  dcmi_before_.frames_missed += dcmi.frames_missed;
   power_ = Power::off;
 }
 
@@ -115,10 +120,49 @@ bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, 
   return true;
 }
 
-void BoardEndpoint::deliver_frame(const ls::FrameEvent&) {
-  // The DCMI far side is not fed from the camera's shared memory here: the
-  // next quantum fails with that said, rather than the image missing frames.
-  ++frames_ignored_;
+void BoardEndpoint::deliver_frame(const ls::FrameEvent& frame) {
+  // Without a feed the frame has nowhere to go: the next quantum fails with
+  // that said, rather than the image missing frames.
+  if (!camera_) {
+    ++frames_ignored_;
+    return;
+  }
+  if (power_ != Power::on) {  // nothing samples the pixel port
+    ++frames_unreceived_;
+    return;
+  }
+  std::string error;
+  if (!camera_->take(frame, error) && camera_error_.empty()) camera_error_ = config_.name + ": " + error;
+}
+
+emulators::stm32f4::DcmiStats BoardEndpoint::dcmi_stats() const {
+  emulators::stm32f4::DcmiStats s = dcmi_before_;
+  if (power_ != Power::off) {
+    const auto& now = machine_->dcmi().stats();
+    s.frames_sent += now.frames_sent;
+    s.frames_captured += now.frames_captured;
+    s.frames_missed += now.frames_missed;
+  }
+  return s;
+}
+
+bool BoardEndpoint::feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure) {
+  // The size the image's DCMI driver armed DMA2 stream 1 for: a camera frame
+  // of another size would overrun it or leave it waiting on the chip, which
+  // is a wiring mistake of the rig, so it is named rather than emulated.
+  const size_t words = (frame.bytes.size() + 3) / 4;
+  auto& dma = machine_->dma2();
+  if (dma.stream_enabled(1) && dma.ndtr(1) != words) {
+    failure = {};
+    failure.outcome = endpoint::Outcome::io_error;
+    failure.message = config_.name + ": camera frame " + std::to_string(frame.sequence) + " (" + camera_->describe() +
+                      ", " + std::to_string(words) + " words) does not fit the transfer the image armed on DMA2 " +
+                      "stream 1 (NDTR " + std::to_string(dma.ndtr(1)) + " words): its DCMI driver expects another "
+                      "frame size";
+    return false;
+  }
+  machine_->dcmi().send_frame(std::move(frame.bytes), frame.readout_ps);
+  return true;
 }
 
 bool BoardEndpoint::failed(endpoint::QuantumResult& failure) {
@@ -192,22 +236,35 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
                                      "frames to the image's DCMI";
     return false;
   }
+  if (!camera_error_.empty()) {
+    failure = {};
+    failure.outcome = endpoint::Outcome::io_error;
+    failure.message = camera_error_;
+    return false;
+  }
   if (failed(failure)) return false;
   const uint64_t end_ps = end_us * kPsPerUs;
   // Each RX byte enters the line one frame time before its stop bit ends,
   // so that it lands in RDR at the time the link gave it; a byte whose start
   // lies before the present enters at once (late by that much, at most a
-  // frame time).
-  while (!rx_.empty()) {
-    auto start_of = [&](const RxByte& b) {
-      const uint64_t frame_ps = machine_->usart(b.usart).frame_ps();
-      return b.complete_ps > origin_ps_ + frame_ps ? b.complete_ps - frame_ps : origin_ps_;
-    };
+  // frame time). Camera frames start at their VSYNC times, in time order
+  // with the bytes (a byte first at a tie).
+  auto start_of = [&](const RxByte& b) {
+    const uint64_t frame_ps = machine_->usart(b.usart).frame_ps();
+    return b.complete_ps > origin_ps_ + frame_ps ? b.complete_ps - frame_ps : origin_ps_;
+  };
+  for (;;) {
     auto first = std::min_element(rx_.begin(), rx_.end(),
                                   [&](const RxByte& a, const RxByte& b) { return start_of(a) < start_of(b); });
-    const uint64_t start_ps = start_of(*first);
-    if (start_ps > end_ps) break;
-    if (!run_to(start_ps, failure)) return false;
+    const uint64_t byte_ps = first != rx_.end() ? start_of(*first) : UINT64_MAX;
+    const uint64_t frame_ps = camera_ && camera_->pending() ? camera_->next().start_ps : UINT64_MAX;
+    if (std::min(byte_ps, frame_ps) > end_ps) break;
+    if (frame_ps < byte_ps) {
+      if (!run_to(frame_ps, failure)) return false;
+      if (!feed_frame(camera_->pop(), failure)) return false;
+      continue;
+    }
+    if (!run_to(byte_ps, failure)) return false;
     // Bytes of one USART leave in delivery order.
     auto same = std::find_if(rx_.begin(), rx_.end(), [&](const RxByte& b) { return b.usart == first->usart; });
     namespace sr = emulators::stm32f4::usart;
@@ -286,6 +343,7 @@ bool BoardEndpoint::stop_answering(std::string& error) {
   // the rig's ESCs already hold from the last PWM events.
   fault_ps_ = origin_ps_ + machine_->now_ps();
   rx_.clear();
+  if (camera_) frames_unreceived_ += camera_->drop_pending();
   power_ = Power::stuck;
   return true;
 }

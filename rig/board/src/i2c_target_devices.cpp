@@ -27,7 +27,10 @@ bool I2cTargetDevices::address(uint8_t addr7, bool read, uint64_t t_ps) {
     const emulators::bus::TimeUs now_us = t_ps / emulators::stm32f4::kPsPerUs;
     const Reply r = slot->serve(false, now_us, nullptr, 0, nullptr, 0);
     if (r == Reply::stuck) ++stuck_replies_;
-    if (r != Reply::ack) return false;
+    // nack_data to the address alone: the device answered its address and
+    // refuses only a transaction that has no bytes yet (the OV7670 takes one
+    // register per transaction), so the address is ACKed.
+    if (r != Reply::ack && r != Reply::nack_data) return false;
     open_ = slot;
     start_us_ = now_us;
     tx_.clear();

@@ -138,6 +138,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
 
   for (const auto* exe : {&options.fc_executable, &options.detector_executable}) {
     if (exe == &options.fc_executable && !options.fc_board_image.empty()) continue;
+    if (exe == &options.detector_executable && !options.detector_board_image.empty()) continue;
     if (::access(exe->c_str(), X_OK) != 0) {
       error = "firmware '" + *exe + "' is not an executable file";
       return std::nullopt;
@@ -255,9 +256,27 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     }
     fc_run = FirmwareRun{fc->name(), fc->kind(), options.fc_board_image, *sha};
   }
-  auto det = rig::process::FirmwareProcess::launch(
-      det_bench->firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
-  if (!det) return std::nullopt;
+  std::unique_ptr<endpoint::FirmwareEndpoint> det;
+  rig::board::BoardEndpoint* det_board = nullptr;  // a board detector, for its DCMI counts and cycles
+  FirmwareRun det_run{"lgmd-detector", "host", options.detector_executable, ""};
+  if (options.detector_board_image.empty()) {
+    det = rig::process::FirmwareProcess::launch(
+        det_bench->firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
+    if (!det) return std::nullopt;
+  } else {
+    const auto sha = rig::board::sha256_hex_of_file(options.detector_board_image, error);
+    if (!sha) return std::nullopt;
+    try {
+      auto board = det_bench->board_endpoint(options.detector_board_image);
+      det_board = board.get();
+      det = std::move(board);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::nullopt;
+    }
+    det_run = FirmwareRun{det->name(), det->kind(), options.detector_board_image, *sha};
+  }
+  det_run.name = det->name();
   // Mapped by both sides now: a crash cannot leak it. A detector that will
   // reboot maps it again by name, so then it lives until the trial ends.
   if (sc.processes.detector != scenario::ProcessFaultKind::reboot) det_bench->io().unlink_shm();
@@ -272,7 +291,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   TrialOutcome& o = report.outcome;
   o.scenario = sc.name;
   o.seed = sc.seed;
-  o.firmwares = {fc_run, FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
+  o.firmwares = {fc_run, det_run};
   // lgmd.params: sent at t = 0, before the camera is even configured, so the
   // set is in force long before the vehicle leaves the floor (param_upload.hpp).
   std::optional<ParamUpload> params;
@@ -290,11 +309,34 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   record_clearance(*world, o);
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();
+  if (det_board != nullptr) {
+    // Read before shutdown, from the board's RAM as it is at the trial's end.
+    report.detector_cycles = read_compute_cycles(*det_board);
+    if (report.detector_cycles.read) {
+      FirmwareRun& run = o.firmwares[1];
+      run.has_compute_cycles = true;
+      run.frames_processed = report.detector_cycles.frames_processed;
+      run.compute_cycles_mean = report.detector_cycles.mean();
+      run.compute_cycles_max = report.detector_cycles.max;
+    }
+  }
   std::string outputs_error;
   shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error);
   shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error);
   loop.console().finish();
   count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, taps, o);
+  if (det_board != nullptr) {
+    // What reached the board's pixel port: a frame finding no capture armed
+    // is missed as the chip misses it, and one sent while the board was off
+    // or stuck never reached it.
+    const auto dcmi = det_board->dcmi_stats();
+    o.counters.push_back({"detector_dcmi_frames_sent", dcmi.frames_sent});
+    o.counters.push_back({"detector_dcmi_frames_captured", dcmi.frames_captured});
+    o.counters.push_back({"detector_dcmi_frames_missed", dcmi.frames_missed});
+    o.counters.push_back({"detector_dcmi_frames_unreceived", det_board->frames_unreceived()});
+    o.counters.push_back({"detector_sccb_transactions", det_bench->board_sccb().transactions()});
+    o.counters.push_back({"detector_sccb_mismatches", det_bench->board_sccb().mismatches()});
+  }
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;

@@ -210,6 +210,12 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
     Object fw;
     fw.add("name", string(f.name)).add("kind", string(f.kind)).add("image", string(f.image));
     if (!f.image_sha256.empty()) fw.add("sha256", string(f.image_sha256));
+    if (f.has_compute_cycles)
+      fw.add("lgmd_compute_cycles", Object()
+                                        .add("frames", unsigned_integer(f.frames_processed))
+                                        .add("mean_per_frame", number(f.compute_cycles_mean, 1))
+                                        .add("max_per_frame", unsigned_integer(f.compute_cycles_max))
+                                        .value());
     firmwares.add(fw.value());
   }
   Array reasons;

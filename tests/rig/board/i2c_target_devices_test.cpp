@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "emulators/camera/ov7670.hpp"
 #include "emulators/mpu6050/mpu6050_emulator.hpp"
 
 namespace {
@@ -119,3 +120,28 @@ TEST(I2cTargetDevices, AnswersThatDependOnTheReadLengthAreCountedAsMismatches) {
 }
 
 }  // namespace
+
+// The OV7670 takes one register per SCCB transaction and refuses a
+// transaction with no bytes (nack_data), which the address phase alone is:
+// its address must still be ACKed. The detector's set-up as SCCB does it:
+// the product id read as a pointer write, STOP, then a one-byte read.
+TEST(I2cTargetDevices, AnOv7670AnswersItsAddressAndOneRegisterPerTransaction) {
+  emulators::camera::Ov7670 sensor;
+  I2cTargetDevices bus;
+  ASSERT_TRUE(bus.attach(sensor));
+  uint64_t t = 100 * kPsPerUs;
+  ASSERT_TRUE(bus.address(0x21, false, t));
+  ASSERT_TRUE(bus.write(0x0A, t += 20 * kPsPerUs));  // PID
+  bus.stop(t += 3 * kPsPerUs);
+  ASSERT_TRUE(bus.address(0x21, true, t += 20 * kPsPerUs));
+  EXPECT_EQ(bus.read(t += 20 * kPsPerUs), 0x76);
+  bus.read_acked(false, t);
+  bus.stop(t += 3 * kPsPerUs);
+  write_register(bus, 0x21, 0x11, 0x01, 300);  // CLKRC
+  EXPECT_EQ(sensor.peek(0x11), 0x01);
+  EXPECT_EQ(sensor.stats().writes, 1u);
+  EXPECT_EQ(sensor.stats().reads, 1u);
+  EXPECT_EQ(bus.transactions(), 3u);
+  EXPECT_EQ(bus.mismatches(), 0u);
+  EXPECT_FALSE(bus.address(0x22, false, 400 * kPsPerUs));  // nobody there
+}

@@ -17,7 +17,9 @@
 // the waveform starts rounded up to the microsecond; 0 when the output is
 // not driven). The emulator has no bxCAN far side here: the Done's CAN
 // counts are 0, and a frame the image sends is never ACKed. I2C devices are
-// attached with attach_i2c() (see I2cTargetDevices).
+// attached with attach_i2c() (see I2cTargetDevices). Camera frames reach the
+// DCMI through attach_camera() (dcmi_camera_feed.hpp), each sent at its VSYNC
+// time; without a feed a delivered frame ends the trial.
 //
 // Process faults act as on a real board (docs/board_endpoint.md): crash is a
 // loss of the board's power (the core stops, TIM1's outputs stop, nothing
@@ -35,6 +37,7 @@
 #include <vector>
 
 #include "emulators/stm32f4/machine.hpp"
+#include "rig/board/dcmi_camera_feed.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 
 namespace rig::board {
@@ -56,11 +59,22 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // The emulator powered now: restart() replaces it, so a reference is good
   // until then. Its times count from power_on_us().
   emulators::stm32f4::Machine& machine() { return *machine_; }
+  const emulators::stm32f4::Machine& machine() const { return *machine_; }
   endpoint::TimeUs power_on_us() const { return origin_ps_ / emulators::stm32f4::kPsPerUs; }
   // Puts `devices` on I2C bus 1..3, now and after every restart, with trial
   // times (the emulator's own times shifted by the power-on time).
   void attach_i2c(int bus, emulators::stm32f4::I2cBusDevices* devices);
   const std::string& image_path() const { return config_.image_path; }
+  const emulators::stm32f4::ElfImage& image() const { return image_; }
+  // The DCMI's far side from now on, across restarts.
+  void attach_camera(std::unique_ptr<DcmiCameraFeed> feed) { camera_ = std::move(feed); }
+  const DcmiCameraFeed* camera() const { return camera_.get(); }
+  // The DCMI's counts over every power-on so far (frames sent to it,
+  // captured, missed for want of an armed capture).
+  emulators::stm32f4::DcmiStats dcmi_stats() const;
+  // Frames delivered while the board was off or its CPU stuck, or on their
+  // way when the power went: never sent to the DCMI.
+  uint64_t frames_unreceived() const { return frames_unreceived_; }
 
   // FirmwareEndpoint
   const std::string& name() const override { return config_.name; }
@@ -141,6 +155,11 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   double cpu_s_ = 0.0;
   std::string semihost_text_;
   uint64_t frames_ignored_ = 0;
+  std::unique_ptr<DcmiCameraFeed> camera_;
+  std::string camera_error_;  // a frame that could not be fed: the next quantum fails with it
+  emulators::stm32f4::DcmiStats dcmi_before_{};  // of the earlier power-ons
+  uint64_t frames_unreceived_ = 0;
+  bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);
 };
 
 }  // namespace rig::board

@@ -9,7 +9,10 @@
 #include <string>
 
 #include "detector/board_pinout.hpp"
+#include "rig/board/board_endpoint.hpp"
+#include "rig/board/i2c_target_devices.hpp"
 #include "rig/process/firmware_process.hpp"
+#include "rig/trial/board_compute_cycles.hpp"
 #include "rig/scenario/scenario.hpp"
 #include "rig/trial/detector_peripherals.hpp"
 #include "rig/world/world.hpp"
@@ -30,6 +33,16 @@ class DetectorBench {
     return host_firmware_spec(executable, io_.shm_name(), sc_.detector_link.baud, sc_.seed, reply_timeout_ms);
   }
 
+  // The board image in the STM32F407 emulator: the OV7670 on I2C2 (SCCB)
+  // through the byte-level adapter, the camera shm's frames into its DCMI,
+  // each read out over the sensor mode's active lines (kReadoutLines of
+  // kFrameLines of the frame period: the OV7670's VGA timing, which QQVGA
+  // keeps). Throws std::runtime_error naming the image or the shm and why.
+  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
+  static constexpr uint32_t kReadoutLines = 480;
+  static constexpr uint32_t kFrameLines = 510;
+  const rig::board::I2cTargetDevices& board_sccb() const { return board_i2c_; }
+
   // The detector's host process on any camera shm: the trial's and the
   // open-loop tool's (tools/openloop) one spec.
   static rig::process::FirmwareSpec host_firmware_spec(const std::string& executable, const std::string& camera_shm,
@@ -38,6 +51,10 @@ class DetectorBench {
  private:
   const scenario::Scenario& sc_;
   DetectorPeripherals io_;
+  rig::board::I2cTargetDevices board_i2c_;
 };
+
+// The C-LGMD's compute cycles of a board detector image at the present.
+BoardComputeCycles read_compute_cycles(const rig::board::BoardEndpoint& detector);
 
 }  // namespace rig::trial

@@ -47,6 +47,13 @@ struct FirmwareRun {
   std::string kind;
   std::string image;         // board: the .elf; host: the executable
   std::string image_sha256;  // board only
+  // A board detector: the C-LGMD's compute cycles per frame on the M4, as
+  // the image counts them (DWT CYCCNT around the model's step; one emulated
+  // cycle per instruction, so a lower bound of the chip's).
+  bool has_compute_cycles = false;
+  uint32_t frames_processed = 0;
+  double compute_cycles_mean = 0;
+  uint32_t compute_cycles_max = 0;
 };
 
 // One process fault of the scenario (processes.*) and what came of it.

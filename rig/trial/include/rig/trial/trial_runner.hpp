@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "rig/scenario/scenario.hpp"
+#include "rig/trial/board_compute_cycles.hpp"
 #include "rig/trial/outcome.hpp"
 #include "rig/trial/verdict.hpp"
 
@@ -38,6 +39,9 @@ struct TrialOptions {
   // Non-empty: the FC runs this board image (.elf) in the STM32F407
   // emulator instead of its host build (rig/board).
   std::string fc_board_image;
+  // Non-empty: the detector runs this board image in the STM32F407
+  // emulator, its DCMI fed the rendered camera frames (rig/board).
+  std::string detector_board_image;
   // Lockstep quantum: both firmwares run this much simulated time between
   // two synchronisations. 2 ms is one FC control cycle (500 Hz); the cost of
   // a trial is mostly the per-quantum round trip, so longer quanta run
@@ -80,6 +84,8 @@ struct TrialReport {
   // CPU time the firmware processes themselves used (user + system, from
   // /proc); firmware_s minus the larger of them is roughly the lockstep IPC.
   double fc_cpu_s = 0, detector_cpu_s = 0;
+  // A board detector: the C-LGMD's cycles per frame read from its RAM.
+  BoardComputeCycles detector_cycles;
   // Set when verdict.json could not be written (then the folder has no
   // verdict, or the one before the plots' reason was added): the run failed.
   std::string verdict_error;
