@@ -8,9 +8,9 @@ target_link_libraries(rig_board_tests PRIVATE rig_board emulator_mpu6050 emulato
 rig_warnings(rig_board_tests)
 gtest_discover_tests(rig_board_tests PROPERTIES LABELS unit)
 
-add_executable(rig_board_image_tests board_images_test.cpp)
+add_executable(rig_board_image_tests board_images_test.cpp board_detector_camera_test.cpp)
 target_link_libraries(rig_board_image_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow
-                      emulator_ranger GTest::gtest_main)
+                      emulator_ranger emulators_camera GTest::gtest_main)
 target_compile_definitions(rig_board_image_tests PRIVATE RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
 rig_warnings(rig_board_image_tests)
 gtest_discover_tests(rig_board_image_tests PROPERTIES LABELS board)
@@ -21,3 +21,10 @@ add_test(NAME trial.board_process_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_process_faults)
 set_tests_properties(trial.board_process_faults PROPERTIES LABELS "board;trial" TIMEOUT 900)
+
+# The detector's board image in short trials: its DCMI fed the rendered
+# camera, its results to the host FC, two runs compared; then both images.
+add_test(NAME trial.board_detector
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_detector_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_detector)
+set_tests_properties(trial.board_detector PROPERTIES LABELS "board;trial" TIMEOUT 900)
