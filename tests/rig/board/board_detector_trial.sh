@@ -2,7 +2,7 @@
 # The detector's board image in whole trials (--firmware detector=board):
 # its DCMI fed the rendered camera frames, its results on USART1 to the host
 # FC. hover-push-left's first 3.6 s (the take-off, where the detector already
-# asks for escapes, which the FC reports ignoring on the ground): frames
+# asks for escapes, which the FC reports ignoring: not flying yet): frames
 # captured through DCMI, results decoded on the link, the FC's own telemetry
 # carrying the detector's potentials and its decisions on the detector's
 # escape commands; verdict.json naming the board image with its SHA-256 and
