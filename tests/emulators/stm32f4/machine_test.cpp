@@ -364,3 +364,33 @@ TEST(Stm32f4Machine, AbsentBlocksReadZeroAndCountAccesses) {
 }
 
 }  // namespace
+
+namespace {
+
+// A debugger's read: what the program stored in SRAM and CCM, and flash; no
+// peripheral register (a read there could change the model's state).
+TEST(Stm32f4Machine, ReadMemoryReadsRamAndFlashButNoPeripheral) {
+  Program p;
+  p.label("reset");
+  p.ldr_const(0, 0x20001000u);
+  p.ldr_const(1, 0xC0FFEE11u);
+  p.str(1, 0, 0);
+  p.ldr_const(0, 0x10000100u);
+  p.ldr_const(1, 0x12345678u);
+  p.str(1, 0, 4);
+  p.exit_ok();
+  Machine m;
+  ASSERT_EQ(run(m, p), RunState::exited) << m.error();
+  uint32_t v = 0;
+  ASSERT_TRUE(m.read_memory(0x20001000u, &v, 4));
+  EXPECT_EQ(v, 0xC0FFEE11u);
+  ASSERT_TRUE(m.read_memory(0x10000104u, &v, 4));
+  EXPECT_EQ(v, 0x12345678u);
+  ASSERT_TRUE(m.read_memory(0x08000000u, &v, 4));  // the vector table's initial SP
+  EXPECT_NE(v, 0u);
+  EXPECT_FALSE(m.read_memory(0x40011000u, &v, 4));  // USART1
+  EXPECT_FALSE(m.read_memory(0x3FFFFFFEu, &v, 4));  // runs into peripheral space
+  EXPECT_FALSE(m.read_memory(0x30000000u, &v, 4));  // nothing mapped
+}
+
+}  // namespace
