@@ -232,8 +232,8 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
   if (frames_ignored_ > 0) {
     failure = {};
     failure.outcome = endpoint::Outcome::io_error;
-    failure.message = config_.name + ": a camera frame was delivered, but a board endpoint does not feed "
-                                     "frames to the image's DCMI";
+    failure.message = config_.name + ": a camera frame was delivered, but no camera feed is attached to the "
+                                     "image's DCMI (attach_camera)";
     return false;
   }
   if (!camera_error_.empty()) {
