@@ -95,6 +95,8 @@ ParseResult parse_command_line(const std::vector<std::string_view>& args) {
       (i2c ? c.i2c_can : c.spi_can)[unit - 1] = bus;
     } else if (arg.substr(0, 7) == "--gpio=") {
       if (!parse_can_ref(value, c.gpio_can)) return fail(arg, "value must be can1 or can2");
+    } else if (arg.substr(0, 6) == "--pwm=") {
+      if (!parse_can_ref(value, c.pwm_can)) return fail(arg, "value must be can1 or can2");
     } else if (arg.substr(0, 9) == "--i2c-hz=") {
       if (!parse_uint<uint32_t>(value, c.i2c_hz) || c.i2c_hz < 1000 || c.i2c_hz > 5000000)
         return fail(arg, "I2C clock must be 1000..5000000 Hz");
@@ -141,6 +143,10 @@ ParseResult parse_command_line(const std::vector<std::string_view>& args) {
   }
   if (c.start_us != 0 && c.lockstep_fd < 0)
     return fail("--start-us=" + std::to_string(c.start_us), "a start time needs --lockstep-fd (free-running time is the wall clock's)");
+  if (c.pwm_can != 0 && c.can[c.pwm_can - 1].kind == CanConfig::Kind::none)
+    return fail("--pwm=can" + std::to_string(c.pwm_can), "that CAN bus is not configured");
+  if (c.pwm_can != 0 && c.lockstep_fd >= 0)
+    return fail("--pwm=can" + std::to_string(c.pwm_can), "free-running only (in lockstep PWM changes travel in Done)");
   if (c.gpio_can != 0 && c.can[c.gpio_can - 1].kind == CanConfig::Kind::none)
     return fail("--gpio=can" + std::to_string(c.gpio_can), "that CAN bus is not configured");
   r.ok = true;

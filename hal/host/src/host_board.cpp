@@ -99,6 +99,8 @@ std::unique_ptr<HostBoard> HostBoard::create(const HostConfig& config, std::stri
   b->gpio_ = std::make_unique<HostGpio>(clock, config.gpio_can != 0 ? master_for(config.gpio_can) : nullptr);
   clock.add_participant(*b->gpio_);
   b->pwm_ = std::make_unique<HostPwm>(clock);
+  if (config.pwm_can != 0)
+    b->pwm_->send_changes_on(b->cans_[config.pwm_can - 1].get(), static_cast<uint8_t>(config.node_id));
   clock.add_participant(*b->pwm_);
 
   if (!config.camera_shm.empty()) {

@@ -15,6 +15,8 @@ HostClock::HostClock(int lockstep_fd, double speed, uint16_t node_id, ChannelRin
     : fd_(lockstep_fd), channel_(lockstep_fd, rings, false), speed_(speed), node_id_(node_id), wall_start_ns_(wall_now_ns()),
       now_us_(start_us), end_us_(start_us), packet_(ls::kMaxPacketBytes) {}
 
+bool HostClock::running() const { return running_ && (lockstep() || !stop_requested()); }
+
 TimeUs HostClock::now_us() const {
   if (lockstep()) return now_us_;
   const double wall_us = static_cast<double>(wall_now_ns() - wall_start_ns_) / 1000.0;
@@ -24,7 +26,7 @@ TimeUs HostClock::now_us() const {
 void HostClock::sleep_until_us(TimeUs t_us) {
   if (!lockstep()) {
     for (QuantumParticipant* p : participants_) p->on_flush(now_us(), nullptr);
-    if (running_ && t_us > now_us()) {
+    if (running() && t_us > now_us()) {
       const double wall_ns = static_cast<double>(t_us) * 1000.0 / speed_;
       wall_sleep_until_ns(wall_start_ns_ + static_cast<uint64_t>(wall_ns));
     }

@@ -31,7 +31,8 @@ class HostClock final : public hal::Clock {
   // free-running mode the wall clock has moved by itself).
   void advance_us(TimeUs d_us);
   bool lockstep() const { return fd_ >= 0; }
-  bool running() const { return running_; }
+  // Free-running: also false once SIGTERM/SIGINT asked it to stop (wall_clock.hpp).
+  bool running() const;
   // Sends BusTime{now} ahead of a sensor-bus request (lockstep only).
   void stamp_bus_request();
   // Takes a BusReply the rig sent for the request in flight, if one is

@@ -5,6 +5,11 @@
 #include <vector>
 
 #include "hal/host/host_board.hpp"
+#include "wall_clock.hpp"
+
+namespace {
+void on_stop_signal(int) { hal::host::request_stop(); }
+}  // namespace
 
 int main(int argc, char** argv) {
   // A closed PTY or socket must show up as an error return, not kill us.
@@ -15,6 +20,15 @@ int main(int argc, char** argv) {
   if (!parsed.ok) {
     std::fprintf(stderr, "%s: %s\n", name, parsed.error.c_str());
     return 2;
+  }
+  if (parsed.config.lockstep_fd < 0) {
+    // Free-running: a stop signal ends the firmware's loop (running() false)
+    // so that it returns and exits with its status, as after Shutdown.
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGINT, &sa, nullptr);
   }
   std::string error;
   auto board = hal::host::HostBoard::create(parsed.config, error);

@@ -3,11 +3,14 @@
 #include "hal/host/host_config.hpp"
 
 #include <sys/mman.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "hal/host/can_link.hpp"
 #include "hal/host/host_board.hpp"
+#include "protocols/motor_output.hpp"
 
 using hal::host::CanConfig;
 using hal::host::parse_command_line;
@@ -79,6 +82,8 @@ TEST(HostCommandLine, BadArgumentsAreNamed) {
       {"--lockstep-fd=", "descriptor"},
       {"--rings-fd=x", "descriptor"},
       {"--camera-shm=/a/b", "'/'"},
+      {"--pwm=can3", "can1 or can2"},
+      {"--pwm=can1", "not configured"},
       {"--frobnicate", "unknown"},
       {"usart1=/dev/null", "unknown"},
   };
@@ -129,4 +134,47 @@ TEST(HostCommandLine, RingsThatAreNotARingAreaAreNamed) {
   EXPECT_NE(error.find("--rings-fd=" + std::to_string(fd)), std::string::npos) << error;
   EXPECT_NE(error.find("ring area"), std::string::npos) << error;
   close(fd);
+}
+
+TEST(HostCommandLine, PwmOnCanIsFreeRunningOnly) {
+  const auto free = parse_command_line({"--can1=fd:11", "--pwm=can1"});
+  ASSERT_TRUE(free.ok) << free.error;
+  EXPECT_EQ(free.config.pwm_can, 1);
+  const auto r = parse_command_line({"--can1=fd:11", "--pwm=can1", "--lockstep-fd=10"});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("--pwm=can1"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("free-running only"), std::string::npos) << r.error;
+}
+
+TEST(HostCommandLine, FreeRunningPwmChangesGoOutAsMotorOutputFrames) {
+  int pair[2];
+  ASSERT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, pair), 0);
+  const auto r = parse_command_line({"--can1=fd:" + std::to_string(pair[1]), "--pwm=can1", "--node-id=1"});
+  ASSERT_TRUE(r.ok) << r.error;
+  std::string error;
+  auto board = hal::host::HostBoard::create(r.config, error);
+  ASSERT_NE(board, nullptr) << error;
+  auto rig = hal::host::open_fd_can(pair[0], error, true, nullptr, true);
+  ASSERT_NE(rig, nullptr) << error;
+  hal::PwmOut& pwm = *board->pwm();
+  ASSERT_EQ(pwm.configure(400), hal::Status::ok);
+  pwm.set_pulse_us(2, 1500);
+  pwm.set_pulse_us(2, 1500);  // unchanged: no frame
+  pwm.set_pulse_us(0, 1100);
+  std::vector<protocols::MotorOutput> got;
+  hal::host::BusPacket p;
+  while (rig->receive_packet(p, 200) == hal::host::LinkRecv::frame)
+    for (size_t i = 0; i < p.count; ++i) {
+      protocols::MotorOutput m;
+      ASSERT_TRUE(protocols::parse_motor_output(p.frames[i], m));
+      got.push_back(m);
+    }
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].node, 1);
+  EXPECT_EQ(got[0].channel, 2);
+  EXPECT_EQ(got[0].pulse_us, 1500);
+  EXPECT_EQ(got[1].channel, 0);
+  EXPECT_EQ(got[1].pulse_us, 1100);
+  board.reset();
+  close(pair[1]);
 }

@@ -29,6 +29,10 @@ struct HostConfig {
   std::array<uint8_t, 3> i2c_can{};   // I2Cn -> CAN bus number (1..2), 0 = not wired
   std::array<uint8_t, 3> spi_can{};
   uint8_t gpio_can = 0;
+  // Free-running only: every PWM pulse change is sent as a motor-output
+  // frame (protocols/motor_output.hpp) on this CAN bus (1..2); 0: not sent
+  // (in lockstep the changes travel in Done).
+  uint8_t pwm_can = 0;
   uint32_t i2c_hz = 400000;
   uint32_t spi_hz = 8000000;
   uint32_t bus_timeout_ms = 2000;

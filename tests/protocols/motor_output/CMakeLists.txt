@@ -1,0 +1,1 @@
+protocols_test(motor_output_test)
