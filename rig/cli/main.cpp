@@ -66,6 +66,14 @@ constexpr const char* kUsage =
     "  --tap LINK=PATH          run: a read-only PTY at PATH (a symlink) with a copy of the\n"
     "                           bytes LINK delivers (detector_fc: what the FC receives); a\n"
     "                           reader that stops never stalls the trial (drops counted)\n"
+    "  --realtime               run: a wall-clock trial: the world steps at wall-clock pace,\n"
+    "                           both firmwares run free on their own clocks; not\n"
+    "                           deterministic (docs/realtime.md)\n"
+    "  --max-behind-ms MS       run --realtime: a world step starting more than MS after its\n"
+    "                           time on the wall clock fails the trial as fallen behind\n"
+    "                           (default 100)\n"
+    "  --realtime-step-load-us US  run --realtime: burn US of wall time in every world step\n"
+    "                           (a slowed world, for checking the bound; default 0)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -126,6 +134,9 @@ struct Options {
   bool fc_board = false;
   std::string fc_board_image = "build-arm/bin/fc-firmware.elf";
   unsigned jobs = 0;  // sweep: 0 is the runner's default
+  bool realtime = false;
+  std::optional<uint32_t> max_behind_ms;
+  std::optional<uint32_t> realtime_step_load_us;
 };
 
 using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
@@ -178,7 +189,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--firmware-dir" || a == "--quantum-us" || a == "--seeds" ||
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
-                             a == "--mavlink-udp" || a == "--tap" || a == "-j";
+                             a == "--mavlink-udp" || a == "--tap" || a == "-j" ||
+                             a == "--max-behind-ms" || a == "--realtime-step-load-us";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -254,6 +266,16 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.jobs = static_cast<unsigned>(v);
+    } else if (a == "--realtime") {
+      o.realtime = true;
+    } else if (a == "--max-behind-ms" || a == "--realtime-step-load-us") {
+      uint64_t v = 0;
+      const bool bound = a == "--max-behind-ms";
+      if (!parse_u64(argv[++i], bound ? 60000 : 1000000, v) || (bound && v == 0)) {
+        error = a + " '" + argv[i] + "': expected " + (bound ? "milliseconds in 1..60000" : "microseconds in 0..1000000");
+        return false;
+      }
+      (bound ? o.max_behind_ms : o.realtime_step_load_us) = static_cast<uint32_t>(v);
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || v < 1000 || v % 1000 != 0) {
@@ -396,6 +418,9 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   rig::process::set_interrupt_sink(&interrupted);
   t.interrupt = &interrupted;
   t.taps = o.taps;
+  t.realtime = o.realtime;
+  if (o.max_behind_ms) t.max_behind_ms = *o.max_behind_ms;
+  if (o.realtime_step_load_us) t.realtime_step_load_us = *o.realtime_step_load_us;
   // Before the first quantum, for whoever points a monitor or a ground station at it.
   t.announce = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
@@ -432,6 +457,12 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
               out.sim_time_s, out.wall_time_s, out.wall_time_s > 0 ? out.sim_time_s / out.wall_time_s : 0.0,
               report->physics_s, report->render_s, report->firmware_s, report->fc_cpu_s,
               report->detector_cpu_s, report->other_s);
+  if (out.realtime.on)
+    std::printf("  realtime (not deterministic): %llu world steps, %llu late by more than a step, worst %.3f ms "
+                "late, bound %.0f ms\n",
+                static_cast<unsigned long long>(out.realtime.steps), static_cast<unsigned long long>(out.realtime.late_steps),
+                static_cast<double>(out.realtime.worst_late_us) * 1e-3,
+                static_cast<double>(out.realtime.max_behind_us) * 1e-3);
   if (o.mavlink_udp_port) {
     uint64_t sent = 0, failed = 0;
     for (const auto& [counter, n] : out.counters) {
@@ -455,6 +486,10 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
 int run(const Options& o, const char* argv0) {
   if (o.args.size() > 1) {
     std::fprintf(stderr, "lgmd-rig run: one scenario at a time (sweep runs several)\n");
+    return 2;
+  }
+  if (!o.realtime && (o.max_behind_ms || o.realtime_step_load_us)) {
+    std::fprintf(stderr, "lgmd-rig run: --max-behind-ms and --realtime-step-load-us need --realtime\n");
     return 2;
   }
   return run_one(o, argv0, o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0], o.seed, o.out_dir);
@@ -481,6 +516,11 @@ int sweep(const Options& o, const char* argv0) {
   if (o.mavlink_udp_port || !o.taps.empty()) {
     // Trials at once would interleave their vehicles on one port or tap.
     std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
+    return 2;
+  }
+  if (o.realtime || o.max_behind_ms || o.realtime_step_load_us) {
+    // Trials at once would share the cores a wall-clock trial must keep up on.
+    std::fprintf(stderr, "lgmd-rig sweep: --realtime is for `run` only\n");
     return 2;
   }
   if (o.fc_board) {

@@ -6,7 +6,8 @@ add_library(rig_process STATIC
   src/spawn.cpp
   src/camera_writer.cpp
   src/process_cpu.cpp
-  src/firmware_process.cpp)
+  src/firmware_process.cpp
+  src/free_running_process.cpp)
 target_include_directories(rig_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rig_process PUBLIC protocols rig_lockstep rig_endpoint hal_host_port PRIVATE util rt)

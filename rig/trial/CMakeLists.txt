@@ -17,6 +17,7 @@ add_library(rig_trial STATIC
   src/trial_outputs.cpp
   src/observers.cpp
   src/quantum_loop.cpp
+  src/realtime_loop.cpp
   src/link_faults.cpp
   src/radio_air_path.cpp
   src/sensor_fault_injector.cpp

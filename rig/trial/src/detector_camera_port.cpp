@@ -34,13 +34,14 @@ DetectorCameraPort::DetectorCameraPort(emulators::camera::FrameSource& source,
   server_.i2c_bus(protocols::SensorBusId::i2c2).attach(sensor_);
 }
 
-emulators::camera::InjectOutcome DetectorCameraPort::deliver_next(rig::endpoint::FirmwareEndpoint& detector,
+emulators::camera::InjectOutcome DetectorCameraPort::deliver_next(rig::endpoint::FirmwareEndpoint* detector,
                                                                   emulators::camera::SensorMode& mode,
                                                                   int64_t vsync_offset_us) {
   const auto vsync_us = static_cast<uint64_t>(static_cast<int64_t>(injector_.next_due_us()) + vsync_offset_us);
   const emulators::camera::InjectOutcome got = injector_.render(pixels_, mode);
   if (got != emulators::camera::InjectOutcome::frame) return got;
-  detector.deliver_frame(shm_->write(pixels_.data(), pixels_.size(), vsync_us));
+  const auto event = shm_->write(pixels_.data(), pixels_.size(), vsync_us);  // also published as latest
+  if (detector != nullptr) detector->deliver_frame(event);
   ++frames_;
   return got;
 }

@@ -68,7 +68,7 @@ uint64_t DetectorPeripherals::next_frame_us() const {
 }
 
 bool DetectorPeripherals::deliver_frame(const world::TrueState& state,
-                                        rig::endpoint::FirmwareEndpoint& detector) {
+                                        rig::endpoint::FirmwareEndpoint* detector) {
   const int64_t offset_us = vsync_offset_us();
   const uint64_t vsync_us = next_frame_us();
   renderer_.render_into(rig::render::Pose{state.position_m, state.attitude}, image_);

@@ -11,16 +11,19 @@
 #include "rig/links/link.hpp"
 #include "rig/lockstep/quantum_clock.hpp"
 #include "rig/process/firmware_process.hpp"
+#include "rig/process/free_running_process.hpp"
 #include "rig/telemetry_out/mavlink_stream.hpp"
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/fc_bench.hpp"
 #include "rig/trial/link_faults.hpp"
 #include "rig/trial/link_tap.hpp"
+#include "rig/trial/mission_console.hpp"
 #include "rig/trial/motor_harness.hpp"
 #include "rig/trial/param_upload.hpp"
 #include "rig/trial/plots.hpp"
 #include "rig/trial/process_fault_injector.hpp"
 #include "rig/trial/quantum_loop.hpp"
+#include "rig/trial/realtime_loop.hpp"
 #include "rig/trial/radio_air_path.hpp"
 #include "rig/trial/trial_outputs.hpp"
 #include "rig/trial/world_from_scenario.hpp"
@@ -41,24 +44,25 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // of latency to the line (2 ms by default, deterministic), on top of the
 // scenario's. Without it every byte would be "late" and delivered at the
 // start of the next quantum instead.
-links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t quantum_us) {
+links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t quantum_us, bool realtime) {
   links::LinkConfig lc;
   lc.name = "detector_fc";
   lc.end_a = "detector";
   lc.end_b = "fc";
   lc.line.baud = sc.detector_link.baud;
   lc.line.latency_ns = static_cast<links::TimeNs>(std::llround(sc.detector_link.latency_s * 1e9)) +
-                       links::ns_from_us(quantum_us);
+                       (realtime ? 0 : links::ns_from_us(quantum_us));  // realtime: no quanta
   lc.a_to_b = faults_from(sc.detector_link.faults);
   lc.seed = sc.seed * 31 + 7;
   return lc;
 }
 
 // Both firmwares asked to end; what they said goes to their .stderr files.
-void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutcome& o, TrialOutputs& out,
-               std::string& outputs_error) {
+template <class Endpoint, class Shutdown>
+void shut_down(Endpoint& fw, bool failed, bool gone, TrialOutcome& o, TrialOutputs& out, std::string& outputs_error,
+               Shutdown do_shutdown) {
   if (!failed && !gone) {
-    const auto last = fw.shutdown();
+    const auto last = do_shutdown(fw);
     if ((last.outcome != endpoint::Outcome::exited || last.exit_status != 0) && o.firmware_failure.empty())
       o.firmware_failure = fw.name() + " did not end cleanly at shutdown: " + last.message;
   }
@@ -66,11 +70,11 @@ void shut_down(endpoint::FirmwareEndpoint& fw, bool failed, bool gone, TrialOutc
   if (!out.write_stderr(fw.name(), fw.stderr_text(), error)) outputs_error += (outputs_error.empty() ? "" : "; ") + error;
 }
 
-void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links::Link& link,
+void count(const DetectorTap& detector_tap, FcBench& fc, DetectorBench& det, const links::Link& link,
            const RadioAirPath& radio, const ProcessFaultInjector& processes, const scenario::Scenario& sc,
            const telemetry_out::MavlinkStream* mavlink, const std::vector<std::unique_ptr<LinkTap>>& taps,
            TrialOutcome& o) {
-  const auto link_stats = loop.detector_tap().stats();
+  const auto link_stats = detector_tap.stats();
   const auto& lcnt = link.counts(links::Direction::a_to_b);
   o.counters = {
       {"detector_frames_rendered", det.io().frames_delivered()},
@@ -128,6 +132,103 @@ void record_clearance(const world::World& world, TrialOutcome& o) {
   }
 }
 
+
+// The finish both loops share: the verdict judged and written after the
+// logs are flushed, then the plots.
+void finish_report(const scenario::Scenario& sc, const TrialOptions& options, TrialOutputs& outputs,
+                   const Timeline& timeline, std::string outputs_error, TrialReport& report) {
+  TrialOutcome& o = report.outcome;
+  report.verdict = judge(sc.pass, o);
+  report.out_dir = options.out_dir;
+  // The logs are flushed before the verdict is written, so a verdict never
+  // stands beside logs that a full disk cut short without saying so.
+  std::string flush_error;
+  if (!outputs.flush(flush_error)) outputs_error += (outputs_error.empty() ? "" : "; ") + flush_error;
+  if (!outputs_error.empty()) {
+    report.verdict.passed = false;
+    report.verdict.reasons.push_back("outputs: " + outputs_error);
+  }
+  if (!outputs.write_verdict(verdict_json(report.verdict, o), report.verdict_error)) return;
+  if (options.write_plots) {
+    const std::string dir = outputs.dir().string();
+    std::string plot_error;
+    if (!write_trajectory_png(sc, timeline, o, dir + "/trajectory.png", plot_error) ||
+        !write_potentials_png(sc, timeline, o, detector::flight_model_params().t_s, dir + "/potentials.png",
+                              plot_error)) {
+      report.verdict.passed = false;
+      report.verdict.reasons.push_back("plot: " + plot_error);
+      outputs.write_verdict(verdict_json(report.verdict, o), report.verdict_error);
+    }
+  }
+}
+
+// --realtime: both firmwares free-running, the world on the wall clock.
+std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const TrialOptions& options,
+                                        Clock::time_point wall0, world::World& world, MotorHarness& motors,
+                                        TrialOutputs& outputs, links::Link& link, const links::LinkConfig& lc,
+                                        FcBench& fc_bench, DetectorBench& det_bench, const RadioAirPath& radio_air,
+                                        const telemetry_out::MavlinkStream* mavlink,
+                                        const std::vector<std::unique_ptr<LinkTap>>& taps, std::string& error) {
+  auto fc_spec = fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms);
+  fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor-output frames on the sensor bus
+  auto fc = rig::process::FreeRunningProcess::launch(fc_spec, error);
+  if (!fc) return std::nullopt;
+  auto det = rig::process::FreeRunningProcess::launch(
+      det_bench.firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
+  if (!det) return std::nullopt;
+  fc->set_bus_handler(fc_bench.io().bus_handler());
+  det->set_bus_handler(det_bench.io().bus_handler());
+  // The mission, typed on the console at once (the PTY holds it until the
+  // FC reads it).
+  const std::string mission = mission_console_lines(sc);
+  if (!fc->write_usart(FcBench::kConsoleUsart, reinterpret_cast<const uint8_t*>(mission.data()), mission.size(),
+                       error))
+    return std::nullopt;
+
+  TrialReport report;
+  TrialOutcome& o = report.outcome;
+  o.scenario = sc.name;
+  o.seed = sc.seed;
+  o.firmwares = {FirmwareRun{fc->name(), fc->kind(), options.fc_executable, ""},
+                 FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
+  std::optional<ParamUpload> params;
+  if (sc.lgmd.params) params.emplace(*sc.lgmd.params, sc.lgmd.params_source);
+  RealtimeOptions ro;
+  ro.duration_us = static_cast<uint64_t>(std::llround(sc.duration_s * 1e6));
+  ro.physics_step_us = options.physics_step_us;
+  ro.timeline_period_us = options.timeline_period_us;
+  ro.stop_after_collision_s = options.stop_after_collision_s;
+  ro.max_behind_us = uint64_t{options.max_behind_ms} * 1000u;
+  ro.step_load_us = options.realtime_step_load_us;
+  RealtimeLoop loop(RealtimeParts{world, motors, link, lc.line, fc_bench, det_bench, *fc, *det, outputs,
+                                  params ? &*params : nullptr},
+                    ro, options.interrupt);
+  const bool failed = !loop.run(o);
+  if (params) o.lgmd_params = params->record();
+  o.sim_time_s = static_cast<double>(loop.now_us()) * 1e-6;
+  o.completed = !failed && o.interrupted_by_signal == 0 && (loop.reached_end() || !o.collisions.empty());
+  o.realtime.steps = loop.now_us() / options.physics_step_us;
+  record_clearance(world, o);
+  report.fc_cpu_s = fc->cpu_s();
+  report.detector_cpu_s = det->cpu_s();
+  std::string outputs_error;
+  const uint64_t end_us = loop.now_us();
+  auto free_shutdown = [end_us](endpoint::FreeRunningEndpoint& fw) { return fw.shutdown(end_us); };
+  // A firmware that failed is named already; one that is still running is ended either way.
+  shut_down(*fc, failed && !fc->alive(), false, o, outputs, outputs_error, free_shutdown);
+  shut_down(*det, failed && !det->alive(), false, o, outputs, outputs_error, free_shutdown);
+  loop.console().finish();
+  const ProcessFaultInjector no_process_faults(sc.processes);
+  count(loop.detector_tap(), fc_bench, det_bench, link, radio_air, no_process_faults, sc, mavlink, taps, o);
+  o.counters.push_back({"realtime_line_flags_dropped", o.realtime.line_flags_dropped});
+  o.counters.push_back({"realtime_line_noise_delivered", o.realtime.line_flags_noise_delivered});
+  o.wall_time_s = seconds_since(wall0);
+  report.physics_s = loop.world_s();
+  report.firmware_s = o.wall_time_s - loop.world_s();
+  finish_report(sc, options, outputs, loop.timeline(), outputs_error, report);
+  return report;
+}
+
 }  // namespace
 
 std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, const TrialOptions& options,
@@ -167,7 +268,16 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   auto outputs = TrialOutputs::open(options.out_dir, options.save_camera_every, error);
   if (!outputs) return std::nullopt;
 
-  const links::LinkConfig lc = detector_link_config(sc, options.quantum_us);
+  if (options.realtime) {
+    // What the wall-clock loop does not drive (yet): say so rather than run
+    // a trial that silently leaves it out.
+    if (!options.fc_board_image.empty()) error = "--realtime: a board image runs in lockstep only (--firmware fc=board)";
+    else if (sc.processes.any()) error = "--realtime: process faults (processes.*) are applied in lockstep only";
+    else if (sc.sensor_bus == scenario::SensorBus::socketcan)
+      error = "--realtime: the sensor bus must be the rig-internal one (sensor_bus: socketcan is lockstep only)";
+    if (!error.empty()) return std::nullopt;
+  }
+  const links::LinkConfig lc = detector_link_config(sc, options.quantum_us, options.realtime);
   std::unique_ptr<links::Link> link;
   try {
     link = std::make_unique<links::Link>(lc, &outputs->link_log());
@@ -236,6 +346,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
 
   det_bench->io().inject_faults(sc.camera.faults, sc.seed * 31 + 17);
+  if (options.realtime)
+    return run_realtime(sc, options, wall0, *world, *motors, *outputs, *link, lc, fc_bench, *det_bench, *radio_air,
+                        mavlink ? &*mavlink : nullptr, taps, error);
 
   // --- the two firmware endpoints -----------------------------------------
   std::unique_ptr<endpoint::FirmwareEndpoint> fc;
@@ -291,38 +404,19 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();
   std::string outputs_error;
-  shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error);
-  shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error);
+  auto lockstep_shutdown = [](endpoint::FirmwareEndpoint& fw) { return fw.shutdown(); };
+  shut_down(*fc, failed, process_faults.gone(ProcessFaultInjector::kFc), o, *outputs, outputs_error, lockstep_shutdown);
+  shut_down(*det, failed, process_faults.gone(ProcessFaultInjector::kDetector), o, *outputs, outputs_error,
+            lockstep_shutdown);
   loop.console().finish();
-  count(loop, fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, taps, o);
+  count(loop.detector_tap(), fc_bench, *det_bench, *link, *radio_air, process_faults, sc, mavlink ? &*mavlink : nullptr, taps, o);
   o.wall_time_s = seconds_since(wall0);
   report.physics_s = loop.timing().physics_s;
   report.render_s = loop.timing().render_s;
   report.firmware_s = loop.timing().firmware_s;
   report.other_s = loop.timing().other_s;
 
-  report.verdict = judge(sc.pass, o);
-  report.out_dir = options.out_dir;
-  // The logs are flushed before the verdict is written, so a verdict never
-  // stands beside logs that a full disk cut short without saying so.
-  std::string flush_error;
-  if (!outputs->flush(flush_error)) outputs_error += (outputs_error.empty() ? "" : "; ") + flush_error;
-  if (!outputs_error.empty()) {
-    report.verdict.passed = false;
-    report.verdict.reasons.push_back("outputs: " + outputs_error);
-  }
-  if (!outputs->write_verdict(verdict_json(report.verdict, o), report.verdict_error)) return report;
-  if (options.write_plots) {
-    const std::string dir = outputs->dir().string();
-    std::string plot_error;
-    if (!write_trajectory_png(sc, loop.timeline(), o, dir + "/trajectory.png", plot_error) ||
-        !write_potentials_png(sc, loop.timeline(), o, detector::flight_model_params().t_s, dir + "/potentials.png",
-                              plot_error)) {
-      report.verdict.passed = false;
-      report.verdict.reasons.push_back("plot: " + plot_error);
-      outputs->write_verdict(verdict_json(report.verdict, o), report.verdict_error);
-    }
-  }
+  finish_report(sc, options, *outputs, loop.timeline(), outputs_error, report);
   return report;
 }
 

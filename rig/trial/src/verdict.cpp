@@ -107,6 +107,12 @@ Verdict judge(const scenario::PassCriteria& pass, const TrialOutcome& o) {
   Verdict v;
   auto fail = [&](std::string why) { v.reasons.push_back(std::move(why)); };
 
+  // A wall-clock trial whose world fell behind did not fly in real time:
+  // nothing about its flight is judged.
+  if (!o.realtime.fell_behind.empty()) {
+    fail("fell behind the wall clock: " + o.realtime.fell_behind + "; the flight is not judged");
+    return v;
+  }
   if (!o.firmware_failure.empty()) fail("firmware failure: " + o.firmware_failure);
   if (o.interrupted_by_signal != 0)
     fail(std::string("interrupted by ") + signal_name(o.interrupted_by_signal) + " at t=" + fixed(o.sim_time_s, 3) +
@@ -269,6 +275,19 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
         .add("parameters", values.value());
     lgmd_params = rec.value();
   }
+  // --realtime: how the world kept to the wall clock (wall-clock facts, unlike the rest).
+  Value realtime = null();
+  if (o.realtime.on) {
+    const RealtimeRecord& r = o.realtime;
+    realtime = Object()
+                   .add("max_behind_ms", number(static_cast<double>(r.max_behind_us) * 1e-3, 3))
+                   .add("world_steps", unsigned_integer(r.steps))
+                   .add("late_steps", unsigned_integer(r.late_steps))
+                   .add("worst_late_ms", number(static_cast<double>(r.worst_late_us) * 1e-3, 3))
+                   .add("total_late_ms", number(static_cast<double>(r.total_late_us) * 1e-3, 3))
+                   .add("fell_behind", r.fell_behind.empty() ? null() : string(r.fell_behind))
+                   .value();
+  }
   // min_clearance_m is infinite when there was nothing to keep clear of (no
   // obstacle, no intruder): null then, as for every non-finite number.
   return Object()
@@ -288,6 +307,9 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
       .add("sim_time_s", number(o.sim_time_s, 4))
       .add("wall_time_s", number(o.wall_time_s, 3))
       .add("real_time_factor", number(o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, 2))
+      .add("clock", string(o.realtime.on ? "realtime" : "lockstep"))
+      .add("deterministic", boolean(!o.realtime.on))
+      .add("realtime", realtime)
       .add("counters", counters.value())
       .add("faults_not_applied", not_applied.value())
       .add("process_faults", process_faults.value())

@@ -171,3 +171,11 @@ add_test(NAME trial.tap
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tap_trial.py $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/tap)
 set_tests_properties(trial.tap PROPERTIES LABELS trial TIMEOUT 600)
+
+# lgmd-rig run --realtime: a hover on the wall clock passes and reports its
+# lateness; a world slowed past the bound fails as fallen behind; SIGINT
+# still ends it with a verdict; the options that need it are refused without.
+add_test(NAME trial.realtime
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/realtime_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${CMAKE_CURRENT_BINARY_DIR}/realtime)
+set_tests_properties(trial.realtime PROPERTIES LABELS trial TIMEOUT 300)

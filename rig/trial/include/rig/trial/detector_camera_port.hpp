@@ -42,8 +42,14 @@ class DetectorCameraPort {
   // Puts the frame due at injector().next_due_us() on the sensor and, when
   // the sensor streamed one, hands it to the firmware's camera port stamped
   // with that VSYNC time moved by vsync_offset_us (a VSYNC jitter fault).
-  emulators::camera::InjectOutcome deliver_next(rig::endpoint::FirmwareEndpoint& detector,
+  // detector nullptr: the frame is only published in the shm as its latest
+  // (a free-running firmware's camera port reads that).
+  emulators::camera::InjectOutcome deliver_next(rig::endpoint::FirmwareEndpoint* detector,
                                                 emulators::camera::SensorMode& mode, int64_t vsync_offset_us = 0);
+  emulators::camera::InjectOutcome deliver_next(rig::endpoint::FirmwareEndpoint& detector,
+                                                emulators::camera::SensorMode& mode, int64_t vsync_offset_us = 0) {
+    return deliver_next(&detector, mode, vsync_offset_us);
+  }
   uint32_t frames_delivered() const { return frames_; }
 
  private:

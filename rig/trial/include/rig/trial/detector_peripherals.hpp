@@ -56,7 +56,12 @@ class DetectorPeripherals {
   uint64_t next_frame_us() const;
   // Renders the frame due at next_frame_us() from `state` and hands it to the
   // firmware's camera port. False when the sensor delivered nothing (a fault).
-  bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector);
+  // detector nullptr: published in the shm as its latest frame only (a
+  // free-running detector reads that).
+  bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint* detector);
+  bool deliver_frame(const world::TrueState& state, rig::endpoint::FirmwareEndpoint& detector) {
+    return deliver_frame(state, &detector);
+  }
 
   uint32_t frames_delivered() const { return port_.frames_delivered(); }
   // The scenario's camera faults (camera.faults), applied to every frame

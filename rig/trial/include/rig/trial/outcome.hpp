@@ -111,6 +111,23 @@ struct ParamUploadRecord {
   std::string failure() const;
 };
 
+// A --realtime trial: how well the world kept to the wall clock
+// (realtime_loop.hpp). Wall-clock facts: they differ from run to run.
+struct RealtimeRecord {
+  bool on = false;               // false: a lockstep trial (deterministic)
+  uint64_t max_behind_us = 0;    // the bound (--max-behind-ms)
+  uint64_t steps = 0;            // world steps run
+  uint64_t late_steps = 0;       // steps that started more than one step after their due time
+  uint64_t worst_late_us = 0;    // the latest any step started
+  uint64_t total_late_us = 0;    // lateness summed over the late steps
+  std::string fell_behind;       // set when a step was later than the bound: which, and by how much
+  // Bytes the link delivered with a line-status flag that a PTY or tty
+  // cannot carry (a framing or parity error is dropped as the FC's USART
+  // driver would drop it; noise is delivered): counted, not modelled.
+  uint64_t line_flags_dropped = 0;
+  uint64_t line_flags_noise_delivered = 0;
+};
+
 struct TrialOutcome {
   std::string scenario;
   uint64_t seed = 0;
@@ -139,6 +156,7 @@ struct TrialOutcome {
   std::vector<ModeChange> fc_modes;
   double last_fc_status_t_s = -1;  // the last status report, or < 0: none
   ParamUploadRecord lgmd_params;       // requested == false: none sent
+  RealtimeRecord realtime;
 };
 
 }  // namespace rig::trial

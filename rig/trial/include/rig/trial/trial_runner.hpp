@@ -62,6 +62,15 @@ struct TrialOptions {
   // the trial (link_tap.hpp). Counted in verdict.json (tap_LINK_bytes,
   // tap_LINK_dropped_bytes).
   std::vector<std::pair<std::string, std::string>> taps;
+  // Wall-clock trial (realtime_loop.hpp): the world steps at wall-clock
+  // pace and both firmwares run free on their own clocks; not deterministic.
+  bool realtime = false;
+  // Realtime: a world step that starts more than this after its due time
+  // on the wall clock ends the trial as fallen behind (not judged).
+  uint32_t max_behind_ms = 100;
+  // Realtime: wall time burnt in every world step (a slowed world, to check
+  // the bound); 0 in real use.
+  uint32_t realtime_step_load_us = 0;
   // Told, before the first quantum, each link and where it can be watched.
   std::function<void(const std::string& line)> announce;
   // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's
