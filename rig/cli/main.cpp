@@ -74,6 +74,9 @@ constexpr const char* kUsage =
     "                           (default 100)\n"
     "  --realtime-step-load-us US  run --realtime: burn US of wall time in every world step\n"
     "                           (a slowed world, for checking the bound; default 0)\n"
+    "  --board detector=DEV     run --realtime: the detector is a real board on the serial\n"
+    "                           device DEV (raw, the link's baud, 8N1), not a host process;\n"
+    "                           a hang-up ends the trial, named (docs/realtime.md)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -137,6 +140,7 @@ struct Options {
   bool realtime = false;
   std::optional<uint32_t> max_behind_ms;
   std::optional<uint32_t> realtime_step_load_us;
+  std::string detector_device;  // --board detector=DEV
 };
 
 using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
@@ -190,7 +194,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
                              a == "--mavlink-udp" || a == "--tap" || a == "-j" ||
-                             a == "--max-behind-ms" || a == "--realtime-step-load-us";
+                             a == "--max-behind-ms" || a == "--realtime-step-load-us" || a == "--board";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -266,6 +270,14 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.jobs = static_cast<unsigned>(v);
+    } else if (a == "--board") {
+      const std::string v = argv[++i];
+      if (v.rfind("detector=", 0) != 0 || v.size() == 9) {
+        error = "--board '" + v + "': expected detector=DEV (an FC board on a device needs the HIL FC image, " +
+                "not built yet)";
+        return false;
+      }
+      o.detector_device = v.substr(9);
     } else if (a == "--realtime") {
       o.realtime = true;
     } else if (a == "--max-behind-ms" || a == "--realtime-step-load-us") {
@@ -419,6 +431,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.interrupt = &interrupted;
   t.taps = o.taps;
   t.realtime = o.realtime;
+  t.detector_device = o.detector_device;
   if (o.max_behind_ms) t.max_behind_ms = *o.max_behind_ms;
   if (o.realtime_step_load_us) t.realtime_step_load_us = *o.realtime_step_load_us;
   // Before the first quantum, for whoever points a monitor or a ground station at it.
@@ -488,8 +501,8 @@ int run(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig run: one scenario at a time (sweep runs several)\n");
     return 2;
   }
-  if (!o.realtime && (o.max_behind_ms || o.realtime_step_load_us)) {
-    std::fprintf(stderr, "lgmd-rig run: --max-behind-ms and --realtime-step-load-us need --realtime\n");
+  if (!o.realtime && (o.max_behind_ms || o.realtime_step_load_us || !o.detector_device.empty())) {
+    std::fprintf(stderr, "lgmd-rig run: --max-behind-ms, --realtime-step-load-us and --board need --realtime\n");
     return 2;
   }
   return run_one(o, argv0, o.args.empty() ? RIG_DEFAULT_SCENARIO : o.args[0], o.seed, o.out_dir);
@@ -518,7 +531,7 @@ int sweep(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
     return 2;
   }
-  if (o.realtime || o.max_behind_ms || o.realtime_step_load_us) {
+  if (o.realtime || o.max_behind_ms || o.realtime_step_load_us || !o.detector_device.empty()) {
     // Trials at once would share the cores a wall-clock trial must keep up on.
     std::fprintf(stderr, "lgmd-rig sweep: --realtime is for `run` only\n");
     return 2;

@@ -8,6 +8,7 @@
 
 #include "detector/flight_params.hpp"
 #include "rig/board/image_digest.hpp"
+#include "rig/endpoint/device_endpoint.hpp"
 #include "rig/links/link.hpp"
 #include "rig/lockstep/quantum_clock.hpp"
 #include "rig/process/firmware_process.hpp"
@@ -173,8 +174,18 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
   fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor-output frames on the sensor bus
   auto fc = rig::process::FreeRunningProcess::launch(fc_spec, error);
   if (!fc) return std::nullopt;
-  auto det = rig::process::FreeRunningProcess::launch(
-      det_bench.firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
+  std::unique_ptr<endpoint::FreeRunningEndpoint> det;
+  if (options.detector_device.empty()) {
+    det = rig::process::FreeRunningProcess::launch(
+        det_bench.firmware_spec(options.detector_executable, options.reply_timeout_ms), error);
+  } else {
+    // The board's camera and SCCB are its own: the rig's camera port stays
+    // unconfigured and renders nothing.
+    auto dev = endpoint::DeviceEndpoint::open("lgmd-detector", options.detector_device, DetectorBench::kLinkUsart,
+                                              sc.detector_link.baud, error);
+    if (dev) det = std::make_unique<endpoint::DeviceEndpoint>(std::move(*dev));
+    else error = "--board detector=" + options.detector_device + ": " + error;
+  }
   if (!det) return std::nullopt;
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench.io().bus_handler());
@@ -190,7 +201,9 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
   o.scenario = sc.name;
   o.seed = sc.seed;
   o.firmwares = {FirmwareRun{fc->name(), fc->kind(), options.fc_executable, ""},
-                 FirmwareRun{det->name(), det->kind(), options.detector_executable, ""}};
+                 FirmwareRun{det->name(), det->kind(),
+                             options.detector_device.empty() ? options.detector_executable : options.detector_device,
+                             ""}};
   std::optional<ParamUpload> params;
   if (sc.lgmd.params) params.emplace(*sc.lgmd.params, sc.lgmd.params_source);
   RealtimeOptions ro;
@@ -237,8 +250,13 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   scenario::Scenario sc = scenario_in;
   if (options.seed) sc.seed = *options.seed;
 
+  if (!options.detector_device.empty() && !options.realtime) {
+    error = "--board detector=" + options.detector_device + ": a board runs on its own clock: needs --realtime";
+    return std::nullopt;
+  }
   for (const auto* exe : {&options.fc_executable, &options.detector_executable}) {
     if (exe == &options.fc_executable && !options.fc_board_image.empty()) continue;
+    if (exe == &options.detector_executable && !options.detector_device.empty()) continue;
     if (::access(exe->c_str(), X_OK) != 0) {
       error = "firmware '" + *exe + "' is not an executable file";
       return std::nullopt;
@@ -306,7 +324,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     });
   }
   if (options.announce) {
-    std::string line = "link " + lc.name + ": emulated, " + lc.end_a + " USART" +
+    std::string line = "link " + lc.name + ": " +
+                       (options.detector_device.empty() ? "emulated" : "device " + options.detector_device + " (realtime)") +
+                       ", " + lc.end_a + " USART" +
                        std::to_string(DetectorBench::kLinkUsart) + " -> " + lc.end_b + " USART" +
                        std::to_string(FcBench::kDetectorUsart) + ", " +
                        std::to_string(lc.line.baud) + " baud";

@@ -179,3 +179,12 @@ add_test(NAME trial.realtime
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/realtime_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/realtime)
 set_tests_properties(trial.realtime PROPERTIES LABELS trial TIMEOUT 300)
+
+# --realtime --board detector=DEV against a stand-in board (a free-running
+# host detector behind scripts/board-standin.py): both directions of the
+# link cross the tty, a hang-up is named, misuse is refused.
+add_test(NAME trial.board_standin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_standin_trial.sh $<TARGET_FILE:lgmd-rig>
+                 $<TARGET_FILE:lgmd-detector> ${PROJECT_SOURCE_DIR}/scripts/board-standin.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/board_standin)
+set_tests_properties(trial.board_standin PROPERTIES LABELS trial TIMEOUT 300)

@@ -71,6 +71,9 @@ struct TrialOptions {
   // Realtime: wall time burnt in every world step (a slowed world, to check
   // the bound); 0 in real use.
   uint32_t realtime_step_load_us = 0;
+  // Realtime: the detector is a real board (or a stand-in) on this serial
+  // device, its link's end, instead of a host process (device_endpoint.hpp).
+  std::string detector_device;
   // Told, before the first quantum, each link and where it can be watched.
   std::function<void(const std::string& line)> announce;
   // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's
