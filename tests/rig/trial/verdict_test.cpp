@@ -380,3 +380,46 @@ TEST(Verdict, FaultCriteriaWithoutAStruckFaultFail) {
 }
 
 }  // namespace
+
+// A lockstep trial says it is deterministic; a wall-clock one says it is not
+// and carries its lateness record.
+TEST(Verdict, JsonSaysWhichClockRanTheTrial) {
+  TrialOutcome o = clean_run();
+  const std::string lockstep = rig::trial::verdict_json(judge(PassCriteria{}, o), o);
+  for (const char* key : {"\"clock\": \"lockstep\"", "\"deterministic\": true", "\"realtime\": null"})
+    EXPECT_NE(lockstep.find(key), std::string::npos) << key << "\n" << lockstep;
+  o.realtime.on = true;
+  o.realtime.max_behind_us = 100000;
+  o.realtime.steps = 6000;
+  o.realtime.late_steps = 12;
+  o.realtime.worst_late_us = 4321;
+  o.realtime.total_late_us = 20000;
+  const auto v = judge(PassCriteria{}, o);
+  EXPECT_TRUE(v.passed) << (v.reasons.empty() ? "" : v.reasons[0]);
+  const std::string j = rig::trial::verdict_json(v, o);
+  for (const char* key : {"\"clock\": \"realtime\"", "\"deterministic\": false",
+                          "\"realtime\": {\"max_behind_ms\": 100.000, \"world_steps\": 6000, \"late_steps\": 12, "
+                          "\"worst_late_ms\": 4.321, \"total_late_ms\": 20.000, \"fell_behind\": null}"})
+    EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
+}
+
+// A wall-clock trial that fell behind is not judged: one reason, that one,
+// whatever else went wrong in the flight.
+TEST(Verdict, FallingBehindIsTheOnlyReason) {
+  TrialOutcome o = clean_run();
+  o.realtime.on = true;
+  o.realtime.fell_behind = "the world step ending at t=7.000 ms started 151.000 ms late";
+  o.completed = false;
+  o.collisions.push_back({1.0, "box"});
+  o.min_clearance_m = 0.0;
+  PassCriteria p;
+  p.escape_required = true;
+  p.min_clearance_m = 0.1;
+  const auto v = judge(p, o);
+  EXPECT_FALSE(v.passed);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_NE(v.reasons[0].find("fell behind the wall clock: the world step ending at t=7.000 ms"), std::string::npos)
+      << v.reasons[0];
+  EXPECT_NE(v.reasons[0].find("not judged"), std::string::npos) << v.reasons[0];
+  EXPECT_NE(rig::trial::verdict_json(v, o).find("\"fell_behind\": \"the world step"), std::string::npos);
+}
