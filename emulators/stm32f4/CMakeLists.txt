@@ -22,6 +22,7 @@ add_library(emulator_stm32f4 STATIC
   src/rcc.cpp
   src/semihosting.cpp
   src/spi.cpp
+  src/spi_chip_selects.cpp
   src/system_control.cpp
   src/systick.cpp
   src/usart.cpp)

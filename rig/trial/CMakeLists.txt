@@ -26,6 +26,9 @@ add_library(rig_trial STATIC
   src/link_tap.cpp
   src/trial_runner.cpp)
 target_include_directories(rig_trial PUBLIC include)
+# The board's pin-out (chip selects, radio CE/IRQ) from the STM32F4 port's
+# parameter table, a hardware-free header (as tests/board uses it).
+target_include_directories(rig_trial PRIVATE ${CMAKE_SOURCE_DIR}/hal/stm32f4/include)
 target_link_libraries(rig_trial PUBLIC rig_trial_report rig_world rig_process rig_endpoint rig_board rig_lockstep rig_links rig_output_png
   rig_sensor_bus rig_telemetry_out rig_render emulators_camera emulator_mpu6050 emulator_px4flow
   emulator_ranger emulator_nrf24l01 emulator_esc_motor lgmd fc_core detector_core ${OpenCV_LIBS})

@@ -176,32 +176,60 @@ void Nrf24l01Emulator::advance_to(bus::TimeUs now_us) {
 
 bus::Reply Nrf24l01Emulator::transfer(bus::TimeUs now_us, const uint8_t* tx, uint8_t* rx, size_t n) {
   if (n == 0) return bus::Reply::ack;
-  if (faults_.disconnected) {
-    std::fill(rx, rx + n, uint8_t{0xFF});
-    return bus::Reply::ack;
-  }
-  if (faults_.dead_chip) {
-    std::fill(rx, rx + n, uint8_t{0x00});
-    return bus::Reply::ack;
-  }
+  select(now_us);
+  for (size_t i = 0; i < n; ++i) rx[i] = exchange(tx[i], now_us);
+  deselect(now_us);
+  return bus::Reply::ack;
+}
+
+void Nrf24l01Emulator::select(bus::TimeUs now_us) {
+  selected_ = true;
+  position_ = 0;
+  write_data_.clear();
+  select_faulted_ = faults_.disconnected || faults_.dead_chip;
+  if (select_faulted_) return;
   advance_to(now_us);
-  rx[0] = status();
-  std::fill(rx + 1, rx + n, uint8_t{0});
-  const uint8_t cmd = tx[0];
-  if ((cmd & 0xE0) == static_cast<uint8_t>(Command::r_register)) {
-    read_register(cmd & 0x1F, rx + 1, n - 1);
-  } else if ((cmd & 0xE0) == static_cast<uint8_t>(Command::w_register)) {
-    write_register(cmd & 0x1F, tx + 1, n - 1);
+  latched_status_ = status();
+}
+
+uint8_t Nrf24l01Emulator::exchange(uint8_t mosi, bus::TimeUs now_us) {
+  if (!selected_) return 0xFF;  // MISO is high impedance with CSN high: the pull-up
+  // A fault reads as its line level for as long as it lasts.
+  if (faults_.disconnected) return 0xFF;
+  if (faults_.dead_chip) return 0x00;
+  const size_t at = position_++;
+  if (select_faulted_) return 0xFF;
+  if (at == 0) {
+    command_ = mosi;
+    if ((command_ & 0xE0) == static_cast<uint8_t>(Command::r_register)) {
+      advance_to(now_us);
+      read_data_.fill(0);
+      read_register(command_ & 0x1F, read_data_.data(), read_data_.size());
+    }
+    return latched_status_;
+  }
+  if ((command_ & 0xE0) == static_cast<uint8_t>(Command::r_register))
+    return at - 1 < read_data_.size() ? read_data_[at - 1] : 0;
+  if (write_data_.size() < kPayloadMax) write_data_.push_back(mosi);
+  return 0;
+}
+
+void Nrf24l01Emulator::deselect(bus::TimeUs now_us) {
+  if (!selected_) return;
+  selected_ = false;
+  if (select_faulted_ || position_ == 0) return;
+  advance_to(now_us);
+  const uint8_t cmd = command_;
+  if ((cmd & 0xE0) == static_cast<uint8_t>(Command::w_register)) {
+    write_register(cmd & 0x1F, write_data_.data(), write_data_.size());
   } else if (cmd == static_cast<uint8_t>(Command::w_tx_payload)) {
-    if (tx_fifo_.size() < kFifoDepth && n > 1)
-      tx_fifo_.emplace_back(tx + 1, tx + std::min(n, kPayloadMax + 1));
+    if (tx_fifo_.size() < kFifoDepth && !write_data_.empty()) tx_fifo_.push_back(write_data_);
   } else if (cmd == static_cast<uint8_t>(Command::flush_tx)) {
     if (!busy_) tx_fifo_.clear();
     else while (tx_fifo_.size() > 1) tx_fifo_.pop_back();  // the one on air finishes
   }
   // FLUSH_RX, R_RX_PAYLOAD, REUSE_TX_PL, NOP: nothing to do in this PTX-only model
   advance_to(now_us);
-  return bus::Reply::ack;
 }
 
 void Nrf24l01Emulator::set_input_pin(uint8_t pin, bool high, bus::TimeUs now_us) {

@@ -30,6 +30,18 @@ void GpioPort::reset() {
   driven_mask_ = driven_levels_ = 0;
 }
 
+uint16_t GpioPort::output_mask() const {
+  const uint32_t moder = regs_.at(gpio::MODER);
+  uint16_t out = 0;
+  for (int p = 0; p < 16; ++p)
+    if (((moder >> (2 * p)) & 3u) == 1u) out |= static_cast<uint16_t>(1u << p);
+  return out;
+}
+
+void GpioPort::sample_input(int pin, std::function<bool(uint64_t)> level) {
+  sampled_.at(static_cast<size_t>(pin)) = std::move(level);
+}
+
 uint16_t GpioPort::output_levels() const {
   const uint32_t moder = regs_.at(gpio::MODER);
   const uint32_t odr = regs_.at(gpio::ODR);
@@ -50,6 +62,8 @@ uint32_t GpioPort::idr() const {
     bool level;
     if (((moder >> (2 * p)) & 3u) == 1u) {
       level = (odr & bitp) != 0;
+    } else if (sampled_[static_cast<size_t>(p)]) {
+      level = sampled_[static_cast<size_t>(p)](clock_.now_ps());
     } else if (driven_mask_ & bitp) {
       level = (driven_levels_ & bitp) != 0;
     } else {
@@ -62,6 +76,7 @@ uint32_t GpioPort::idr() const {
 
 void GpioPort::set_odr(uint32_t odr) {
   const uint16_t before = output_levels();
+  const uint32_t odr_before = regs_.at(gpio::ODR);
   regs_.at(gpio::ODR) = odr & 0xFFFFu;
   const uint16_t after = output_levels();
   if (before != after && on_edge_) {
@@ -69,10 +84,13 @@ void GpioPort::set_odr(uint32_t odr) {
       if (((before ^ after) >> p) & 1u) on_edge_({port_, p, ((after >> p) & 1u) != 0, clock_.now_ps()});
     }
   }
+  if (odr_before != regs_.at(gpio::ODR))
+    for (const auto& cb : on_pins_changed_) cb(clock_.now_ps());
 }
 
 void GpioPort::set_moder(uint32_t moder) {
   const uint16_t before = output_levels();
+  const uint16_t mask_before = output_mask();
   regs_.at(gpio::MODER) = moder;
   const uint16_t after = output_levels();
   if (before != after && on_edge_) {
@@ -80,6 +98,8 @@ void GpioPort::set_moder(uint32_t moder) {
       if (((before ^ after) >> p) & 1u) on_edge_({port_, p, ((after >> p) & 1u) != 0, clock_.now_ps()});
     }
   }
+  if (mask_before != output_mask())
+    for (const auto& cb : on_pins_changed_) cb(clock_.now_ps());
 }
 
 void GpioPort::drive_input(int pin, bool level) {

@@ -32,6 +32,11 @@ uint32_t Spi::sck_hz() const {
   return pclk >> (((cr1_ >> 3) & 7u) + 1u);
 }
 
+SpiFormat Spi::format() const {
+  return SpiFormat{static_cast<uint8_t>((cr1_ & DFF) ? 16 : 8), (cr1_ & CPOL) != 0, (cr1_ & CPHA) != 0,
+                   (cr1_ & LSBFIRST) != 0};
+}
+
 uint64_t Spi::frame_ps() const {
   const uint64_t bits = (cr1_ & DFF) ? 16 : 8;
   return bits * kPsPerSecond / sck_hz();

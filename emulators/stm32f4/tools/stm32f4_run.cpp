@@ -113,6 +113,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "stm32f4-run: absent %s: %llu read(s), %llu write(s)\n", std::string(a->name()).c_str(),
                    static_cast<unsigned long long>(a->reads()), static_cast<unsigned long long>(a->writes()));
     }
+    for (int n = 1; n <= 3; ++n) {
+      const Spi& spi = board.spi(n);
+      if (!spi.attached() && spi.words() > 0)
+        std::fprintf(stderr, "stm32f4-run: SPI%d: %llu word(s) clocked with no device attached: MISO read all ones\n",
+                     n, static_cast<unsigned long long>(spi.words()));
+    }
     for (const AccessNote& n : board.access_notes()) {
       std::fprintf(stderr, "stm32f4-run: note: %s (%llu time(s), first at 0x%08x %s 0x%08x)\n", n.text.c_str(),
                    static_cast<unsigned long long>(n.count), n.first_address,

@@ -61,6 +61,7 @@ void BoardEndpoint::power_up() {
   });
   for (size_t n = 0; n < i2c_.size(); ++n)
     if (i2c_[n]) machine_->i2c(static_cast<int>(n + 1)).attach(i2c_[n].get());
+  spi_wiring_.connect(*machine_);
   power_ = Power::on;
 }
 
@@ -68,6 +69,7 @@ void BoardEndpoint::power_down() {
   const uint64_t at_ps = origin_ps_ + machine_->now_ps();
   for (auto& bus : i2c_)
     if (bus) bus->power_lost(at_ps);
+  spi_wiring_.power_lost(at_ps);
   // What was on its way in is lost with the receiver; what the image had
   // put out by the last quantum's end was taken with that quantum's Done.
   rx_.clear();

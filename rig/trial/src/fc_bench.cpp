@@ -1,5 +1,6 @@
 #include "rig/trial/fc_bench.hpp"
 
+#include "hal/stm32f4/board_config.hpp"
 #include "rig/trial/mission_console.hpp"
 
 namespace rig::trial {
@@ -30,7 +31,29 @@ std::unique_ptr<rig::board::BoardEndpoint> FcBench::board_endpoint(const std::st
   board_i2c_.attach(io_.flow());
   board_i2c_.attach(io_.ranger());
   fc->attach_i2c(fc::pinout::kSensorI2c, &board_i2c_);
+  namespace config = hal::stm32f4::config;
+  const config::SpiPins& spi = config::kSpi[fc::pinout::kRadioSpi - 1];
+  auto ref = [](config::PinId p) { return rig::board::GpioPinRef{p.port, p.pin}; };
+  auto gpio = [&](hal::Pin p) { return ref(config::kGpio[static_cast<size_t>(p)].id); };
+  // nRF24L01 PS 8.3.1: SPI mode 0 (CPOL 0, CPHA 0), MSB first, 8-bit words.
+  fc->spi().attach_spi(fc::pinout::kRadioSpi, ref(spi.cs[fc::pinout::kRadioCs]), &io_.radio(), "nRF24L01");
+  for (uint8_t cs = 0; cs < spi.cs_count; ++cs)
+    if (cs != fc::pinout::kRadioCs) fc->spi().attach_spi(fc::pinout::kRadioSpi, ref(spi.cs[cs]), nullptr, "no device");
+  fc->spi().wire_output(gpio(fc::pinout::kRadioCe), &io_.radio(), emulators::nrf24l01::kPinCe);
+  fc->spi().wire_input(gpio(fc::pinout::kRadioIrq), &io_.radio(), emulators::nrf24l01::kPinIrq);
+  board_ = fc.get();
   return fc;
+}
+
+std::vector<std::pair<std::string, uint64_t>> FcBench::board_counters() const {
+  if (board_ == nullptr) return {};
+  return {
+      {"fc_board_spi_transactions", board_->spi().transactions()},
+      {"fc_board_spi_words", board_->spi().words_served()},
+      {"fc_board_spi_words_unserved", board_->spi().words_unserved()},
+      {"fc_board_i2c_transactions", board_i2c_.transactions()},
+      {"fc_board_i2c_mismatches", board_i2c_.mismatches()},
+  };
 }
 
 bool FcBench::deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error, uint64_t first_us) const {

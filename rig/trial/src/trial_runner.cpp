@@ -93,6 +93,7 @@ void count(const QuantumLoop& loop, FcBench& fc, DetectorBench& det, const links
   for (const auto& field : links::kFaultCountFields)
     o.counters.push_back({std::string("link_radio_") + field.name, radio.counts().*field.member});
   o.counters.push_back({"radio_attempts", radio.attempts()});
+  for (auto& c : fc.board_counters()) o.counters.push_back(std::move(c));  // a board FC's buses
   o.counters.push_back({"radio_attempts_spoilt_by_link_faults", radio.attempts_spoilt()});
   o.faults_not_applied = faults_not_applied(sc.detector_link.faults, lcnt, "links.detector_fc.faults.");
   for (auto& f : faults_not_applied(sc.radio_link.faults, radio.counts(), "links.radio.faults."))

@@ -134,3 +134,74 @@ TEST(Nrf24l01Emulator, AirPathSpoilsAttemptsAndTheRadioRetries) {
   xfer(e, 30000, {0x08, 0}, &rx);
   EXPECT_EQ(rx[1] & 0x0F, 2);  // ARC_CNT: two retries
 }
+
+namespace {
+
+// The byte-level face (chip select, bytes, chip select) as an MCU's SPI
+// master and GPIO chip select drive it.
+std::vector<uint8_t> stream(Nrf24l01Emulator& e, uint64_t cs_low_us, std::vector<uint8_t> tx, uint64_t byte_us,
+                            uint64_t cs_high_us) {
+  std::vector<uint8_t> rx;
+  e.select(cs_low_us);
+  for (size_t i = 0; i < tx.size(); ++i) rx.push_back(e.exchange(tx[i], cs_low_us + (i + 1) * byte_us));
+  e.deselect(cs_high_us);
+  return rx;
+}
+
+TEST(Nrf24l01EmulatorStream, RegistersReadAndWrittenByteByByte) {
+  Nrf24l01Emulator e(1);
+  EXPECT_EQ(stream(e, 0, {0x03, 0xFF}, 2, 10), (std::vector<uint8_t>{0x0E, 0x03}));  // SETUP_AW reset value
+  EXPECT_EQ(stream(e, 20, {0x30, 1, 2, 3, 4, 5}, 2, 40), (std::vector<uint8_t>{0x0E, 0, 0, 0, 0, 0}));  // TX_ADDR
+  EXPECT_EQ(e.tx_address(), (std::array<uint8_t, 5>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(stream(e, 50, {0x10, 0, 0, 0, 0, 0, 0}, 2, 70), (std::vector<uint8_t>{0x0E, 1, 2, 3, 4, 5, 0}));
+  // A write takes effect at the rising edge, not before.
+  e.select(100);
+  e.exchange(0x25, 102);
+  e.exchange(40, 104);
+  EXPECT_EQ(e.register_value(emulators::nrf24l01::Reg::rf_ch), 0x02);
+  e.deselect(106);
+  EXPECT_EQ(e.register_value(emulators::nrf24l01::Reg::rf_ch), 40);
+  // MISO with the chip select high: nobody drives it.
+  EXPECT_EQ(e.exchange(0xFF, 110), 0xFF);
+}
+
+TEST(Nrf24l01EmulatorStream, StatusIsLatchedAtTheFallingEdgeAndThePayloadQueuedAtTheRisingEdge) {
+  Nrf24l01Emulator e(1);
+  bring_up(e);
+  std::vector<uint8_t> payload(33, 0x5A);
+  payload[0] = 0xA0;
+  stream(e, 10000, payload, 2, 10070);
+  ASSERT_TRUE(e.received().empty());
+  const uint64_t on_air_us = 10070u + 130u + (8u * (1 + 5 + 32 + 2) + 9u);
+  e.advance_to(on_air_us);
+  ASSERT_EQ(e.received().size(), 1u);
+  EXPECT_EQ(e.received()[0].received_us, on_air_us);  // from the rising edge, as W_TX_PAYLOAD completes there
+  // Selected before TX_DS rose: the STATUS byte is the one latched at the
+  // falling edge; a STATUS read's data byte, taken after the command byte,
+  // already shows it.
+  Nrf24l01Emulator f(1);
+  bring_up(f);
+  stream(f, 10000, payload, 2, 10070);
+  const auto rx = stream(f, on_air_us - 1, {0x07, 0xFF}, 2, on_air_us + 3);
+  EXPECT_EQ(rx[0], 0x0E);
+  EXPECT_EQ(rx[1], 0x2E);
+}
+
+TEST(Nrf24l01EmulatorStream, TransferEqualsTheStreamAtOneTime) {
+  Nrf24l01Emulator a(3), b(3);
+  bring_up(a);
+  bring_up(b);
+  const std::vector<std::vector<uint8_t>> commands = {
+      {0x07, 0}, {0xA0, 1, 2, 3, 4}, {0x17, 0}, {0xFF}, {0x10, 0, 0, 0, 0, 0}, {0xE1}, {0x27, 0x70}, {0x08, 0}};
+  uint64_t t = 5000;
+  for (const auto& c : commands) {
+    std::vector<uint8_t> rx;
+    xfer(a, t, c, &rx);
+    EXPECT_EQ(stream(b, t, c, 0, t), rx);
+    t += 700;
+  }
+  EXPECT_EQ(a.attempts(), b.attempts());
+  EXPECT_EQ(a.received().size(), b.received().size());
+}
+
+}  // namespace

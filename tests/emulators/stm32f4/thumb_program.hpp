@@ -28,6 +28,7 @@ class Program {
   void ldr(int rt, int rn, int imm) { h(0x6800 | (imm / 4) << 6 | rn << 3 | rt); }
   void mov(int rd, int rm) { h(0x4600 | ((rd & 8) << 4) | rm << 3 | (rd & 7)); }
   void cmp_r(int rn, int rm) { h(0x4280 | rm << 3 | rn); }
+  void tst(int rn, int rm) { h(0x4200 | rm << 3 | rn); }
   void lsls(int rd, int rm, int imm5) { h(imm5 << 6 | rm << 3 | rd); }
   void bx_lr() { h(0x4770); }
   void wfi() { h(0xBF30); }

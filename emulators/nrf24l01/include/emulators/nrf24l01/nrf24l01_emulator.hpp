@@ -13,6 +13,13 @@
 // the FIFO (PS 7.4). IRQ (output pin kPinIrq) is low while an unmasked
 // STATUS flag is set. Writing 1 to a STATUS flag clears it.
 //
+// Byte-level face (bus::SpiStreamTarget), for an emulated MCU's SPI master
+// framed by its chip-select GPIO: STATUS is latched at the chip select's
+// falling edge (it is on MISO before the first clock), a register read's
+// data is taken when the command byte has been clocked in, and what a
+// command writes (registers, a payload, a flush) takes effect at the rising
+// edge. transfer() is select, exchange of each byte and deselect at one time.
+//
 // Physical face: the ground station (sink) with its channel, address, data
 // rate, range knob and a seeded per-attempt loss probability; received()
 // lists every payload it got, with the simulated time it arrived.
@@ -31,6 +38,7 @@
 #include <random>
 #include <vector>
 
+#include "emulators/bus/spi_stream.hpp"
 #include "emulators/bus/targets.hpp"
 #include "emulators/nrf24l01/nrf24l01_registers.hpp"
 
@@ -63,7 +71,7 @@ class AirPath {
   virtual bool carries(bus::TimeUs start_us, bus::TimeUs end_us, const std::vector<uint8_t>& payload) = 0;
 };
 
-class Nrf24l01Emulator final : public bus::SpiTarget {
+class Nrf24l01Emulator final : public bus::SpiStreamTarget {
  public:
   static constexpr size_t kPayloadMax = 32;
   static constexpr size_t kFifoDepth = 3;
@@ -93,6 +101,13 @@ class Nrf24l01Emulator final : public bus::SpiTarget {
   bus::Reply transfer(bus::TimeUs now_us, const uint8_t* tx, uint8_t* rx, size_t n) override;
   void set_input_pin(uint8_t pin, bool high, bus::TimeUs now_us) override;
   bool output_pin(uint8_t pin) const override;
+  void select(bus::TimeUs now_us) override;
+  uint8_t exchange(uint8_t mosi, bus::TimeUs now_us) override;
+  void deselect(bus::TimeUs now_us) override;
+  bool output_pin_at(uint8_t pin, bus::TimeUs now_us) override {
+    advance_to(now_us);
+    return output_pin(pin);
+  }
 
  private:
   void reset();
@@ -115,6 +130,15 @@ class Nrf24l01Emulator final : public bus::SpiTarget {
   bus::TimeUs now_us_ = 0;
   uint32_t attempts_ = 0;
   bool pending_delivered_ = false;  // the FIFO head already reached the station
+
+  // The transaction between select() and deselect().
+  bool selected_ = false;
+  bool select_faulted_ = false;  // disconnected or dead at the falling edge: it changes nothing
+  size_t position_ = 0;          // bytes exchanged so far
+  uint8_t latched_status_ = 0;
+  uint8_t command_ = 0;
+  std::array<uint8_t, kPayloadMax> read_data_{};  // a read command's answer, byte 1 on
+  std::vector<uint8_t> write_data_;               // bytes after the command, at most kPayloadMax
 
   GroundStation station_{};
   Faults faults_{};

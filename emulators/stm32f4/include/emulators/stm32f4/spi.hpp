@@ -25,6 +25,15 @@ constexpr uint32_t CR1 = 0x00, CR2 = 0x04, SR = 0x08, DR = 0x0C, CRCPR = 0x10, R
 constexpr uint32_t RXNE = 1u << 0, TXE = 1u << 1, OVR = 1u << 6, BSY = 1u << 7;
 }  // namespace spi
 
+// How frames go on the wire (CR1): their size, clock polarity and phase,
+// and bit order.
+struct SpiFormat {
+  uint8_t bits = 8;
+  bool cpol = false;
+  bool cpha = false;
+  bool lsb_first = false;
+};
+
 struct SpiInstance {
   int number;
   uint32_t base;
@@ -48,7 +57,10 @@ class Spi : public Peripheral {
   void advance();
   uint64_t next_event_ps() const { return shifting_ ? shift_end_ps_ : kNever; }
   void attach(Exchange far_side) { far_side_ = std::move(far_side); }
+  bool attached() const { return static_cast<bool>(far_side_); }
   uint32_t sck_hz() const;
+  SpiFormat format() const;
+  int number() const { return where_.number; }
   uint64_t words() const { return words_; }
 
  private:

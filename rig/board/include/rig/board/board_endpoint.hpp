@@ -17,7 +17,9 @@
 // the waveform starts rounded up to the microsecond; 0 when the output is
 // not driven). The emulator has no bxCAN far side here: the Done's CAN
 // counts are 0, and a frame the image sends is never ACKed. I2C devices are
-// attached with attach_i2c() (see I2cTargetDevices).
+// attached with attach_i2c() (see I2cTargetDevices), SPI devices behind
+// their GPIO chip selects and the device pins beside them with spi()
+// (see SpiWiring).
 //
 // Process faults act as on a real board (docs/board_endpoint.md): crash is a
 // loss of the board's power (the core stops, TIM1's outputs stop, nothing
@@ -35,6 +37,7 @@
 #include <vector>
 
 #include "emulators/stm32f4/machine.hpp"
+#include "rig/board/spi_devices.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 
 namespace rig::board {
@@ -60,6 +63,10 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // Puts `devices` on I2C bus 1..3, now and after every restart, with trial
   // times (the emulator's own times shifted by the power-on time).
   void attach_i2c(int bus, emulators::stm32f4::I2cBusDevices* devices);
+  // SPI devices and their pins, in this machine and every one after a
+  // restart, with trial times.
+  SpiWiring& spi() { return spi_wiring_; }
+  const SpiWiring& spi() const { return spi_wiring_; }
   const std::string& image_path() const { return config_.image_path; }
 
   // FirmwareEndpoint
@@ -129,6 +136,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   emulators::stm32f4::ElfImage image_;  // as flashed: every power-up loads it again
   std::unique_ptr<emulators::stm32f4::Machine> machine_;
   uint64_t origin_ps_ = 0;  // trial time of the power-up: the emulator's time 0
+  SpiWiring spi_wiring_{origin_ps_};
   Power power_ = Power::on;
   uint64_t fault_ps_ = 0;   // trial time of the crash or the hang
   std::array<std::unique_ptr<ShiftedI2c>, 3> i2c_;

@@ -7,6 +7,8 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fc/board_pinout.hpp"
 #include "rig/board/board_endpoint.hpp"
@@ -32,8 +34,11 @@ class FcBench {
   // devices reached over CAN1.
   rig::process::FirmwareSpec firmware_spec(const std::string& executable, uint32_t reply_timeout_ms) const;
   // The board image in the STM32F407 emulator, with the MPU6050, PX4Flow
-  // and SRF02 on its I2C1 (byte level, i2c_target_devices.hpp). The radio
-  // on SPI1 is not attached (the image reports radio=absent): no telemetry.
+  // and SRF02 on its I2C1 (byte level, i2c_target_devices.hpp) and the
+  // nRF24L01 on SPI1 behind its chip select, CE and IRQ on their GPIO pins
+  // (spi_devices.hpp), as the port's pin-out wires them: its payloads reach
+  // the ground station as a host FC's do. SPI1's second chip select is
+  // declared with nothing behind it, so a word there is counted.
   // Throws std::runtime_error when the image cannot be loaded.
   std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
   // The scenario's mission, typed on the console at start as an operator
@@ -43,11 +48,17 @@ class FcBench {
   // is out at 210 ms); bytes before that are lost, as on the chip, so the
   // mission is typed after it.
   static constexpr uint64_t kBoardMissionAtUs = 300'000;
+  // What the board FC's buses did that a host FC's would not show: SPI
+  // transactions and the words nobody took, I2C transactions and answers
+  // that differed from the committed transfer (verdict counters; empty for
+  // a host FC).
+  std::vector<std::pair<std::string, uint64_t>> board_counters() const;
 
  private:
   const scenario::Scenario& sc_;
   FcPeripherals io_;
   rig::board::I2cTargetDevices board_i2c_;
+  const rig::board::BoardEndpoint* board_ = nullptr;
 };
 
 }  // namespace rig::trial

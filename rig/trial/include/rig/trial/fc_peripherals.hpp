@@ -71,6 +71,8 @@ class FcPeripherals {
   emulators::mpu6050::Mpu6050Emulator& imu() { return imu_; }
   emulators::px4flow::Px4FlowEmulator& flow() { return flow_; }
   emulators::ranger::Srf02Emulator& ranger() { return ranger_; }
+  // The radio on SPI1, for a board image's word-level SPI master.
+  emulators::nrf24l01::Nrf24l01Emulator& radio() { return radio_; }
 
   const FcEstimate& estimate() const { return estimate_; }
   const rig::sensor_bus::SensorBusServer& server() const { return server_; }
