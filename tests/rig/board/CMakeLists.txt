@@ -24,3 +24,9 @@ add_test(NAME trial.board_process_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_process_faults)
 set_tests_properties(trial.board_process_faults PROPERTIES LABELS "board;trial" TIMEOUT 900)
+
+# The board FC's radio telemetry in whole trials (label board, trial).
+add_test(NAME trial.board_radio
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_radio_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_radio)
+set_tests_properties(trial.board_radio PROPERTIES LABELS "board;trial" TIMEOUT 900)
