@@ -2,7 +2,8 @@
 // SRF02 emulators on I2C1, run in 1 ms lockstep quanta: it boots with
 // "imu=ok" on its console USART, answers "arm" typed into the console,
 // and its TIM1 channels put out ESC pulses in the 1000-2000 us range; two
-// runs give the same Done stream.
+// runs give the same Done stream. With the rig's nRF24L01 on SPI1 it finds
+// its radio and sends telemetry, also after a power-on reset.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,11 +12,13 @@
 #include <vector>
 
 #include "emulators/mpu6050/mpu6050_emulator.hpp"
+#include "emulators/nrf24l01/nrf24l01_emulator.hpp"
 #include "emulators/px4flow/px4flow_emulator.hpp"
 #include "emulators/ranger/srf02_emulator.hpp"
 #include "rig/board/board_endpoint.hpp"
 #include "rig/board/i2c_target_devices.hpp"
 #include "rig/endpoint/lockstep.hpp"
+#include "protocols/telemetry.hpp"
 
 namespace {
 
@@ -260,3 +263,53 @@ TEST(BoardEndpointFaults, ARestartBeforeThePowerLossIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// The FC's radio as FcBench wires it (hal/stm32f4/board_config.hpp): SPI1
+// behind CS0 = PE7, CS1 = PE8 wired to nothing, CE = PE10, IRQ = PE12.
+struct FcWithRadio : FcBoard {
+  emulators::nrf24l01::Nrf24l01Emulator radio{14};
+  FcWithRadio() {
+    fc.spi().attach_spi(1, {4, 7}, &radio, "nRF24L01");
+    fc.spi().attach_spi(1, {4, 8}, nullptr, "no device");
+    fc.spi().wire_output({4, 10}, &radio, emulators::nrf24l01::kPinCe);
+    fc.spi().wire_input({4, 12}, &radio, emulators::nrf24l01::kPinIrq);
+  }
+  // Telemetry packets the ground station got from from_us on.
+  size_t packets_from(uint64_t from_us) {
+    size_t n = 0;
+    for (const auto& p : radio.received()) {
+      protocols::TelemetryMessage m;
+      EXPECT_EQ(protocols::decode_telemetry_packet(p.payload.data(), p.payload.size(), m), protocols::FrameError::ok);
+      if (p.received_us >= from_us) ++n;
+    }
+    return n;
+  }
+};
+
+}  // namespace
+
+TEST(BoardEndpointRadio, TheFcFindsItsRadioAndSendsTelemetryAlsoAfterARestart) {
+  FcWithRadio b;
+  ASSERT_TRUE(b.run(0, 500'000)) << b.failure;
+  EXPECT_NE(b.console.find("fc: boot imu=ok flow=ok ranger=ok radio=ok"), std::string::npos) << b.console;
+  const size_t before = b.packets_from(0);
+  EXPECT_GT(before, 5u);
+  // Every word went to the radio; the image used CS0 only.
+  EXPECT_TRUE(b.fc.spi().notes().empty()) << b.fc.spi().notes().front().text;
+  EXPECT_GT(b.fc.spi().transactions(), 20u);
+  // A power loss mid-flight and a power-on reset: the radio keeps its state,
+  // the image finds it again and sends on, on the trial clock.
+  std::string how, error;
+  ASSERT_TRUE(b.fc.crash(how, error)) << error;
+  b.radio.advance_to(600'000);
+  const size_t at_power_on = b.radio.received().size();
+  ASSERT_TRUE(b.fc.restart(600'000, error)) << error;
+  ASSERT_TRUE(b.run(600'000, 1'100'000)) << b.failure;
+  const std::string after = b.console.substr(b.console.rfind("fc: boot"));
+  EXPECT_NE(after.find("radio=ok"), std::string::npos) << after;
+  EXPECT_GT(b.radio.received().size(), at_power_on + 5);
+  EXPECT_GT(b.packets_from(600'000), 5u);
+  EXPECT_TRUE(b.fc.spi().notes().empty());
+}
