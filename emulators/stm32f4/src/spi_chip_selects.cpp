@@ -74,41 +74,41 @@ void SpiChipSelects::pins_changed(GpioPort& port, uint64_t t_ps) {
 uint16_t SpiChipSelects::exchange(uint16_t mosi, uint64_t end_ps) {
   const SpiFormat format = spi_.format();
   const uint16_t ones = format.bits == 16 ? 0xFFFFu : 0x00FFu;
-  const std::string spi = "SPI" + std::to_string(spi_.number());
   const Select* chosen = nullptr;
-  std::string low_names;
   int low = 0;
-  for (const Select& s : selects_) {
-    if (!s.low) continue;
-    ++low;
-    chosen = &s;
-    low_names += (low_names.empty() ? "" : " and ") + s.name;
+  for (const Select& s : selects_)
+    if (s.low) {
+      ++low;
+      chosen = &s;
+    }
+  if (low == 1 && chosen->device != nullptr) {
+    uint16_t miso = ones;
+    std::string why;
+    if (chosen->device->exchange(mosi, format, end_ps, miso, why)) {
+      ++words_served_;
+      return static_cast<uint16_t>(miso & ones);
+    }
+    note(spi_name() + ": a word to " + chosen->name + " refused: " + why + "; MISO reads all ones", end_ps);
+    return ones;
   }
   if (low == 0) {
-    note(spi + ": a word clocked with no chip select low: MISO reads all ones", end_ps);
-    return ones;
-  }
-  if (low > 1) {
-    note(spi + ": a word clocked with chip selects " + low_names +
+    note(spi_name() + ": a word clocked with no chip select low: MISO reads all ones", end_ps);
+  } else if (low > 1) {
+    std::string names;
+    for (const Select& s : selects_)
+      if (s.low) names += (names.empty() ? "" : " and ") + s.name;
+    note(spi_name() + ": a word clocked with chip selects " + names +
              " low at once (contention is not modelled): no device takes it, MISO reads all ones",
          end_ps);
-    return ones;
-  }
-  if (chosen->device == nullptr) {
-    note(spi + ": a word clocked with chip select " + chosen->name +
+  } else {
+    note(spi_name() + ": a word clocked with chip select " + chosen->name +
              " low: no device is modelled behind it, MISO reads all ones",
          end_ps);
-    return ones;
   }
-  uint16_t miso = ones;
-  std::string why;
-  if (!chosen->device->exchange(mosi, format, end_ps, miso, why)) {
-    note(spi + ": a word to " + chosen->name + " refused: " + why + "; MISO reads all ones", end_ps);
-    return ones;
-  }
-  ++words_served_;
-  return static_cast<uint16_t>(miso & ones);
+  return ones;
 }
+
+std::string SpiChipSelects::spi_name() const { return "SPI" + std::to_string(spi_.number()); }
 
 void SpiChipSelects::note(const std::string& text, uint64_t t_ps) {
   for (SpiNote& n : notes_)

@@ -17,6 +17,7 @@ add_executable(emulator_stm32f4_tests
   rcc_test.cpp
   semihosting_test.cpp
   spi_test.cpp
+  spi_chip_selects_test.cpp
   system_control_test.cpp
   systick_test.cpp
   usart_test.cpp)

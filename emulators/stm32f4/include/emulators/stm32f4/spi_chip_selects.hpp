@@ -80,6 +80,7 @@ class SpiChipSelects {
   void pins_changed(GpioPort& port, uint64_t t_ps);
   uint16_t exchange(uint16_t mosi, uint64_t end_ps);
   void note(const std::string& text, uint64_t t_ps);
+  std::string spi_name() const;
 
   Spi& spi_;
   std::vector<Select> selects_;
