@@ -309,4 +309,27 @@ bool SensorResponseAssembler::push(const CanFrame& f) {
   return true;
 }
 
+CanFrame encode_motor_report(const MotorReport& r) {
+  CanFrame f;
+  f.extended = true;
+  f.id = (static_cast<uint32_t>(kMotorReportKind) << 24) | (static_cast<uint32_t>(r.node) << 16) |
+         (static_cast<uint32_t>(r.sequence) << 8);
+  f.dlc = 8;
+  for (size_t i = 0; i < kMotorReportChannels; ++i) {
+    f.data[2 * i] = static_cast<uint8_t>(r.pulse_us[i] & 0xFFu);
+    f.data[2 * i + 1] = static_cast<uint8_t>(r.pulse_us[i] >> 8);
+  }
+  return f;
+}
+
+bool decode_motor_report(const CanFrame& f, MotorReport& out) {
+  if (!f.extended || f.remote || f.dlc != 8 || f.id > kCanExtIdMask) return false;
+  if ((f.id >> 24) != kMotorReportKind || (f.id & 0xFFu) != 0) return false;
+  out.node = static_cast<uint8_t>(f.id >> 16);
+  out.sequence = static_cast<uint8_t>(f.id >> 8);
+  for (size_t i = 0; i < kMotorReportChannels; ++i)
+    out.pulse_us[i] = static_cast<uint16_t>(f.data[2 * i] | (f.data[2 * i + 1] << 8));
+  return true;
+}
+
 }  // namespace protocols

@@ -212,4 +212,22 @@ class SensorResponseAssembler {
   SensorAssemblerStats stats_{};
 };
 
+// Motor report (node -> rig, not a transaction: nothing answers it). A node
+// whose ESC outputs the rig cannot see on pins (a board on a real bus) puts
+// the pulse widths it commands on the sensor bus. Id `03 NN QQ 00`: kind
+// 0x03, node, a sequence counter that wraps at 256, segment 0; it loses
+// arbitration to every request and response. dlc 8: pulse_us[0..3] u16
+// little-endian, in microseconds (0: the channel is not driven).
+constexpr uint8_t kMotorReportKind = 0x03;
+constexpr size_t kMotorReportChannels = 4;
+struct MotorReport {
+  uint8_t node = 0;
+  uint8_t sequence = 0;
+  uint16_t pulse_us[kMotorReportChannels] = {};
+};
+CanFrame encode_motor_report(const MotorReport& r);
+// False when the frame is not a motor report (standard id, remote, another
+// kind, segment not 0, dlc not 8).
+bool decode_motor_report(const CanFrame& f, MotorReport& out);
+
 }  // namespace protocols

@@ -91,6 +91,12 @@ void SensorBusServer::receive(const protocols::CanFrame& frame, TimeUs now_us) {
   ++stats_.frames_in;
   if (log_ != nullptr) log_->write(frame, now_us);
 
+  protocols::MotorReport report;
+  if (protocols::decode_motor_report(frame, report)) {
+    ++stats_.motor_reports;
+    last_motor_report_[report.node] = report;
+    return;
+  }
   protocols::SensorCanId id;
   if (!protocols::parse_sensor_can_id(frame, id) || id.kind != protocols::SensorFrameKind::request) {
     ++stats_.not_sensor_bus;

@@ -94,7 +94,7 @@ TEST(CandumpLog, GoldenSensorBusLogParsesAndReformatsIdentically) {
       ++lines;
     }
   }
-  EXPECT_EQ(lines, 27u);
+  EXPECT_EQ(lines, 28u);  // 27 transaction frames and one motor report
 }
 
 TEST(CandumpLog, EachParseErrorNamesItsOffset) {

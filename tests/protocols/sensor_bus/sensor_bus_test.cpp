@@ -450,3 +450,55 @@ TEST(SensorBus, ReplyValuesMirrorTheEmulatorsReply) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SensorBusMotorReport, EncoderMatchesGoldenAndDecodesBack) {
+  const auto golden = golden::load_candump("sensor_bus.candump");
+  const auto want = frames_of(golden::get(golden, "fc_motor_report"));
+  ASSERT_EQ(want.size(), 1u);
+  MotorReport r;
+  r.node = sensor_node::flight_controller;
+  r.sequence = 0x2A;
+  r.pulse_us[0] = 1000;
+  r.pulse_us[1] = 1500;
+  r.pulse_us[2] = 2000;
+  r.pulse_us[3] = 0;
+  const CanFrame f = encode_motor_report(r);
+  EXPECT_TRUE(f == want[0]);
+  MotorReport back;
+  ASSERT_TRUE(decode_motor_report(want[0], back));
+  EXPECT_EQ(back.node, 1);
+  EXPECT_EQ(back.sequence, 0x2A);
+  EXPECT_EQ(back.pulse_us[0], 1000);
+  EXPECT_EQ(back.pulse_us[1], 1500);
+  EXPECT_EQ(back.pulse_us[2], 2000);
+  EXPECT_EQ(back.pulse_us[3], 0);
+  // Not a sensor-bus transaction frame: the assemblers leave it alone.
+  SensorCanId id;
+  EXPECT_FALSE(parse_sensor_can_id(f, id));
+}
+
+TEST(SensorBusMotorReport, RefusesWhatIsNotOne) {
+  MotorReport out;
+  CanFrame f = encode_motor_report(MotorReport{});
+  CanFrame g = f;
+  g.dlc = 7;
+  EXPECT_FALSE(decode_motor_report(g, out));
+  g = f;
+  g.extended = false;
+  g.id = 0x123;
+  EXPECT_FALSE(decode_motor_report(g, out));
+  g = f;
+  g.remote = true;
+  EXPECT_FALSE(decode_motor_report(g, out));
+  g = f;
+  g.id |= 0x01;  // segment 1
+  EXPECT_FALSE(decode_motor_report(g, out));
+  g = f;
+  g.id = 0x01010700u;  // a request header's id
+  EXPECT_FALSE(decode_motor_report(g, out));
+  EXPECT_TRUE(decode_motor_report(f, out));
+}
+
+}  // namespace

@@ -34,6 +34,7 @@ struct ServerStats {
   uint64_t frames_in = 0;
   uint64_t frames_out = 0;
   uint64_t not_sensor_bus = 0;   // standard id, remote, unknown kind, or a response kind
+  uint64_t motor_reports = 0;    // protocols::MotorReport frames (not transactions: unanswered)
   uint64_t requests = 0;         // complete requests assembled
   uint64_t i2c_transfers = 0;
   uint64_t spi_transfers = 0;
@@ -101,6 +102,14 @@ class SensorBusServer {
   void reset_node(uint8_t node);
 
   ServerStats stats() const;
+  // The last MotorReport a node sent (a board whose ESC pins the rig cannot
+  // see reports its widths on the bus); false when none came yet.
+  bool last_motor_report(uint8_t node, protocols::MotorReport& out) const {
+    const auto it = last_motor_report_.find(node);
+    if (it == last_motor_report_.end()) return false;
+    out = it->second;
+    return true;
+  }
 
  private:
   struct PendingResponse {
@@ -129,6 +138,7 @@ class SensorBusServer {
   std::map<DeviceKey, DeviceFault> faults_;
   TransactionFaults* transaction_faults_ = nullptr;
   std::map<uint8_t, protocols::SensorRequestAssembler> assemblers_;  // by node id
+  std::map<uint8_t, protocols::MotorReport> last_motor_report_;     // by node id
   std::deque<PendingResponse> pending_;  // sorted by due time, stable
   uint64_t global_delay_us_ = 0;
   bool hold_delayed_ = false;
