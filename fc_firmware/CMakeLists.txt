@@ -6,6 +6,7 @@
 #                  tests can run the whole firmware on a fake board in-process.
 #   fc-firmware    host executable (links hal_host, the host port: docs/lockstep.md)
 #   fc-firmware.elf  board image (rig_board_image from hal/stm32f4: docs/board.md)
+#   fc-firmware-hil.elf  the board image with its sensor buses on CAN1 (HIL)
 file(GLOB_RECURSE _fc_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(fc_core STATIC ${_fc_core_sources})
 target_include_directories(fc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -19,6 +20,10 @@ rig_firmware_flags(fc_app)
 if(RIG_BOARD_BUILD)
   rig_board_image(fc-firmware.elf)
   target_link_libraries(fc-firmware.elf PRIVATE fc_app)
+  # The same firmware for hardware-in-the-loop: its sensors over CAN1 on the
+  # sensor bus, its motor outputs reported there (docs/board.md, "The HIL image").
+  rig_board_image(fc-firmware-hil.elf SENSOR_BUS_ON_CAN)
+  target_link_libraries(fc-firmware-hil.elf PRIVATE fc_app)
 elseif(NOT RIG_FUZZ)
   # The port owns main(); the executable is the port plus this firmware.
   add_executable(fc-firmware ${CMAKE_CURRENT_SOURCE_DIR}/app/firmware_main.cpp)

@@ -5,6 +5,7 @@
 add_library(hal INTERFACE)
 target_include_directories(hal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hal INTERFACE protocols)
+add_subdirectory(sensor_bus_can)
 
 if(RIG_BOARD_BUILD)
   add_subdirectory(stm32f4)

@@ -6,8 +6,8 @@
 #   hal_stm32f4_runtime_bare          for a real board
 #   hal_stm32f4_runtime_semihosting   for QEMU / a debug probe (stdio, exit status)
 #
-# rig_board_image(<target> [SEMIHOSTING] [STACK_BYTES n] [HEAP_BYTES n]
-#                 [FRAME_BUFFER_BYTES n])
+# rig_board_image(<target> [SEMIHOSTING] [SENSOR_BUS_ON_CAN] [STACK_BYTES n]
+#                 [HEAP_BYTES n] [FRAME_BUFFER_BYTES n])
 #   turns an executable that defines firmware_main() into a board image
 #   (creating the executable if it does not exist yet; link the library that
 #   defines firmware_main to it afterwards):
@@ -19,7 +19,10 @@
 #   stdio), FRAME_BUFFER_BYTES 0 (the camera needs >= 2 frames, e.g. 76800
 #   for two 160x120 YUV422 frames). CCM_BSS_FROM <ld file patterns...> moves
 #   the .bss of matching input files into CCM, e.g. "*firmware_main.cpp.obj"
-#   or "*liblgmd.a:*". See docs/board.md.
+#   or "*liblgmd.a:*". SENSOR_BUS_ON_CAN: the hardware-in-the-loop main()
+#   (entry/main_hil.cpp): the firmware's I2C, SPI and radio pins become
+#   sensor-bus transactions on CAN1 and its PWM writes are reported there.
+#   See docs/board.md.
 file(GLOB _stm32f4_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hal_stm32f4 STATIC ${_stm32f4_sources})
 target_include_directories(hal_stm32f4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -35,6 +38,15 @@ add_library(hal_stm32f4_entry OBJECT
   ${CMAKE_CURRENT_SOURCE_DIR}/entry/no_heap.cpp)
 target_link_libraries(hal_stm32f4_entry PUBLIC hal_stm32f4)
 rig_firmware_flags(hal_stm32f4_entry)
+# The same entry with the hardware-in-the-loop main(): the firmware's sensor
+# buses on CAN1 (hal/sensor_bus_can), for rig_board_image(... SENSOR_BUS_ON_CAN).
+add_library(hal_stm32f4_entry_hil OBJECT
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/startup.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/interrupts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/main_hil.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/entry/no_heap.cpp)
+target_link_libraries(hal_stm32f4_entry_hil PUBLIC hal_stm32f4 hal_sensor_bus_can)
+rig_firmware_flags(hal_stm32f4_entry_hil)
 
 foreach(_runtime bare semihosting)
   add_library(hal_stm32f4_runtime_${_runtime} OBJECT
@@ -49,7 +61,7 @@ set(RIG_STM32F4_IMAGE_USAGE ${CMAKE_CURRENT_SOURCE_DIR}/tools/image-usage.sh
     CACHE INTERNAL "Prints a board image's flash and RAM use")
 
 function(rig_board_image target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SEMIHOSTING"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SEMIHOSTING;SENSOR_BUS_ON_CAN"
                         "STACK_BYTES;HEAP_BYTES;FRAME_BUFFER_BYTES" "CCM_BSS_FROM")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "rig_board_image(${target}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
@@ -88,7 +100,11 @@ function(rig_board_image target)
   endif()
   # The port's objects are sources of the image, so that an image may also be
   # created here with nothing but libraries (firmware_main in a static library).
-  set(_port_objects $<TARGET_OBJECTS:hal_stm32f4_entry> $<TARGET_OBJECTS:${_runtime}>)
+  set(_entry hal_stm32f4_entry)
+  if(arg_SENSOR_BUS_ON_CAN)
+    set(_entry hal_stm32f4_entry_hil)
+  endif()
+  set(_port_objects $<TARGET_OBJECTS:${_entry}> $<TARGET_OBJECTS:${_runtime}>)
   if(TARGET ${target})
     target_sources(${target} PRIVATE ${_port_objects})
   else()
@@ -109,6 +125,9 @@ function(rig_board_image target)
   endforeach()
   file(CONFIGURE OUTPUT ${_ld_dir}/rig_ccm_inputs.ld CONTENT "${_ccm_inputs}")
   target_link_libraries(${target} PRIVATE hal_stm32f4)
+  if(arg_SENSOR_BUS_ON_CAN)
+    target_link_libraries(${target} PRIVATE hal_sensor_bus_can)
+  endif()
   target_link_options(${target} PRIVATE
     -L${_ld_dir} -T${RIG_STM32F4_LINKER_SCRIPT} -nostartfiles ${_specs}
     -Wl,--defsym=RIG_STACK_BYTES=${arg_STACK_BYTES}
