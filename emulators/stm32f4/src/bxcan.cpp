@@ -108,9 +108,9 @@ void BxCan::deliver(const CanWireFrame& f) {
 
 void BxCan::start_next_on_wire(uint64_t from_ps) {
   if (on_wire_ >= 0 || !normal()) return;
-  if (!rx_wait_.empty()) {  // the other node won the bus
+  if (rx_ready(from_ps)) {  // the other node won the bus
     on_wire_ = 3;
-    wire_end_ps_ = from_ps + frame_ps(rx_wait_.front());
+    wire_end_ps_ = from_ps + frame_ps(rx_wait_.front().frame);
     return;
   }
   int pick = -1;
@@ -156,7 +156,7 @@ void BxCan::finish_tx(uint64_t at_ps) {
 }
 
 void BxCan::finish_rx(uint64_t) {
-  deliver(rx_wait_.front());
+  deliver(rx_wait_.front().frame);
   rx_wait_.pop_front();
   on_wire_ = -1;
   wire_end_ps_ = kNever;
@@ -165,6 +165,8 @@ void BxCan::finish_rx(uint64_t) {
 void BxCan::advance() {
   const uint64_t now = clock_.now_ps();
   bool changed = false;
+  in_advance_ = true;
+  event_ps_ = now;
   while (true) {
     uint64_t at;
     if (leave_init_ps_ != kNever && leave_init_ps_ <= now && leave_init_ps_ <= wire_end_ps_) {
@@ -173,22 +175,34 @@ void BxCan::advance() {
       msr_ &= ~INAK;
     } else if (wire_end_ps_ != kNever && wire_end_ps_ <= now) {
       at = wire_end_ps_;
+      event_ps_ = at;
       if (on_wire_ == 3) finish_rx(at);
       else finish_tx(at);
+    } else if (on_wire_ < 0 && normal() && rx_ready(now)) {
+      at = rx_wait_.front().at_ps;  // a held-back frame's time came on an idle bus
     } else {
       break;
     }
     changed = true;
     start_next_on_wire(at);  // a frame chained after the one that ended starts at its end
   }
+  in_advance_ = false;
   if (changed) update_irq();
 }
 
-uint64_t BxCan::next_event_ps() const { return std::min(leave_init_ps_, wire_end_ps_); }
+uint64_t BxCan::next_event_ps() const {
+  const uint64_t held = on_wire_ < 0 && normal() && !rx_wait_.empty() ? rx_wait_.front().at_ps : kNever;
+  return std::min({leave_init_ps_, wire_end_ps_, held});
+}
 
-void BxCan::receive(const CanWireFrame& f) {
-  rx_wait_.push_back(f);
-  start_next_on_wire(clock_.now_ps());
+void BxCan::receive(const CanWireFrame& f) { receive_at(f, clock_.now_ps()); }
+
+void BxCan::receive_at(const CanWireFrame& f, uint64_t at_ps) {
+  at_ps = std::max(at_ps, in_advance_ ? event_ps_ : clock_.now_ps());
+  auto it = rx_wait_.end();
+  while (it != rx_wait_.begin() && std::prev(it)->at_ps > at_ps) --it;
+  rx_wait_.insert(it, Waiting{f, at_ps});
+  start_next_on_wire(in_advance_ ? event_ps_ : clock_.now_ps());
 }
 
 void BxCan::update_irq() {

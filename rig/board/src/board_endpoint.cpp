@@ -61,6 +61,7 @@ void BoardEndpoint::power_up() {
   });
   for (size_t n = 0; n < i2c_.size(); ++n)
     if (i2c_[n]) machine_->i2c(static_cast<int>(n + 1)).attach(i2c_[n].get());
+  can_far_side_.connect(machine_->can1());
   power_ = Power::on;
 }
 
@@ -222,6 +223,7 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
   result_ = {};
   result_.done.sequence = ++sequence_;
   result_.done.now_us = end_us;
+  result_.done.can_tx[0] = can_far_side_.take_sent();
   for (uint8_t u = 1; u <= 6; ++u) {
     for (const auto& b : tx_[u - 1u]) add_tx(u, b);
     tx_[u - 1u].clear();

@@ -9,7 +9,7 @@ rig_warnings(rig_board_tests)
 gtest_discover_tests(rig_board_tests PROPERTIES LABELS unit)
 
 add_executable(rig_board_image_tests board_images_test.cpp)
-target_link_libraries(rig_board_image_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow
+target_link_libraries(rig_board_image_tests PRIVATE rig_board rig_sensor_bus emulator_mpu6050 emulator_px4flow
                       emulator_ranger GTest::gtest_main)
 target_compile_definitions(rig_board_image_tests PRIVATE RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
 rig_warnings(rig_board_image_tests)

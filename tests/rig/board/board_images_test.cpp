@@ -5,6 +5,7 @@
 // runs give the same Done stream.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -16,6 +17,7 @@
 #include "rig/board/board_endpoint.hpp"
 #include "rig/board/i2c_target_devices.hpp"
 #include "rig/endpoint/lockstep.hpp"
+#include "rig/sensor_bus/sensor_bus_server.hpp"
 
 namespace {
 
@@ -260,3 +262,128 @@ TEST(BoardEndpointFaults, ARestartBeforeThePowerLossIsRefused) {
 }
 
 }  // namespace
+
+// fc-firmware-hil.elf (its sensor buses on bxCAN1) with the rig's sensor-bus
+// server as bxCAN1's far side (BxCanFarSide): its first request frames leave
+// the TX mailboxes encoded as protocols/sensor_bus.hpp says, the server's
+// answers reach it through FIFO 0 and it boots with its sensors found over
+// CAN, reports its motor widths on the bus, and two runs are the same.
+struct HilRun {
+  std::string console;
+  std::vector<protocols::CanFrame> frames;  // what left bxCAN1, in order
+  std::vector<uint64_t> frame_us;
+  uint64_t can_tx = 0;
+  uint64_t instructions = 0;
+  rig::sensor_bus::ServerStats server{};
+  protocols::MotorReport motors{};
+  bool have_motors = false;
+  std::vector<ls::PwmEvent> pwm;
+  std::string failure;
+};
+
+HilRun run_hil(uint64_t until_us) {
+  HilRun r;
+  emulators::mpu6050::Mpu6050Emulator imu(11);
+  emulators::px4flow::Px4FlowEmulator flow(12);
+  emulators::ranger::Srf02Emulator ranger(13);
+  rig::sensor_bus::FrameQueue queue;
+  rig::sensor_bus::SensorBusServer server(queue);
+  auto& i2c1 = server.i2c_bus(protocols::SensorBusId::i2c1);
+  EXPECT_TRUE(i2c1.attach(imu));
+  EXPECT_TRUE(i2c1.attach(flow));
+  EXPECT_TRUE(i2c1.attach(ranger));
+  rig::board::BoardEndpoint fc({"fc", image("fc-firmware-hil.elf"), {}});
+  fc.set_bus_handler([&](uint8_t bus, rig::endpoint::TimeUs now_us, const protocols::CanFrame& in,
+                         rig::endpoint::BusReplies& replies) {
+    EXPECT_EQ(bus, 1);
+    r.frames.push_back(in);
+    r.frame_us.push_back(now_us);
+    server.receive(in, now_us);
+    for (const auto& t : queue.frames) {
+      EXPECT_EQ(t.at_us, now_us);  // no delay knobs set: at the request's bus time
+      replies.frames.push_back(t.frame);
+    }
+    queue.frames.clear();
+  });
+  for (uint64_t t = 1000; t <= until_us; t += 1000) {
+    const rig::endpoint::QuantumResult q = rig::endpoint::run_until(fc, t);
+    if (!q.ok()) {
+      r.failure = q.message;
+      break;
+    }
+    const auto& bytes = q.tx[kConsoleUsart - 1];
+    r.console.append(bytes.begin(), bytes.end());
+    r.can_tx += q.done.can_tx[0];
+    for (uint16_t i = 0; i < q.done.n_pwm_events; ++i) r.pwm.push_back(q.done.pwm_events[i]);
+  }
+  r.instructions = fc.machine().instructions();
+  r.server = server.stats();
+  r.have_motors = server.last_motor_report(protocols::sensor_node::flight_controller, r.motors);
+  return r;
+}
+
+TEST(BoardEndpointImages, HilFcFindsItsSensorsOverCan) {
+  const std::string path = image("fc-firmware-hil.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  const HilRun a = run_hil(300'000);
+  ASSERT_TRUE(a.failure.empty()) << a.failure << "\nconsole: " << a.console;
+  // No nRF24L01 on this server: the radio is absent, the rest is found over CAN.
+  EXPECT_NE(a.console.find("fc: boot imu=ok flow=ok ranger=ok"), std::string::npos) << a.console;
+  ASSERT_FALSE(a.frames.empty());
+  EXPECT_EQ(a.can_tx, a.frames.size());  // every frame the far side took, in the Dones
+
+  // Every frame is a well-formed request of node 1 (or its motor report),
+  // transaction ids counting up from 0.
+  protocols::SensorRequestAssembler assembler(protocols::sensor_node::flight_controller);
+  std::vector<protocols::SensorRequest> requests;
+  size_t motor_reports = 0;
+  for (const auto& f : a.frames) {
+    protocols::MotorReport m;
+    if (protocols::decode_motor_report(f, m)) {
+      ++motor_reports;
+      continue;
+    }
+    if (assembler.push(f)) requests.push_back(assembler.request());
+  }
+  EXPECT_EQ(assembler.stats().bad_header + assembler.stats().bad_segment + assembler.stats().foreign +
+                assembler.stats().out_of_order + assembler.stats().duplicate,
+            0u);
+  ASSERT_GT(requests.size(), 50u);
+  for (size_t i = 0; i < requests.size(); ++i) EXPECT_EQ(requests[i].txn, static_cast<uint8_t>(i)) << i;
+  // The MPU6050's first transaction: WHO_AM_I (0x75), one byte back, as the
+  // host port sends it: header 01 11 68 01 01 75 00 00, id 01 01 TT 00.
+  const auto who = std::find_if(requests.begin(), requests.end(), [](const protocols::SensorRequest& q) {
+    return q.op == protocols::SensorOp::i2c_transfer && q.address == 0x68;
+  });
+  ASSERT_NE(who, requests.end());
+  EXPECT_EQ(who->bus, protocols::SensorBusId::i2c1);
+  EXPECT_EQ(who->tx_len, 1);
+  EXPECT_EQ(who->tx[0], 0x75);
+  EXPECT_EQ(who->rx_len, 1);
+  const auto header = std::find_if(a.frames.begin(), a.frames.end(), [&](const protocols::CanFrame& f) {
+    return f.id == protocols::sensor_can_id(protocols::SensorFrameKind::request, 1, who->txn, 0);
+  });
+  ASSERT_NE(header, a.frames.end());
+  const uint8_t want[8] = {0x01, 0x11, 0x68, 0x01, 0x01, 0x75, 0x00, 0x00};
+  EXPECT_TRUE(header->extended);
+  ASSERT_EQ(header->dlc, 8);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(header->data[i], want[i]) << "byte " << i;
+  EXPECT_GT(a.server.replies_ack, 50u);
+  EXPECT_EQ(a.server.assembly.bad_header, 0u);
+
+  // The motor widths on the bus are those TIM1 drives (1000 us, stopped).
+  EXPECT_GT(motor_reports, 0u);
+  EXPECT_EQ(a.server.motor_reports, motor_reports);
+  ASSERT_TRUE(a.have_motors);
+  bool driven = false;
+  for (const auto& e : a.pwm) driven = driven || e.pulse_us != 0;
+  EXPECT_TRUE(driven);
+  for (size_t c = 0; c < 4; ++c) EXPECT_EQ(a.motors.pulse_us[c], 1000) << "channel " << c;
+
+  const HilRun b = run_hil(300'000);
+  EXPECT_EQ(a.console, b.console);
+  EXPECT_EQ(a.instructions, b.instructions);
+  EXPECT_EQ(a.frame_us, b.frame_us);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  for (size_t i = 0; i < a.frames.size(); ++i) EXPECT_TRUE(a.frames[i] == b.frames[i]) << "frame " << i;
+}

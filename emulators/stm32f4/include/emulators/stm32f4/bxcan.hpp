@@ -63,6 +63,10 @@ class BxCan : public Peripheral {
   void connect(Bus bus) { bus_ = std::move(bus); }
   // A frame another node sends: on the wire once the bus is free.
   void receive(const CanWireFrame& f);
+  // The same from at_ps on (a reply the far side holds back; never before
+  // now): frames queue in time order, and the model stops the core at at_ps
+  // to put the frame on the wire then.
+  void receive_at(const CanWireFrame& f, uint64_t at_ps);
   uint64_t bit_ps() const;
   uint64_t frame_ps(const CanWireFrame& f) const;
 
@@ -102,7 +106,16 @@ class BxCan : public Peripheral {
   // The frame on the wire: a mailbox (0..2) or a received frame (3).
   int on_wire_ = -1;
   uint64_t wire_end_ps_ = kNever;
-  std::deque<CanWireFrame> rx_wait_;
+  struct Waiting {
+    CanWireFrame frame;
+    uint64_t at_ps;  // not on the wire before this
+  };
+  std::deque<Waiting> rx_wait_;
+  // Inside advance() the present is the event being handled (a frame the
+  // bus callback answers at once follows that frame, not the core's clock).
+  bool in_advance_ = false;
+  uint64_t event_ps_ = 0;
+  bool rx_ready(uint64_t at_ps) const { return !rx_wait_.empty() && rx_wait_.front().at_ps <= at_ps; }
   uint32_t tec_ = 0;
 };
 

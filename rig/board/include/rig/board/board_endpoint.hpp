@@ -15,9 +15,11 @@
 // ended (rounded down to the microsecond). TIM1 channel changes come back as
 // PWM events (channel 0..3, the high time in whole microseconds, the time
 // the waveform starts rounded up to the microsecond; 0 when the output is
-// not driven). The emulator has no bxCAN far side here: the Done's CAN
-// counts are 0, and a frame the image sends is never ACKed. I2C devices are
-// attached with attach_i2c() (see I2cTargetDevices).
+// not driven). bxCAN1's far side is the bus handler (bxcan_far_side.hpp):
+// the frames the image sends go to it at their bus times and count in the
+// Done's can_tx[0]; the frames it answers land in the image's RX FIFO 0.
+// Without a handler nothing ACKs them. I2C devices are attached with
+// attach_i2c() (see I2cTargetDevices).
 //
 // Process faults act as on a real board (docs/board_endpoint.md): crash is a
 // loss of the board's power (the core stops, TIM1's outputs stop, nothing
@@ -35,6 +37,7 @@
 #include <vector>
 
 #include "emulators/stm32f4/machine.hpp"
+#include "rig/board/bxcan_far_side.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 
 namespace rig::board {
@@ -91,6 +94,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool restart(endpoint::TimeUs start_us, std::string& error) override;
 
   uint64_t frames_ignored() const { return frames_ignored_; }
+  const BxCanFarSideStats& can_stats() const { return can_far_side_.stats(); }
 
  private:
   struct RxByte {
@@ -133,6 +137,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   uint64_t fault_ps_ = 0;   // trial time of the crash or the hang
   std::array<std::unique_ptr<ShiftedI2c>, 3> i2c_;
   endpoint::BusHandler bus_handler_;
+  BxCanFarSide can_far_side_{bus_handler_, origin_ps_};
   std::deque<RxByte> rx_;  // by time, per deliver_usart order within a USART
   std::array<std::vector<emulators::stm32f4::TxByte>, 6> tx_;
   std::vector<protocols::lockstep::PwmEvent> pwm_;
