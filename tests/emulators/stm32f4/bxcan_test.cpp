@@ -205,3 +205,47 @@ TEST(Stm32f4BxCan, UnmodelledFeaturesAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// The far side's timing (rig/board BxCanFarSide): an answer given in the
+// connect callback follows the frame it answers at that frame's end, even
+// when the core's clock has run past it; receive_at holds a frame back to
+// its time, and the model names that time as its next event.
+TEST(Stm32f4BxCan, AnswersFollowTheirFrameAndHeldFramesWaitForTheirTime) {
+  Fixture f;
+  std::vector<uint64_t> answered_at;
+  f.can.connect([&](const CanWireFrame& fr, uint64_t t) {
+    f.sent.push_back({fr, t});
+    CanWireFrame answer;
+    answer.id = fr.id + 1;
+    answer.dlc = 0;
+    f.can.receive_at(answer, t);       // at once
+    answer.id = fr.id + 2;
+    f.can.receive_at(answer, t + 1'000'000'000);  // 1 ms later
+    return true;
+  });
+  f.init();
+  f.run_events();
+  const uint64_t t0 = f.clock.now_ps();
+  f.send(0x100, 0);
+  const uint64_t end = t0 + 47 * kBitPs;
+  f.run_to(end + 10 * kBitPs);  // the core runs past the frame's end before the model advances
+  ASSERT_EQ(f.sent.size(), 1u);
+  EXPECT_EQ(f.sent[0].second, end);
+  // The first answer started at `end`, so it is complete 47 bits later.
+  f.run_to(end + 47 * kBitPs);
+  EXPECT_EQ(f.rd(RF0R) & 3u, 1u);
+  EXPECT_EQ((f.rd(RX0) >> 21) & 0x7FFu, 0x101u);
+  f.wr(RF0R, 1u << 5);
+  // The held one: the next event is its time, it completes 47 bits after.
+  EXPECT_EQ(f.can.next_event_ps(), end + 1'000'000'000);
+  f.run_to(end + 1'000'000'000 + 47 * kBitPs - kBitPs);
+  EXPECT_EQ(f.rd(RF0R) & 3u, 0u);  // on the wire since its time, not before
+  EXPECT_EQ(f.can.next_event_ps(), end + 1'000'000'000 + 47 * kBitPs);
+  f.run_to(end + 1'000'000'000 + 47 * kBitPs);
+  EXPECT_EQ(f.rd(RF0R) & 3u, 1u);
+  EXPECT_EQ((f.rd(RX0) >> 21) & 0x7FFu, 0x102u);
+}
+
+}  // namespace
