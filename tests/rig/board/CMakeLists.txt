@@ -21,3 +21,10 @@ add_test(NAME trial.board_process_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_process_faults_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_process_faults)
 set_tests_properties(trial.board_process_faults PROPERTIES LABELS "board;trial" TIMEOUT 900)
+
+# The HIL FC image flying hover-push-left with bxCAN1's far side on the
+# trial's sensor-bus server, twice (label board: the image; trial: lgmd-rig).
+add_test(NAME trial.board_hil_hover
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_hil_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_hil_hover)
+set_tests_properties(trial.board_hil_hover PROPERTIES LABELS "board;trial" TIMEOUT 1800)

@@ -33,7 +33,9 @@ class FcBench {
   rig::process::FirmwareSpec firmware_spec(const std::string& executable, uint32_t reply_timeout_ms) const;
   // The board image in the STM32F407 emulator, with the MPU6050, PX4Flow
   // and SRF02 on its I2C1 (byte level, i2c_target_devices.hpp). The radio
-  // on SPI1 is not attached (the image reports radio=absent): no telemetry.
+  // on SPI1 is not attached (fc-firmware.elf reports radio=absent: no
+  // telemetry); fc-firmware-hil.elf reaches all four devices over CAN1,
+  // through the sensor-bus server that the bus handler serves.
   // Throws std::runtime_error when the image cannot be loaded.
   std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
   // The scenario's mission, typed on the console at start as an operator
