@@ -64,8 +64,9 @@ void ReportingPwm::set_pulse_us(uint8_t channel, uint16_t pulse_us) {
   local_->set_pulse_us(channel, pulse_us);
   const uint8_t n = channels() < protocols::kMotorReportChannels ? channels()
                                                                  : static_cast<uint8_t>(protocols::kMotorReportChannels);
-  if (frame_us_ == 0 || n == 0) return;
-  if (channel + 1u == n || dirty_) maybe_report();
+  // Only after the last channel: a report mid-update would pair this
+  // cycle's first widths with the last cycle's others.
+  if (frame_us_ != 0 && n != 0 && channel + 1u == n) maybe_report();
 }
 
 void ReportingPwm::maybe_report() {
@@ -78,25 +79,19 @@ void ReportingPwm::maybe_report() {
     r.pulse_us[i] = local_->pulse_us(i);
     if (r.pulse_us[i] != sent_[i]) changed = true;
   }
-  if (!changed) {
-    dirty_ = false;
-    return;
-  }
+  if (!changed) return;
   const hal::TimeUs now = bus_.clock().now_us();
   if (have_sent_ && now - last_sent_us_ < frame_us_) {
-    dirty_ = true;  // within this PWM frame: the next write after it sends the widths
-    return;
+    return;  // within this PWM frame: the next complete write after it sends the widths
   }
   r.sequence = sequence_;
   if (!bus_.post(protocols::encode_motor_report(r))) {
     ++reports_deferred_;
-    dirty_ = true;
     return;
   }
   ++sequence_;
   ++reports_sent_;
   have_sent_ = true;
-  dirty_ = false;
   last_sent_us_ = now;
   for (uint8_t i = 0; i < protocols::kMotorReportChannels; ++i) sent_[i] = r.pulse_us[i];
 }

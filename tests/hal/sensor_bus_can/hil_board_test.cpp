@@ -245,13 +245,16 @@ TEST(HilBoard, MotorWidthsAreReportedOncePerPwmFrame) {
   rig.base->clock_.sleep_until_us(rig.base->clock_.peek() + 10000);
   write_all(1000, 1100, 1200, 2500);
   EXPECT_EQ(rig.can->sent.size(), 1u);
-  // A change inside the same 2.5 ms frame waits for the next write after it.
+  // A change inside the same 2.5 ms frame waits for the next complete
+  // write after it; a write of the first channels alone sends nothing.
   write_all(1300, 1100, 1200, 2500);
   ASSERT_EQ(rig.can->sent.size(), 2u);
   write_all(1400, 1100, 1200, 2500);
   EXPECT_EQ(rig.can->sent.size(), 2u);
   rig.base->clock_.sleep_until_us(rig.base->clock_.peek() + 2500);
   pwm->set_pulse_us(0, 1400);
+  EXPECT_EQ(rig.can->sent.size(), 2u);
+  pwm->set_pulse_us(3, 2500);
   ASSERT_EQ(rig.can->sent.size(), 3u);
   ASSERT_TRUE(protocols::decode_motor_report(rig.can->sent[2], r));
   EXPECT_EQ(r.sequence, 2);

@@ -76,8 +76,9 @@ class HilGpio final : public hal::Gpio {
 // The base board's PWM timer, reporting: after a write to the last reported
 // channel (the FC writes channels 0..3 in order each control cycle) the
 // widths the timer now holds go out as a MotorReport, at most once per PWM
-// frame (the ESCs cannot see a change sooner) and only when they changed; a
-// report that finds every mailbox busy is sent with the next write after it.
+// frame (the ESCs cannot see a change sooner) and only when they differ from
+// the last report; one held back by that, or by every mailbox being busy,
+// goes with the next write of the last channel.
 class ReportingPwm final : public hal::PwmOut {
  public:
   ReportingPwm(CanSensorBus& bus, hal::PwmOut* local) : bus_(bus), local_(local) {}
@@ -96,7 +97,6 @@ class ReportingPwm final : public hal::PwmOut {
   hal::PwmOut* local_;
   uint32_t frame_us_ = 0;  // 0 until configured: nothing is reported before
   bool have_sent_ = false;
-  bool dirty_ = false;
   hal::TimeUs last_sent_us_ = 0;
   uint16_t sent_[protocols::kMotorReportChannels] = {};
   uint8_t sequence_ = 0;
