@@ -75,6 +75,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       ++responses;
       check_response(fc.response(), awaited);
     }
+    // A motor report is never a transaction frame, and re-encodes to itself.
+    MotorReport report;
+    if (decode_motor_report(f, report)) {
+      SensorCanId id;
+      FUZZ_CHECK(!parse_sensor_can_id(f, id));
+      FUZZ_CHECK(encode_motor_report(report) == f);
+    }
   }
   FUZZ_CHECK(server.stats().completed == requests);
   FUZZ_CHECK(fc.stats().completed == responses);
