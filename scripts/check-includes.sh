@@ -2,7 +2,7 @@
 # The include rules (docs/architecture.md, "Include rules"), checked on every
 # C/C++ source under a tree (default: this repository):
 #   firmware  (fc_firmware/, detector_firmware/, lgmd/ but its host-only yaml/,
-#              hal/include/, hal/stm32f4/) includes no rig, tools, emulator,
+#              hal/include/, hal/sensor_bus_can/, hal/stm32f4/) includes no rig, tools, emulator,
 #              host-port or test header and no host OS or host library header;
 #   emulators/ include no firmware, HAL, rig or tools header;
 #   protocols/ include nothing but protocols/ and I/O-free standard headers;
@@ -33,7 +33,7 @@ check() {
   fi
 }
 
-firmware=(fc_firmware detector_firmware lgmd hal/include hal/stm32f4)
+firmware=(fc_firmware detector_firmware lgmd hal/include hal/sensor_bus_can hal/stm32f4)
 check "firmware includes a rig, tools, emulator, host-port or test header" \
   '"(rig|tools|emulators|hal/host|test_support)/' "${firmware[@]}"
 check "firmware includes a host OS or host library header" \
