@@ -12,7 +12,7 @@ rig_warnings(rig_board_tests)
 gtest_discover_tests(rig_board_tests PROPERTIES LABELS unit)
 
 add_executable(rig_board_image_tests board_images_test.cpp board_detector_camera_test.cpp)
-target_link_libraries(rig_board_image_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow
+target_link_libraries(rig_board_image_tests PRIVATE rig_board rig_sensor_bus emulator_mpu6050 emulator_px4flow
                       emulator_ranger emulators_camera emulator_nrf24l01 protocols GTest::gtest_main)
 target_compile_definitions(rig_board_image_tests PRIVATE RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
 rig_warnings(rig_board_image_tests)
@@ -37,3 +37,10 @@ add_test(NAME trial.board_radio
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_radio_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_radio)
 set_tests_properties(trial.board_radio PROPERTIES LABELS "board;trial" TIMEOUT 900)
+
+# The HIL FC image flying hover-push-left with bxCAN1's far side on the
+# trial's sensor-bus server, twice (label board: the image; trial: lgmd-rig).
+add_test(NAME trial.board_hil_hover
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_hil_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_hil_hover)
+set_tests_properties(trial.board_hil_hover PROPERTIES LABELS "board;trial" TIMEOUT 1800)

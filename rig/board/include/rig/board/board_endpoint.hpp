@@ -15,11 +15,13 @@
 // ended (rounded down to the microsecond). TIM1 channel changes come back as
 // PWM events (channel 0..3, the high time in whole microseconds, the time
 // the waveform starts rounded up to the microsecond; 0 when the output is
-// not driven). The emulator has no bxCAN far side here: the Done's CAN
-// counts are 0, and a frame the image sends is never ACKed. I2C devices are
-// attached with attach_i2c() (see I2cTargetDevices), SPI devices behind
-// their GPIO chip selects and the device pins beside them with spi()
-// (see SpiWiring). Camera frames reach the DCMI through attach_camera()
+// not driven). bxCAN1's far side is the bus handler (bxcan_far_side.hpp):
+// the frames the image sends go to it at their bus times and count in the
+// Done's can_tx[0]; the frames it answers land in the image's RX FIFO 0.
+// Without a handler nothing ACKs them. I2C devices are attached with
+// attach_i2c() (see I2cTargetDevices), SPI devices behind their GPIO chip
+// selects and the device pins beside them with spi() (see SpiWiring).
+// Camera frames reach the DCMI through attach_camera()
 // (dcmi_camera_feed.hpp), each sent at its VSYNC time; without a feed a
 // delivered frame ends the trial.
 //
@@ -39,6 +41,7 @@
 #include <vector>
 
 #include "emulators/stm32f4/machine.hpp"
+#include "rig/board/bxcan_far_side.hpp"
 #include "rig/board/dcmi_camera_feed.hpp"
 #include "rig/board/spi_devices.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
@@ -112,6 +115,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool restart(endpoint::TimeUs start_us, std::string& error) override;
 
   uint64_t frames_ignored() const { return frames_ignored_; }
+  const BxCanFarSideStats& can_stats() const { return can_far_side_.stats(); }
 
  private:
   struct RxByte {
@@ -155,6 +159,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   uint64_t fault_ps_ = 0;   // trial time of the crash or the hang
   std::array<std::unique_ptr<ShiftedI2c>, 3> i2c_;
   endpoint::BusHandler bus_handler_;
+  BxCanFarSide can_far_side_{bus_handler_, origin_ps_};
   std::deque<RxByte> rx_;  // by time, per deliver_usart order within a USART
   std::array<std::vector<emulators::stm32f4::TxByte>, 6> tx_;
   std::vector<protocols::lockstep::PwmEvent> pwm_;

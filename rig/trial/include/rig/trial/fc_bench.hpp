@@ -39,6 +39,9 @@ class FcBench {
   // (spi_devices.hpp), as the port's pin-out wires them: its payloads reach
   // the ground station as a host FC's do. SPI1's second chip select is
   // declared with nothing behind it, so a word there is counted.
+  // fc-firmware-hil.elf leaves those pins alone and reaches all four
+  // devices over CAN1, through the sensor-bus server that the bus handler
+  // serves.
   // Throws std::runtime_error when the image cannot be loaded.
   std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
   // The scenario's mission, typed on the console at start as an operator
