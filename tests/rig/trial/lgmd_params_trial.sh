@@ -71,7 +71,7 @@ echo "ok: unacknowledged parameters fail the trial: $got"
 scenario params-bad "  params:
     c2: 0" > "$work/bad.yaml"
 if "$rig" check "$work/bad.yaml" > "$work/bad.out" 2>&1; then echo "FAIL: c2: 0 was accepted"; exit 1; fi
-grep -q "bad.yaml:8: key 'c2': 0 out of range" "$work/bad.out" || { echo "FAIL: unclear error:"; cat "$work/bad.out"; exit 1; }
+grep -q "bad.yaml:8: lgmd.params: key 'c2': 0 out of range" "$work/bad.out" || { echo "FAIL: unclear error:"; cat "$work/bad.out"; exit 1; }
 echo "ok: $(head -1 "$work/bad.out")"
 
 # 5. a detector reboot in flight (processes.*, as in fixtures/campaigns/process-faults)
