@@ -6,7 +6,7 @@
 
 #include "hal/can.hpp"
 #include "hal/pwm.hpp"
-#include "protocols/motor_output.hpp"
+#include "protocols/sensor_bus.hpp"
 #include "quantum_participant.hpp"
 
 namespace hal::host {
@@ -16,10 +16,13 @@ class HostPwm final : public hal::PwmOut, public QuantumParticipant {
   static constexpr uint8_t kChannels = 8;
 
   explicit HostPwm(const hal::Clock& clock) : clock_(clock) {}
-  // Free-running (--pwm=canM): each change also goes out at once as a
-  // motor-output frame on `can`, the only way it reaches the rig without a
-  // Done. A frame the bus refuses is counted, not retried: the next change
-  // of that channel carries the whole pulse width again.
+  // Free-running (--pwm=canM): channels 0..3 also go out as a motor report
+  // (protocols/sensor_bus.hpp) on `can`, the only way they reach the rig
+  // without a Done: after the last of them is written, when any changed
+  // since the last report (as the HIL image reports; a report mid-update
+  // would pair this cycle's first widths with the last cycle's others). A
+  // report the bus refuses is counted, and the next complete write sends
+  // the widths again.
   void send_changes_on(hal::CanBus* can, uint8_t node) {
     can_ = can;
     node_ = node;
@@ -34,15 +37,14 @@ class HostPwm final : public hal::PwmOut, public QuantumParticipant {
   uint8_t channels() const override { return kChannels; }
   void set_pulse_us(uint8_t channel, uint16_t pulse_us) override {
     if (channel >= kChannels) return;
-    if (pulse_[channel] != pulse_us) {
-      if (can_ != nullptr) {
-        const protocols::MotorOutput m{node_, channel, pulse_us, static_cast<uint32_t>(clock_.now_us() / 1000)};
-        if (can_->send(protocols::encode_motor_output(m)) != Status::ok) ++frames_refused_;
-      } else {
-        changes_.push_back({channel, pulse_us, clock_.now_us()});
-      }
-    }
+    const bool changed = pulse_[channel] != pulse_us;
     pulse_[channel] = pulse_us;
+    if (can_ == nullptr) {
+      if (changed) changes_.push_back({channel, pulse_us, clock_.now_us()});
+      return;
+    }
+    if (channel < protocols::kMotorReportChannels) unreported_ = unreported_ || changed;
+    if (channel + 1u == protocols::kMotorReportChannels && unreported_) send_report();
   }
   uint16_t pulse_us(uint8_t channel) const override {
     return channel < kChannels ? pulse_[channel] : 0;
@@ -63,11 +65,26 @@ class HostPwm final : public hal::PwmOut, public QuantumParticipant {
   }
 
  private:
+  void send_report() {
+    protocols::MotorReport r;
+    r.node = node_;
+    r.sequence = report_sequence_;
+    for (size_t i = 0; i < protocols::kMotorReportChannels; ++i) r.pulse_us[i] = pulse_[i];
+    if (can_->send(protocols::encode_motor_report(r)) != Status::ok) {
+      ++frames_refused_;
+      return;
+    }
+    ++report_sequence_;
+    unreported_ = false;
+  }
+
   const hal::Clock& clock_;
   uint32_t frame_rate_hz_ = 0;
   hal::CanBus* can_ = nullptr;
   uint8_t node_ = 0;
   uint32_t frames_refused_ = 0;
+  uint8_t report_sequence_ = 0;  // wraps at 256, as the report's QQ byte
+  bool unreported_ = false;      // channels 0..3 changed since the last report sent
   std::array<uint16_t, kChannels> pulse_{};
   std::vector<protocols::lockstep::PwmEvent> changes_;
 };

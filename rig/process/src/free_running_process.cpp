@@ -211,8 +211,8 @@ void FreeRunningProcess::serve_bus(Bus& b, TimeUs now_us, rig::endpoint::FreeRun
     reply.kind = hal::host::BusPacket::Kind::response;
     bool answer = false;
     for (size_t i = 0; i < in.count; ++i) {
-      protocols::MotorOutput m;
-      if (in.kind == hal::host::BusPacket::Kind::frames && protocols::parse_motor_output(in.frames[i], m)) {
+      protocols::MotorReport m;
+      if (in.kind == hal::host::BusPacket::Kind::frames && protocols::decode_motor_report(in.frames[i], m)) {
         out.motors.push_back(m);
         continue;
       }

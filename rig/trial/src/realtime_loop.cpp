@@ -125,7 +125,9 @@ void RealtimeLoop::take(const endpoint::FreeRunOutput& fc, const endpoint::FreeR
   }
   // Motor outputs take effect at the next world step, as a pulse change
   // reaches the ESC at its next frame.
-  for (const auto& m : fc.motors) p_.motors.set_pulse_us(m.channel, m.pulse_us);
+  for (const auto& m : fc.motors)
+    for (size_t c = 0; c < protocols::kMotorReportChannels; ++c)
+      p_.motors.set_pulse_us(static_cast<int>(c), m.pulse_us[c]);
   const auto& console = fc.rx[FcBench::kConsoleUsart - 1];
   console_bytes_.insert(console_bytes_.end(), console.begin(), console.end());
 }

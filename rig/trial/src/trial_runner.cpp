@@ -172,7 +172,7 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
                                         const telemetry_out::MavlinkStream* mavlink,
                                         const std::vector<std::unique_ptr<LinkTap>>& taps, std::string& error) {
   auto fc_spec = fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms);
-  fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor-output frames on the sensor bus
+  fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor reports on the sensor bus
   auto fc = rig::process::FreeRunningProcess::launch(fc_spec, error);
   if (!fc) return std::nullopt;
   std::unique_ptr<endpoint::FreeRunningEndpoint> det;

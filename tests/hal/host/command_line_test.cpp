@@ -10,7 +10,7 @@
 
 #include "hal/host/can_link.hpp"
 #include "hal/host/host_board.hpp"
-#include "protocols/motor_output.hpp"
+#include "protocols/sensor_bus.hpp"
 
 using hal::host::CanConfig;
 using hal::host::parse_command_line;
@@ -146,7 +146,7 @@ TEST(HostCommandLine, PwmOnCanIsFreeRunningOnly) {
   EXPECT_NE(r.error.find("free-running only"), std::string::npos) << r.error;
 }
 
-TEST(HostCommandLine, FreeRunningPwmChangesGoOutAsMotorOutputFrames) {
+TEST(HostCommandLine, FreeRunningPwmGoesOutAsMotorReportsAfterEachCompleteWrite) {
   int pair[2];
   ASSERT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, pair), 0);
   const auto r = parse_command_line({"--can1=fd:" + std::to_string(pair[1]), "--pwm=can1", "--node-id=1"});
@@ -158,23 +158,34 @@ TEST(HostCommandLine, FreeRunningPwmChangesGoOutAsMotorOutputFrames) {
   ASSERT_NE(rig, nullptr) << error;
   hal::PwmOut& pwm = *board->pwm();
   ASSERT_EQ(pwm.configure(400), hal::Status::ok);
-  pwm.set_pulse_us(2, 1500);
-  pwm.set_pulse_us(2, 1500);  // unchanged: no frame
-  pwm.set_pulse_us(0, 1100);
-  std::vector<protocols::MotorOutput> got;
+  const auto write_all = [&](uint16_t a, uint16_t b, uint16_t c, uint16_t d) {
+    pwm.set_pulse_us(0, a);
+    pwm.set_pulse_us(1, b);
+    pwm.set_pulse_us(2, c);
+    pwm.set_pulse_us(3, d);
+  };
+  write_all(1100, 1000, 1500, 1000);  // a report
+  write_all(1100, 1000, 1500, 1000);  // unchanged: none
+  pwm.set_pulse_us(2, 1600);          // mid-update: none yet
+  pwm.set_pulse_us(3, 1000);          // the update complete: a report
+  pwm.set_pulse_us(5, 1200);          // past the report's four channels: none
+  std::vector<protocols::MotorReport> got;
   hal::host::BusPacket p;
   while (rig->receive_packet(p, 200) == hal::host::LinkRecv::frame)
     for (size_t i = 0; i < p.count; ++i) {
-      protocols::MotorOutput m;
-      ASSERT_TRUE(protocols::parse_motor_output(p.frames[i], m));
+      protocols::MotorReport m;
+      ASSERT_TRUE(protocols::decode_motor_report(p.frames[i], m));
       got.push_back(m);
     }
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got[0].node, 1);
-  EXPECT_EQ(got[0].channel, 2);
-  EXPECT_EQ(got[0].pulse_us, 1500);
-  EXPECT_EQ(got[1].channel, 0);
-  EXPECT_EQ(got[1].pulse_us, 1100);
+  EXPECT_EQ(got[0].sequence, 0);
+  EXPECT_EQ(got[0].pulse_us[0], 1100);
+  EXPECT_EQ(got[0].pulse_us[2], 1500);
+  EXPECT_EQ(got[1].sequence, 1);
+  EXPECT_EQ(got[1].pulse_us[0], 1100);
+  EXPECT_EQ(got[1].pulse_us[2], 1600);
+  EXPECT_EQ(got[1].pulse_us[3], 1000);
   board.reset();
   close(pair[1]);
 }

@@ -29,9 +29,10 @@ struct HostConfig {
   std::array<uint8_t, 3> i2c_can{};   // I2Cn -> CAN bus number (1..2), 0 = not wired
   std::array<uint8_t, 3> spi_can{};
   uint8_t gpio_can = 0;
-  // Free-running only: every PWM pulse change is sent as a motor-output
-  // frame (protocols/motor_output.hpp) on this CAN bus (1..2); 0: not sent
-  // (in lockstep the changes travel in Done).
+  // Free-running only: channels 0..3 are sent as a motor report
+  // (protocols/sensor_bus.hpp) on this CAN bus (1..2) after each complete
+  // write that changed them; 0: not sent (in lockstep the changes travel in
+  // Done).
   uint8_t pwm_can = 0;
   uint32_t i2c_hz = 400000;
   uint32_t spi_hz = 8000000;

@@ -3,7 +3,7 @@
 // is granted and nothing is waited for. The rig writes USART bytes to it
 // when the link model says they arrive, reads what it sends as it comes,
 // serves its sensor-bus requests as they come and takes its motor outputs
-// (protocols/motor_output.hpp) as they come, all stamped with the rig's
+// (motor reports, protocols/sensor_bus.hpp) as they come, all stamped with the rig's
 // wall-clock time. A host firmware in the HAL's free-running mode is one
 // implementation (rig/process FreeRunningProcess); a real board on a tty is
 // another: to the rig both are bytes on a line that arrive when they arrive.
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "protocols/motor_output.hpp"
+#include "protocols/sensor_bus.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 
 namespace rig::endpoint {
@@ -22,7 +22,7 @@ namespace rig::endpoint {
 // What one service() call took from the endpoint.
 struct FreeRunOutput {
   std::array<std::vector<uint8_t>, 6> rx;      // bytes it sent on each USART (index usart-1)
-  std::vector<protocols::MotorOutput> motors;  // motor-output frames, in arrival order
+  std::vector<protocols::MotorReport> motors;  // motor reports, in arrival order
   void clear() {
     for (auto& r : rx) r.clear();
     motors.clear();

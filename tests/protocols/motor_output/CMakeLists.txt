@@ -1,1 +1,0 @@
-protocols_test(motor_output_test)
