@@ -118,11 +118,21 @@ std::optional<SerialPort> SerialPort::open_impl(const std::string& path, uint32_
               "a serial device must be a tty or a PTY slave";
       return std::nullopt;
     }
+    // What arrived before this open is stale: flushed, with echo already
+    // off so that nothing arriving now goes back to the device, and before
+    // going raw, so that every byte after the flush is kept (a peer that
+    // waits for raw mode before sending loses nothing; bytes between the
+    // flush and raw mode wait in the line discipline and are read raw).
+    termios quiet{};
+    if (tcgetattr(fd, &quiet) == 0) {
+      quiet.c_lflag &= ~static_cast<tcflag_t>(ECHO | ECHOE | ECHOK | ECHONL);
+      tcsetattr(fd, TCSANOW, &quiet);
+    }
+    tcflush(fd, TCIOFLUSH);
     if (!configure_tty(fd, baud, path, error)) {
       ::close(fd);
       return std::nullopt;
     }
-    tcflush(fd, TCIOFLUSH);
   }
   return SerialPort(fd, path, baud, fifo ? PortKind::fifo : PortKind::tty, allow_fifo);
 }

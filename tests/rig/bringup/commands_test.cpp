@@ -173,12 +173,14 @@ TEST(MonitorCommand, ReconnectsUnderTheSamePathWhenAsked) {
     wait_until_raw(first->master);
     write_all(first->master, test::result_frame(1));
     std::this_thread::sleep_for(100ms);
+    // Unplugged: the by-id link goes first, as udev removes it, so the
+    // monitor cannot reopen the dying PTY (which would hang up a second time).
+    std::filesystem::remove(link);
     ::close(first->slave_fd);
     first->slave_fd = -1;
-    first->close_master();  // unplugged
+    first->close_master();
     std::this_thread::sleep_for(300ms);
     second = std::make_unique<Pty>();
-    std::filesystem::remove(link);
     std::filesystem::create_symlink(second->slave, link);  // plugged back in
     wait_until_raw(second->master);
     write_all(second->master, test::result_frame(2));
