@@ -4,6 +4,7 @@ add_library(rig_process STATIC
   src/pty_pair.cpp
   src/child_guard.cpp
   src/spawn.cpp
+  src/usart_ptys.cpp
   src/camera_writer.cpp
   src/process_cpu.cpp
   src/firmware_process.cpp

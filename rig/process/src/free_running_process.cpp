@@ -16,6 +16,7 @@
 #include "rig/process/process_cpu.hpp"
 #include "rig/process/pty_pair.hpp"
 #include "spawn.hpp"
+#include "usart_ptys.hpp"
 
 namespace rig::process {
 
@@ -83,20 +84,7 @@ bool FreeRunningProcess::start(std::string& error) {
   auto close_child_ends = [&] {
     for (int fd : child_ends) close(fd);
   };
-  for (const UsartSpec& u : spec_.usarts) {
-    if (u.usart < 1 || u.usart > 6 || ptys_[u.usart - 1]) {
-      error = prefix + "USART " + std::to_string(u.usart) + " is out of range or given twice";
-      return false;
-    }
-    std::string why;
-    ptys_[u.usart - 1] = PtyPair::open(why);
-    if (!ptys_[u.usart - 1]) {
-      error = prefix + why;
-      return false;
-    }
-    argv.push_back("--usart" + std::to_string(u.usart) + "=" + ptys_[u.usart - 1]->slave_path() + ":" +
-                   std::to_string(u.baud));
-  }
+  if (!open_usart_ptys(spec_.usarts, ptys_, argv, prefix, error)) return false;
   int next_child_fd = kFirstBusChildFd;
   for (const CanSpec& c : spec_.cans) {
     if (c.bus < 1 || c.bus > 2 || !c.socketcan_interface.empty()) {
