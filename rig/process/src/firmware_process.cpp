@@ -69,16 +69,7 @@ std::string FirmwareProcess::slave_path(uint8_t usart) const {
 }
 
 const std::string& FirmwareProcess::stderr_text() {
-  if (stderr_fd_ >= 0) {
-    struct stat st {};
-    if (fstat(stderr_fd_, &st) == 0 && st.st_size > 0) {
-      const auto size = static_cast<size_t>(st.st_size);
-      const size_t from = size > kStderrKeepBytes ? size - kStderrKeepBytes : 0;
-      stderr_text_.assign(size - from, '\0');
-      const ssize_t r = pread(stderr_fd_, stderr_text_.data(), size - from, static_cast<off_t>(from));
-      stderr_text_.resize(r > 0 ? static_cast<size_t>(r) : 0);
-    }
-  }
+  if (stderr_fd_ >= 0) read_output_tail(stderr_fd_, kStderrKeepBytes, stderr_text_);
   return stderr_text_;
 }
 

@@ -5,6 +5,7 @@
 #include <sys/syscall.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -86,6 +87,16 @@ pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector
     return -1;
   }
   return pid;
+}
+
+void read_output_tail(int fd, size_t keep_bytes, std::string& out) {
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || st.st_size <= 0) return;
+  const auto size = static_cast<size_t>(st.st_size);
+  const size_t from = size > keep_bytes ? size - keep_bytes : 0;
+  out.assign(size - from, '\0');
+  const ssize_t r = pread(fd, out.data(), size - from, static_cast<off_t>(from));
+  out.resize(r > 0 ? static_cast<size_t>(r) : 0);
 }
 
 }  // namespace rig::process

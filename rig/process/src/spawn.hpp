@@ -3,6 +3,7 @@
 // descriptors at chosen numbers and the rest closed on exec.
 #include <sys/types.h>
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,10 @@ struct FdMapping {
 // to `stderr_fd` when it is given.
 pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::vector<FdMapping>& fds,
                          int stderr_fd, std::string& error);
+
+// The last keep_bytes of what a child wrote to `fd` (the memfd given as
+// stderr_fd above) into out; out is left as it was while nothing is there.
+void read_output_tail(int fd, size_t keep_bytes, std::string& out);
 
 // Sets FD_CLOEXEC on every descriptor >= from_fd. Async-signal-safe (for
 // the child between fork and exec).
