@@ -185,35 +185,41 @@ DetectorLinkDecoder::Event DetectorLinkDecoder::push(uint8_t byte) { return take
 DetectorLinkDecoder::Event DetectorLinkDecoder::poll() { return take(decoder_.poll()); }
 
 DetectorLinkDecoder::Event DetectorLinkDecoder::take(bool complete) {
-  if (!complete) return Event::none;
-  const RawFrame& f = decoder_.frame();
-  switch (static_cast<DetectorMessageId>(f.id)) {
-    case DetectorMessageId::lgmd_result:
-      if (decode_lgmd_result_payload(f.payload, f.length, result_)) {
-        ++lgmd_results_;
-        return Event::lgmd_result;
-      }
-      break;
-    case DetectorMessageId::heartbeat:
-      if (decode_heartbeat_payload(f.payload, f.length, heartbeat_)) {
-        ++heartbeats_;
-        return Event::heartbeat;
-      }
-      break;
-    case DetectorMessageId::lgmd_param_set:
-      if (decode_lgmd_param_set_payload(f.payload, f.length, param_set_)) {
-        ++param_sets_;
-        return Event::lgmd_param_set;
-      }
-      break;
-    case DetectorMessageId::lgmd_param_ack:
-      if (decode_lgmd_param_ack_payload(f.payload, f.length, param_ack_)) {
-        ++param_acks_;
-        return Event::lgmd_param_ack;
-      }
-      break;
+  // A frame whose fields are bad is counted and passed over, and the next
+  // frame already complete in the buffer is taken at once: a rescan can
+  // complete several frames on one byte, and a caller stops polling at
+  // none, so returning none here would hold a good frame (an escape
+  // command) until the link's next byte, which may never come.
+  for (; complete; complete = decoder_.poll()) {
+    const RawFrame& f = decoder_.frame();
+    switch (static_cast<DetectorMessageId>(f.id)) {
+      case DetectorMessageId::lgmd_result:
+        if (decode_lgmd_result_payload(f.payload, f.length, result_)) {
+          ++lgmd_results_;
+          return Event::lgmd_result;
+        }
+        break;
+      case DetectorMessageId::heartbeat:
+        if (decode_heartbeat_payload(f.payload, f.length, heartbeat_)) {
+          ++heartbeats_;
+          return Event::heartbeat;
+        }
+        break;
+      case DetectorMessageId::lgmd_param_set:
+        if (decode_lgmd_param_set_payload(f.payload, f.length, param_set_)) {
+          ++param_sets_;
+          return Event::lgmd_param_set;
+        }
+        break;
+      case DetectorMessageId::lgmd_param_ack:
+        if (decode_lgmd_param_ack_payload(f.payload, f.length, param_ack_)) {
+          ++param_acks_;
+          return Event::lgmd_param_ack;
+        }
+        break;
+    }
+    ++bad_field_;
   }
-  ++bad_field_;
   return Event::none;
 }
 

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "golden_vectors.hpp"
@@ -378,6 +379,30 @@ TEST(DetectorLinkParams, AnAckWithAnUndefinedResultIsABadField) {
   EXPECT_EQ(encode_lgmd_param_ack(bad, out, sizeof out), 0u);
   EXPECT_EQ(encode_lgmd_param_set(basic_param_set(), out, kLgmdParamSetFrameBytes - 1), 0u);
   EXPECT_EQ(encode_lgmd_param_ack(accepted_ack(), out, kLgmdParamAckFrameBytes - 1), 0u);
+}
+
+TEST(DetectorLinkParams, AGoodFrameBehindABadOneInTheSameRescanIsTakenAtOnce) {
+  // A cut-short parameter set's header claims 77 bytes and swallows an ack
+  // with a bad field and a good ack. At the 77th byte its CRC fails and the
+  // rescan completes both acks on that one byte: the good one must come out
+  // of that push, not wait for a byte that may never come.
+  const auto bad = with_payload_byte(encode(accepted_ack()), 4, 4);
+  const auto good = encode(accepted_ack());
+  const FramingSpec& spec = detector_link_framing();
+  std::vector<uint8_t> stream = {spec.sync0, spec.sync1, static_cast<uint8_t>(kLgmdParamSetPayloadBytes),
+                                 static_cast<uint8_t>(DetectorMessageId::lgmd_param_set), spec.version};
+  stream.insert(stream.end(), bad.begin(), bad.end());
+  stream.insert(stream.end(), good.begin(), good.end());
+  stream.resize(kLgmdParamSetFrameBytes, 0x00);  // the rest of the claimed frame
+  DetectorLinkDecoder d;
+  std::vector<std::pair<size_t, DetectorLinkDecoder::Event>> events;
+  for (size_t i = 0; i < stream.size(); ++i)
+    for (auto e = d.push(stream[i]); e != DetectorLinkDecoder::Event::none; e = d.poll()) events.emplace_back(i, e);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].first, stream.size() - 1);
+  EXPECT_EQ(events[0].second, DetectorLinkDecoder::Event::lgmd_param_ack);
+  EXPECT_EQ(d.stats().bad_field, 1u);
+  EXPECT_EQ(d.stats().param_acks, 1u);
 }
 
 TEST(DetectorLinkParams, LinkBudgetWithParameterTraffic) {
