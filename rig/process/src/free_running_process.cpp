@@ -206,7 +206,8 @@ void FreeRunningProcess::serve_bus(Bus& b, TimeUs now_us, rig::endpoint::FreeRun
       }
       for (const auto& f : replies_.frames) {
         if (reply.count == hal::host::BusPacket::kMaxFrames) {
-          b.link->send_packet(reply);
+          if (!b.link->send_packet(reply) && failure_.empty())
+            failure_ = who() + " can" + std::to_string(b.number) + ": the rig could not send a reply";
           reply.count = 0;
           reply.time_us = 0;
         }
