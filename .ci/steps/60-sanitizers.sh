@@ -5,8 +5,15 @@
 #               instrumented), and the whole suite on it: every test the
 #               README's test command runs, trials included, the tests on the
 #               public stimuli, and the board images in the STM32F407
-#               emulator (built by 50-board); only the SocketCAN tests, which
-#               need User-Mode Linux, run uninstrumented (30-socketcan);
+#               emulator (built by 50-board); uninstrumented only: the
+#               SocketCAN tests, which need User-Mode Linux (30-socketcan),
+#               and the two board trials labelled whole_flight
+#               (trial.board_hil_hover, trial.board_radio: 50-board), which
+#               fly whole flights at a quarter speed under ASan (530 s of
+#               the step); the image paths they drive, the HIL FC's bxCAN
+#               and the FC's radio on SPI1, stay under ASan in
+#               BoardEndpointImages.HilFcFindsItsSensorsOverCan and
+#               BoardEndpointRadio.*;
 #   build-tsan: ThreadSanitizer on the threaded parts: the renderer's row
 #               threads, the shared-memory rings and channels, and the
 #               process supervision (firmware processes, the child guard).
@@ -53,7 +60,7 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
   if [ -d "$board_images" ]; then
     RIG_BOARD_IMAGES_DIR="$(cd "$board_images" && pwd)" \
-      ctest --test-dir build-asan --output-on-failure --no-tests=error -L board || status=1
+      ctest --test-dir build-asan --output-on-failure --no-tests=error -L board -LE whole_flight || status=1
   else
     echo "sanitizers: no board images in $board_images (50-board builds them): board tests not run" >&2
     status=1

@@ -32,15 +32,18 @@ add_test(NAME trial.board_detector
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_detector)
 set_tests_properties(trial.board_detector PROPERTIES LABELS "board;trial" TIMEOUT 900)
 
-# The board FC's radio telemetry in whole trials (label board, trial).
+# The board FC's radio telemetry in whole trials (label board, trial; and
+# whole_flight: .ci/steps/60-sanitizers.sh leaves the whole-flight board
+# trials to the uninstrumented board step).
 add_test(NAME trial.board_radio
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_radio_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_radio)
-set_tests_properties(trial.board_radio PROPERTIES LABELS "board;trial" TIMEOUT 900)
+set_tests_properties(trial.board_radio PROPERTIES LABELS "board;trial;whole_flight" TIMEOUT 900)
 
 # The HIL FC image flying hover-push-left with bxCAN1's far side on the
-# trial's sensor-bus server, twice (label board: the image; trial: lgmd-rig).
+# trial's sensor-bus server, twice (label board: the image; trial: lgmd-rig;
+# whole_flight as trial.board_radio).
 add_test(NAME trial.board_hil_hover
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_hil_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_hil_hover)
-set_tests_properties(trial.board_hil_hover PROPERTIES LABELS "board;trial" TIMEOUT 1800)
+set_tests_properties(trial.board_hil_hover PROPERTIES LABELS "board;trial;whole_flight" TIMEOUT 1800)
