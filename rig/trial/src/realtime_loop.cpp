@@ -69,17 +69,21 @@ bool RealtimeLoop::run(TrialOutcome& o) {
         o.firmware_failure = error;
         return false;
       }
-      continue;  // a late world catches up before it waits
     }
-    // Wait for the firmwares, until the next step or the next delivery.
-    uint64_t wake_ns = due_ns;
+    // Wait for the firmwares, until the next step or the next delivery. A
+    // late world catching up does not wait, but still serves the firmwares
+    // between its steps: a board's sensor transaction must not time out
+    // because the world is behind.
+    const uint64_t next_due_ns = (steps_ + 1) * step_ns;
+    uint64_t wake_ns = next_due_ns;
     for (const auto dir : {links::Direction::a_to_b, links::Direction::b_to_a})
       if (const auto next = p_.link.next_delivery_ns(dir); next && *next < wake_ns) wake_ns = *next;
     fds.clear();
     p_.fc.poll_fds(fds);
     const size_t det_first = fds.size();
     p_.detector.poll_fds(fds);
-    const uint64_t wait_ns = wake_ns > wall_ns ? wake_ns - wall_ns : 0;
+    const uint64_t after_step_ns = mono_ns() - origin_ns;
+    const uint64_t wait_ns = wake_ns > after_step_ns ? wake_ns - after_step_ns : 0;
     const timespec ts{static_cast<time_t>(wait_ns / 1000000000ull), static_cast<long>(wait_ns % 1000000000ull)};
     const int pr = ppoll(fds.data(), fds.size(), &ts, nullptr);
     if (pr < 0 && errno != EINTR) {
