@@ -78,6 +78,11 @@ constexpr const char* kUsage =
     "  --board detector=DEV     run --realtime: the detector is a real board on the serial\n"
     "                           device DEV (raw, the link's baud, 8N1), not a host process;\n"
     "                           a hang-up ends the trial, named (docs/realtime.md)\n"
+    "  --board fc=DEV,console=DEV2[,can=IFACE]\n"
+    "                           run --realtime: the FC is a real board running the HIL\n"
+    "                           image: its detector link on DEV, its console on DEV2, its\n"
+    "                           sensor bus on the SocketCAN interface IFACE (default can0);\n"
+    "                           bus-off or a hang-up ends the trial, named (docs/boards.md)\n"
     "  --seeds N                sweep: seeds 1..N (default 10)\n"
     "  --min-pass K             sweep: trials that must pass (default: all of them)\n"
     "  --max-collisions K       sweep: and at most K of them may collide (default: any number)\n"
@@ -144,7 +149,48 @@ struct Options {
   std::optional<uint32_t> max_behind_ms;
   std::optional<uint32_t> realtime_step_load_us;
   std::string detector_device;  // --board detector=DEV
+  std::optional<rig::endpoint::FcDeviceWiring> fc_device;  // --board fc=DEV,console=DEV2,can=IFACE
+  bool any_board() const { return !detector_device.empty() || fc_device.has_value(); }
 };
+
+// --board detector=DEV | fc=DEV,console=DEV2[,can=IFACE]
+bool parse_board(const std::string& v, Options& o, std::string& error) {
+  auto fail = [&](const std::string& why) {
+    error = "--board '" + v + "': " + why;
+    return false;
+  };
+  if (v.rfind("detector=", 0) == 0) {
+    if (v.size() == 9) return fail("expected detector=DEV");
+    if (!o.detector_device.empty()) return fail("the detector's device is given twice");
+    o.detector_device = v.substr(9);
+    return true;
+  }
+  if (v.rfind("fc=", 0) != 0) return fail("expected detector=DEV or fc=DEV,console=DEV2[,can=IFACE]");
+  if (o.fc_device) return fail("the FC's devices are given twice");
+  rig::endpoint::FcDeviceWiring w;
+  size_t start = 0;
+  bool first = true;
+  while (start <= v.size()) {
+    const size_t comma = std::min(v.find(',', start), v.size());
+    const std::string item = v.substr(start, comma - start);
+    start = comma + 1;
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (eq == std::string::npos || value.empty()) return fail("'" + item + "' is not KEY=VALUE");
+    if (first != (key == "fc")) return fail(first ? "fc=DEV comes first" : "fc= is given twice");
+    first = false;
+    if (key == "fc") w.link_path = value;
+    else if (key == "console") w.console_path = value;
+    else if (key == "can") {
+      if (value.size() > 15) return fail("can=" + value + ": an interface name has at most 15 characters");
+      w.can_interface = value;
+    } else return fail("unknown key '" + key + "' (fc, console, can)");
+  }
+  if (w.console_path.empty())
+    return fail("console=DEV2 is missing: the rig types the mission on the FC's console (USART3)");
+  o.fc_device = w;
+  return true;
+}
 
 using rig::scenario::parse_u64;  // the same digits a scenario's seed takes
 
@@ -271,13 +317,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       }
       o.jobs = static_cast<unsigned>(v);
     } else if (a == "--board") {
-      const std::string v = argv[++i];
-      if (v.rfind("detector=", 0) != 0 || v.size() == 9) {
-        error = "--board '" + v + "': expected detector=DEV (an FC board on a device needs the HIL FC image, " +
-                "not built yet)";
-        return false;
-      }
-      o.detector_device = v.substr(9);
+      if (!parse_board(argv[++i], o, error)) return false;
     } else if (a == "--realtime") {
       o.realtime = true;
     } else if (a == "--max-behind-ms" || a == "--realtime-step-load-us") {
@@ -433,6 +473,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.taps = o.taps;
   t.realtime = o.realtime;
   t.detector_device = o.detector_device;
+  t.fc_device = o.fc_device;
   if (o.max_behind_ms) t.max_behind_ms = *o.max_behind_ms;
   if (o.realtime_step_load_us) t.realtime_step_load_us = *o.realtime_step_load_us;
   // Before the first quantum, for whoever points a monitor or a ground station at it.
@@ -514,7 +555,7 @@ int run(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig run: one scenario at a time (sweep runs several)\n");
     return 2;
   }
-  if (!o.realtime && (o.max_behind_ms || o.realtime_step_load_us || !o.detector_device.empty())) {
+  if (!o.realtime && (o.max_behind_ms || o.realtime_step_load_us || o.any_board())) {
     std::fprintf(stderr, "lgmd-rig run: --max-behind-ms, --realtime-step-load-us and --board need --realtime\n");
     return 2;
   }
@@ -544,7 +585,7 @@ int sweep(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig sweep: --mavlink-udp and --tap are for `run` only\n");
     return 2;
   }
-  if (o.realtime || o.max_behind_ms || o.realtime_step_load_us || !o.detector_device.empty()) {
+  if (o.realtime || o.max_behind_ms || o.realtime_step_load_us || o.any_board()) {
     // Trials at once would share the cores a wall-clock trial must keep up on.
     std::fprintf(stderr, "lgmd-rig sweep: --realtime is for `run` only\n");
     return 2;

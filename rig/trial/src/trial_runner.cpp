@@ -171,9 +171,33 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
                                         FcBench& fc_bench, DetectorBench& det_bench, const RadioAirPath& radio_air,
                                         const telemetry_out::MavlinkStream* mavlink,
                                         const std::vector<std::unique_ptr<LinkTap>>& taps, std::string& error) {
-  auto fc_spec = fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms);
-  fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor reports on the sensor bus
-  auto fc = rig::process::FreeRunningProcess::launch(fc_spec, error);
+  std::unique_ptr<endpoint::FreeRunningEndpoint> fc;
+  endpoint::FcDeviceEndpoint* fc_device = nullptr;  // its bus counts, for the verdict
+  std::string fc_image = options.fc_executable;
+  if (!options.fc_device) {
+    auto fc_spec = fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms);
+    fc_spec.extra_args.push_back("--pwm=can1");  // its ESC outputs: motor reports on the sensor bus
+    fc = rig::process::FreeRunningProcess::launch(fc_spec, error);
+  } else {
+    endpoint::FcDeviceWiring w = *options.fc_device;
+    w.link_usart = FcBench::kDetectorUsart;
+    w.link_baud = sc.detector_link.baud;
+    w.console_usart = FcBench::kConsoleUsart;
+    w.console_baud = FcBench::kConsoleBaud;
+    auto dev = endpoint::FcDeviceEndpoint::open("fc-firmware", w, error);
+    if (!dev) {
+      error = "--board fc=" + w.link_path + ": " + error;
+      return std::nullopt;
+    }
+    fc_device = dev.get();
+    fc_image = w.link_path + " (console " + w.console_path + ", sensor bus " + w.can_interface + ")";
+    if (options.announce)
+      options.announce("fc: device " + w.link_path + " (USART" + std::to_string(w.link_usart) + ", " +
+                       std::to_string(w.link_baud) + " baud), console " + w.console_path + " (USART" +
+                       std::to_string(w.console_usart) + ", " + std::to_string(w.console_baud) +
+                       " baud), sensor bus " + dev->can_summary());
+    fc = std::move(dev);
+  }
   if (!fc) return std::nullopt;
   std::unique_ptr<endpoint::FreeRunningEndpoint> det;
   if (options.detector_device.empty()) {
@@ -201,7 +225,7 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
   TrialOutcome& o = report.outcome;
   o.scenario = sc.name;
   o.seed = sc.seed;
-  o.firmwares = {FirmwareRun{fc->name(), fc->kind(), options.fc_executable, ""},
+  o.firmwares = {FirmwareRun{fc->name(), fc->kind(), fc_image, ""},
                  FirmwareRun{det->name(), det->kind(),
                              options.detector_device.empty() ? options.detector_executable : options.detector_device,
                              ""}};
@@ -234,6 +258,15 @@ std::optional<TrialReport> run_realtime(const scenario::Scenario& sc, const Tria
   loop.console().finish();
   const ProcessFaultInjector no_process_faults(sc.processes);
   count(loop.detector_tap(), fc_bench, det_bench, link, radio_air, no_process_faults, sc, mavlink, taps, o);
+  if (fc_device != nullptr) {
+    const endpoint::FcDeviceCounts& c = fc_device->counts();
+    o.counters.push_back({"fc_device_can_frames_received", c.can_frames_received});
+    o.counters.push_back({"fc_device_can_frames_sent", c.can_frames_sent});
+    o.counters.push_back({"fc_device_can_frames_rejected", c.can_frames_rejected});
+    o.counters.push_back({"fc_device_answers_held", c.answers_held});
+    o.counters.push_back({"fc_device_answers_never", c.answers_never});
+    o.counters.push_back({"fc_device_motor_reports", c.motor_reports});
+  }
   o.counters.push_back({"realtime_line_flags_dropped", o.realtime.line_flags_dropped});
   o.counters.push_back({"realtime_line_noise_delivered", o.realtime.line_flags_noise_delivered});
   o.wall_time_s = seconds_since(wall0);
@@ -255,8 +288,12 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     error = "--board detector=" + options.detector_device + ": a board runs on its own clock: needs --realtime";
     return std::nullopt;
   }
+  if (options.fc_device && !options.realtime) {
+    error = "--board fc=" + options.fc_device->link_path + ": a board runs on its own clock: needs --realtime";
+    return std::nullopt;
+  }
   for (const auto* exe : {&options.fc_executable, &options.detector_executable}) {
-    if (exe == &options.fc_executable && !options.fc_board_image.empty()) continue;
+    if (exe == &options.fc_executable && (!options.fc_board_image.empty() || options.fc_device)) continue;
     if (exe == &options.detector_executable &&
         (!options.detector_board_image.empty() || !options.detector_device.empty()))
       continue;
@@ -330,7 +367,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
   if (options.announce) {
     std::string line = "link " + lc.name + ": " +
-                       (options.detector_device.empty() ? "emulated" : "device " + options.detector_device + " (realtime)") +
+                       (!options.detector_device.empty() ? "device " + options.detector_device + " (realtime)"
+                        : options.fc_device          ? "fc end device " + options.fc_device->link_path + " (realtime)"
+                                                     : std::string("emulated")) +
                        ", " + lc.end_a + " USART" +
                        std::to_string(DetectorBench::kLinkUsart) + " -> " + lc.end_b + " USART" +
                        std::to_string(FcBench::kDetectorUsart) + ", " +

@@ -188,3 +188,13 @@ add_test(NAME trial.board_standin
                  $<TARGET_FILE:lgmd-detector> ${PROJECT_SOURCE_DIR}/scripts/board-standin.py
                  ${CMAKE_CURRENT_BINARY_DIR}/board_standin)
 set_tests_properties(trial.board_standin PROPERTIES LABELS trial TIMEOUT 300)
+
+# --realtime --board fc=DEV,console=DEV2,can=vcan0 against a stand-in HIL
+# board (the host FC free-running on vcan0 behind scripts/board-standin.sh
+# fc): flown from its motor reports, its sensors served on the interface; a
+# hang-up is named (label socketcan: inside UML).
+add_test(NAME trial.fc_board_standin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fc_board_standin_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${PROJECT_SOURCE_DIR}/scripts/board-standin.sh $<TARGET_FILE_DIR:fc-firmware>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fc_board_standin)
+set_tests_properties(trial.fc_board_standin PROPERTIES LABELS "socketcan;trial" TIMEOUT 600)

@@ -5,7 +5,8 @@
 # the device and its lgmd.params acknowledged back through it (both
 # directions of the link cross the tty); the verdict names the device. The
 # stand-in going away mid-trial is a hang-up the verdict names. --board
-# without --realtime, and a path that is not a tty, are refused.
+# without --realtime, a path that is not a tty, and an FC board without its
+# console or with one device for two USARTs are refused.
 # usage: board_standin_trial.sh LGMD_RIG LGMD_DETECTOR STANDIN WORKDIR
 set -euo pipefail
 rig=$1 detector=$2 standin=$3 work=$4
@@ -97,6 +98,8 @@ rc=0; "$rig" run "$work/hover.yaml" --board "detector=$work/dev" --out "$work/x"
 rc=0; "$rig" run "$work/hover.yaml" --realtime --board "detector=$work/plain-file" --out "$work/x" > "$work/r2.txt" 2>&1 || rc=$?
 [ "$rc" = 1 ] && grep -q "plain-file" "$work/r2.txt" || fail "a non-tty device: $rc $(cat "$work/r2.txt")"
 rc=0; "$rig" run "$work/hover.yaml" --realtime --board "fc=$work/dev" --out "$work/x" > "$work/r3.txt" 2>&1 || rc=$?
-[ "$rc" = 2 ] && grep -q "HIL FC image" "$work/r3.txt" || fail "--board fc=: $rc $(cat "$work/r3.txt")"
+[ "$rc" = 2 ] && grep -q "console=DEV2 is missing" "$work/r3.txt" || fail "--board fc= without console=: $rc $(cat "$work/r3.txt")"
+rc=0; "$rig" run "$work/hover.yaml" --realtime --board "fc=$work/dev,console=$work/dev,can=vcan0" --out "$work/x" > "$work/r4.txt" 2>&1 || rc=$?
+[ "$rc" = 1 ] && grep -q "two USARTs, two devices" "$work/r4.txt" || fail "--board fc= with one device twice: $rc $(cat "$work/r4.txt")"
 [ $status = 0 ] && echo "ok: refusals"
 exit $status

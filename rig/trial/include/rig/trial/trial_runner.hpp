@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "rig/endpoint/fc_device_endpoint.hpp"
 #include "rig/scenario/scenario.hpp"
 #include "rig/trial/board_compute_cycles.hpp"
 #include "rig/trial/outcome.hpp"
@@ -78,6 +79,12 @@ struct TrialOptions {
   // Realtime: the detector is a real board (or a stand-in) on this serial
   // device, its link's end, instead of a host process (device_endpoint.hpp).
   std::string detector_device;
+  // Realtime: the FC is a real board running the HIL image (or a stand-in)
+  // on two serial devices and a SocketCAN interface, instead of a host
+  // process (fc_device_endpoint.hpp). The link's and console's USART
+  // numbers and bauds are the trial's; only the paths and the interface
+  // are read from here.
+  std::optional<endpoint::FcDeviceWiring> fc_device;
   // Told, before the first quantum, each link and where it can be watched.
   std::function<void(const std::string& line)> announce;
   // Set by the caller's SIGINT/SIGTERM handling (rig/process child_guard's

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# lgmd-rig run --realtime --board fc=DEV,console=DEV2,can=vcan0 against a
+# stand-in HIL board: the host FC, free-running, its USART2 and USART3
+# behind PTY relays and its I2C, SPI, GPIO and motor reports on vcan0
+# (scripts/board-standin.sh fc). The trial passes with the vehicle flown
+# from the motor reports off the interface, its sensors found at boot and
+# served on it, and its telemetry radio heard through it; the verdict names
+# the device. The stand-in going away mid-trial is a hang-up the verdict
+# names. Label socketcan: needs vcan0 (.ci/steps/30-socketcan.sh: UML).
+# Inside UML every CAN frame and context switch is slow: the host FC's
+# sensor transactions (about 2500 a second at its 500 Hz loop) do not keep
+# up with the wall clock there, so the bound on lateness is wide and the
+# flight is checked to boot with every sensor and take off, not to hover.
+# usage: fc_board_standin_trial.sh LGMD_RIG STANDIN_SH BIN_DIR WORKDIR
+set -euo pipefail
+rig=$1 standin=$2 bin=$3 work=$4
+rm -rf "$work"; mkdir -p "$work"
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+
+cat > "$work/hover.yaml" <<'YAML'
+name: fc-standin-hover
+description: take-off and hover; the FC is a HIL board on two serial devices and vcan0
+seed: 1
+duration_s: 6
+vehicle: quad330
+arena: {size_m: [10, 6, 3], floor_texture: noise, wall_texture: checker}
+mission: {kind: hover, start_m: [-2, 0, 0], altitude_m: 1.0}
+camera: {width_px: 99, height_px: 72, horizontal_fov_deg: 60, fps: 30}
+pass:
+  collision: forbidden
+YAML
+
+start_standin() {  # DIR: the stand-in in the background ($standin_pid); its NAME=DEVICE lines in DIR/devices
+  RIG_BIN=$bin "$standin" fc --can vcan0 --dir "$1" > "$1.devices" 2> "$1.err" &
+  standin_pid=$!
+  for _ in $(seq 200); do [ "$(grep -c = "$1.devices" 2>/dev/null)" = 3 ] && return 0; sleep 0.05; done
+  fail "the stand-in printed no devices: $(cat "$1.devices" "$1.err")"
+  return 1
+}
+board_arg() {  # DIR -> fc=...,console=...,can=...
+  tr '\n' ',' < "$1.devices" | sed 's/,$//'
+}
+
+# 1. A whole trial against the stand-in.
+start_standin "$work/s1"
+head -1 "$work/s1.devices" | grep -q '^fc=/dev/pts/' || fail "first line is not fc=/dev/pts/N: $(cat "$work/s1.devices")"
+rc=0
+"$rig" run "$work/hover.yaml" --realtime --max-behind-ms 60000 --board "$(board_arg "$work/s1")" \
+  --save-camera-every 0 --out "$work/run" > "$work/run.txt" 2>&1 || rc=$?
+[ "$rc" = 0 ] || fail "trial: exit status $rc: $(tail -8 "$work/run.txt")"
+fc_dev=$(sed -n 's/^fc=//p' "$work/s1.devices")
+grep -q "fc: device $fc_dev (USART2" "$work/run.txt" || fail "the run does not announce the FC's devices: $(head -5 "$work/run.txt")"
+grep -q "fc: boot imu=ok flow=ok ranger=ok radio=ok pwm=ok" "$work/run/console_fc.log" ||
+  fail "the FC did not find every sensor on the interface at boot: $(grep boot "$work/run/console_fc.log")"
+python3 - "$work/run/verdict.json" "$fc_dev" <<'PY' || status=1
+import json, sys
+v = json.load(open(sys.argv[1]))
+p = []
+if v["result"] != "pass": p.append("result %s: %s" % (v["result"], v["reasons"]))
+fc = v["firmwares"][0]
+if fc["kind"] != "device" or not fc["image"].startswith(sys.argv[2]) or "vcan0" not in fc["image"]:
+    p.append("fc firmware record " + str(fc))
+modes = [m["mode"] for m in v.get("fc_modes", [])]
+if "takeoff" not in modes: p.append("the FC never took off: modes %s" % modes)
+c = v["counters"]
+for k, least in [("fc_device_can_frames_received", 1000), ("fc_device_can_frames_sent", 1000),
+                 ("fc_device_motor_reports", 100), ("telemetry_packets", 5)]:
+    if c.get(k, 0) < least: p.append("%s %s < %d" % (k, c.get(k), least))
+if c.get("fc_device_can_frames_rejected", 0) != 0: p.append("rejected frames %d" % c["fc_device_can_frames_rejected"])
+if p: print("FAIL: trial: " + "; ".join(p)); sys.exit(1)
+rt = v["realtime"]
+print("ok: trial: passed; %d frames in, %d out, %d motor reports off vcan0, %d telemetry packets; "
+      "%d of %d world steps late, worst %.1f ms" %
+      (c["fc_device_can_frames_received"], c["fc_device_can_frames_sent"], c["fc_device_motor_reports"],
+       c["telemetry_packets"], rt["late_steps"], rt["world_steps"], rt["worst_late_ms"]))
+PY
+kill $standin_pid; wait $standin_pid || true
+[ -L "$work/s1/fc" ] && fail "the stand-in left its symlink"
+
+# 2. The stand-in goes away mid-trial.
+start_standin "$work/s2"
+"$rig" run "$work/hover.yaml" --realtime --max-behind-ms 60000 --board "$(board_arg "$work/s2")" --duration-s 60 \
+  --save-camera-every 0 --out "$work/hup" > "$work/hup.txt" 2>&1 &
+pid=$!
+for _ in $(seq 300); do
+  [ -f "$work/hup/timeline.csv" ] && [ "$(stat -c %s "$work/hup/timeline.csv")" -gt 20000 ] && break
+  sleep 0.1
+done
+kill $standin_pid; wait $standin_pid || true
+rc=0
+wait $pid || rc=$?
+[ "$rc" = 1 ] || fail "hang-up: exit status $rc, expected 1: $(tail -5 "$work/hup.txt")"
+python3 - "$work/hup/verdict.json" <<'PY' || status=1
+import json, sys
+v = json.load(open(sys.argv[1]))
+f = v["firmware_failure"]
+p = []
+if v["result"] != "fail": p.append("result " + v["result"])
+if v["completed"] is not False: p.append("completed")
+if "hung up" not in f or "fc-firmware" not in f: p.append("firmware_failure does not name the FC's hang-up: " + f)
+if p: print("FAIL: hang-up: " + "; ".join(p)); sys.exit(1)
+print("ok: hang-up: " + f)
+PY
+exit $status
