@@ -1,5 +1,7 @@
 #include "rig/trial/fc_peripherals.hpp"
 
+#include "protocols/framing.hpp"
+
 #include <cmath>
 
 #include "fc/board_pinout.hpp"
@@ -95,8 +97,14 @@ void FcPeripherals::collect_telemetry(uint64_t now_us) {
     const auto& p = got[radio_taken_];
     protocols::TelemetryMessage m;
     const double t = static_cast<double>(p.received_us) * 1e-6;
-    if (protocols::decode_telemetry_packet(p.payload.data(), p.payload.size(), m) !=
-        protocols::FrameError::ok) {
+    const bool decoded = protocols::decode_telemetry_packet(p.payload.data(), p.payload.size(), m) ==
+                         protocols::FrameError::ok;
+    if (radio_bytes_) {
+      // A decoded frame's extent is in its own header (byte 2: payload length).
+      const size_t frame = decoded ? protocols::frame_bytes(p.payload[2]) : p.payload.size();
+      radio_bytes_(p.payload.data(), frame < p.payload.size() ? frame : p.payload.size());
+    }
+    if (!decoded) {
       ++bad_packets_;
       ground_station_ << telemetry_out::telemetry_csv_undecodable_row(t, p.payload.size());
       continue;

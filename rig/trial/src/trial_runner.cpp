@@ -45,6 +45,9 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // of latency to the line (2 ms by default, deterministic), on top of the
 // scenario's. Without it every byte would be "late" and delivered at the
 // start of the next quantum instead.
+// The telemetry radio's name, for --tap (the detector link's is its config's).
+constexpr const char* kRadioLink = "radio";
+
 links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t quantum_us, bool realtime) {
   links::LinkConfig lc;
   lc.name = "detector_fc";
@@ -348,21 +351,30 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
 
   std::vector<std::unique_ptr<LinkTap>> taps;
   for (const auto& [name, path] : options.taps) {
-    if (name != lc.name) {
-      error = "--tap " + name + "=" + path + ": no link '" + name + "' (the trial's links: " + lc.name + ")";
+    if (name != lc.name && name != kRadioLink) {
+      error = "--tap " + name + "=" + path + ": no link '" + name + "' (the trial's links: " + lc.name + ", " +
+              kRadioLink + ")";
       return std::nullopt;
     }
+    for (const auto& earlier : taps)
+      if (earlier->link() == name) {
+        error = "--tap " + name + "=" + path + ": that link already has a tap (" + earlier->path() + ")";
+        return std::nullopt;
+      }
     auto tap = LinkTap::open(name, path, error);
     if (!tap) return std::nullopt;
     taps.push_back(std::move(tap));
   }
-  if (!taps.empty()) {
+  LinkTap* link_tap = nullptr;
+  LinkTap* radio_tap = nullptr;
+  for (const auto& tap : taps) (tap->link() == kRadioLink ? radio_tap : link_tap) = tap.get();
+  if (link_tap != nullptr) {
     // What the FC's USART receives, as the line delivered it (faults included).
-    link->set_delivery_tap([&taps](links::Direction dir, const std::vector<links::Delivery>& due) {
+    link->set_delivery_tap([link_tap](links::Direction dir, const std::vector<links::Delivery>& due) {
       if (dir != links::Direction::a_to_b) return;
       std::vector<uint8_t> bytes(due.size());
       for (size_t i = 0; i < due.size(); ++i) bytes[i] = due[i].value;
-      for (const auto& tap : taps) tap->write(bytes.data(), bytes.size());
+      link_tap->write(bytes.data(), bytes.size());
     });
   }
   if (options.announce) {
@@ -374,9 +386,11 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
                        std::to_string(DetectorBench::kLinkUsart) + " -> " + lc.end_b + " USART" +
                        std::to_string(FcBench::kDetectorUsart) + ", " +
                        std::to_string(lc.line.baud) + " baud";
-    for (const auto& tap : taps) line += "; tap " + tap->path() + " -> " + tap->device();
+    if (link_tap != nullptr) line += "; tap " + link_tap->path() + " -> " + link_tap->device();
     options.announce(line);
-    options.announce("link radio: emulated, fc nRF24L01 (SPI1) -> ground station (ground_station.csv)" +
+    options.announce(std::string("link ") + kRadioLink +
+                     ": emulated, fc nRF24L01 (SPI1) -> ground station (ground_station.csv)" +
+                     (radio_tap != nullptr ? "; tap " + radio_tap->path() + " -> " + radio_tap->device() : "") +
                      std::string(options.mavlink_udp_port
                                      ? "; MAVLink v2 to udp 127.0.0.1:" + std::to_string(*options.mavlink_udp_port)
                                      : ""));
@@ -391,6 +405,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     return std::nullopt;
   }
   fc_bench.io().set_radio_air_path(radio_air.get());
+  if (radio_tap != nullptr)
+    fc_bench.io().set_radio_bytes_listener([radio_tap](const uint8_t* data, size_t n) { radio_tap->write(data, n); });
   fc_bench.io().set_sensor_faults(sc.sensors, sc.seed * 31 + 13, options.quantum_us);
   fc_bench.io().set_bus_faults(sc.sensor_bus_faults, sc.seed * 31 + 19);
   auto mavlink = options.mavlink_udp_port ? telemetry_out::MavlinkStream::open(*options.mavlink_udp_port, error)

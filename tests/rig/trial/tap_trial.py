@@ -7,8 +7,12 @@ delivered to the FC (link_detector_fc.log's delivered= fields, in order),
 and verdict.json counts them with none dropped. A reader that opens the
 tap and never reads does not hold the trial up or fail it: the tap keeps
 LinkTap's 4095 bytes and counts the rest as dropped; the trial's logs are
-the same as without a tap. A link that does not exist, or a path that is
-not a symlink, is refused by name.
+the same as without a tap. `lgmd-rig monitor` reading the tap live
+decodes every detector frame the FC decoded, with zero bad frames on a
+clean link, and counts bad frames on a faulty one; on the radio's tap
+(`--tap radio=PATH`) it decodes every telemetry packet the ground station
+decoded. A link that does not exist, a second tap on one link, or a path
+that is not a symlink, is refused by name.
 
 usage: tap_trial.py LGMD_RIG WORKDIR
 """
@@ -96,9 +100,106 @@ for log in ("link_detector_fc.log", "timeline.csv", "ground_station.csv", "senso
     check(f"{log} differs with a tap", open(os.path.join(work, "plain", log), "rb").read() ==
           open(os.path.join(work, "stalled", log), "rb").read())
 
-for bad, want in ((f"radio={work}/r", "no link 'radio'"), (f"detector_fc={scenario}", "other than a symlink"),
+
+
+def monitored(name, scenario_path):
+    """Runs with both taps, each read live and relayed into lgmd-rig monitor.
+
+    lgmd-rig monitor discards what a device held before it opened it (stale
+    bytes), so a monitor started on the tap itself would miss the trial's
+    first frames. Here each tap is opened as soon as the rig announces it and
+    its bytes are relayed, as they come, into a FIFO that a monitor started
+    before the trial reads: the monitor decodes exactly the tap's bytes,
+    live. Returns the exit status, the verdict and each monitor's (good, bad).
+    """
+    links = {"detector_fc": "detector", "radio": "telemetry"}
+    taps = {link: os.path.join(work, f"{name}.{link}.tap") for link in links}
+    monitors, fifo_fds = {}, {}
+    for link, kind in links.items():
+        fifo = os.path.join(work, f"{name}.{link}.fifo")
+        if os.path.exists(fifo):
+            os.unlink(fifo)
+        os.mkfifo(fifo)
+        monitors[link] = subprocess.Popen([rig, "monitor", fifo, "--as", kind],
+                                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        fifo_fds[link] = os.open(fifo, os.O_WRONLY)  # returns once the monitor has it open
+    cmd = [rig, "run", scenario_path, "--save-camera-every", "0", "--out", os.path.join(work, name)]
+    for link, path in taps.items():
+        cmd += ["--tap", f"{link}={path}"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
+    tap_fds, lines = {}, []
+    for line in proc.stdout:
+        lines.append(line)
+        for link in links:
+            if line.startswith(f"link {link}:") and f"tap {taps[link]} -> " in line:
+                tap_fds[os.open(taps[link], os.O_RDONLY | os.O_NOCTTY | os.O_NONBLOCK)] = link
+        if len(tap_fds) == len(links):
+            break
+    check(f"{name}: both taps announced: {lines[:3]}", len(tap_fds) == len(links))
+    while tap_fds:
+        for fd in select.select(list(tap_fds), [], [], 0.05)[0]:
+            try:
+                chunk = os.read(fd, 65536)
+            except OSError:
+                chunk = b""  # EIO: the rig ended and closed the tap
+            if chunk:
+                os.write(fifo_fds[tap_fds[fd]], chunk)
+            else:
+                os.close(fd)
+                os.close(fifo_fds.pop(tap_fds.pop(fd)))
+    for fd in fifo_fds.values():
+        os.close(fd)
+    lines += proc.stdout.readlines()
+    proc.wait()
+    summaries = {}
+    for link, m in monitors.items():
+        try:
+            out, err = m.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            m.kill()
+            out, err = m.communicate()
+        found = re.search(r"^# \w+: (\d+) good, (\d+) bad frames", out, re.M)
+        summaries[link] = (int(found.group(1)), int(found.group(2))) if found else None
+        check(f"{name}: monitor on the {link} tap ended when the tap closed: exit {m.returncode}, {err[-300:]!r}",
+              m.returncode in (0, 3, 4) and found is not None)
+    return proc.returncode, json.load(open(os.path.join(work, name, "verdict.json"))), summaries
+
+
+status, v, seen = monitored("monitored", scenario)
+c = v["counters"]
+check(f"monitored: exit status {status}, result {v['result']}", status == 0 and v["result"] == "pass")
+det, radio = seen.get("detector_fc"), seen.get("radio")
+sent = sum(c.get(f"detector_link_{k}_decoded", 0) for k in ("results", "heartbeats", "param_acks"))
+# The tap is after the line, the rig's own decoder before it: a frame still
+# on the wire when the trial ends is in one count and not the other.
+check(f"monitored: monitor decoded {det} detector frames (good, bad) on a clean link; the detector sent {sent}",
+      det is not None and det[1] == 0 and sent - 1 <= det[0] <= sent and sent > 0)
+check(f"monitored: monitor decoded {radio} telemetry frames; the ground station decoded "
+      f"{c.get('telemetry_packets')} packets, {c.get('telemetry_undecodable')} undecodable",
+      radio is not None and radio[0] == c.get("telemetry_packets") and radio[1] == 0 and
+      c.get("tap_radio_dropped_bytes") == 0)
+
+print(f"monitored: monitor on the taps: detector {det}, telemetry {radio} (good, bad); detector sent {sent}, "
+      f"station decoded {c.get('telemetry_packets')}")
+
+faulty = os.path.join(work, "faulty.yaml")
+with open(faulty, "w") as f:
+    f.write("name: tap-faulty\nduration_s: 3\nseed: 5\n"
+            "mission: {kind: hover, start_m: [-2, 0, 0], altitude_m: 1.0}\n"
+            "links:\n  detector_fc:\n    faults: {bit_error_rate: 1.0e-3}\n")
+status, v, seen = monitored("faulty", faulty)
+det = seen.get("detector_fc")
+check(f"faulty: monitor counted {det} (good, bad) detector frames on a link with bit errors",
+      det is not None and det[0] > 0 and det[1] > 0)
+print(f"faulty: monitor on the detector tap: {det} (good, bad); the FC counted "
+      f"{v['counters'].get('fc_reported_link_crc_errors')} CRC errors")
+
+for bad, want in ((f"uart9={work}/r", "no link 'uart9'"), (f"detector_fc={scenario}", "other than a symlink"),
                   ("detector_fc", "expected LINK=PATH")):
     r = subprocess.run(args("bad", "--tap", bad), capture_output=True, text=True)
     check(f"--tap {bad}: exit {r.returncode}, stderr {r.stderr!r}", r.returncode != 0 and want in r.stderr)
+r = subprocess.run(args("bad", "--tap", f"radio={work}/r1", "--tap", f"radio={work}/r2"), capture_output=True, text=True)
+check(f"two taps on the radio: exit {r.returncode}, stderr {r.stderr!r}",
+      r.returncode != 0 and "already has a tap" in r.stderr)
 
 checks.finish(f"tap: {len(got)} bytes read live")

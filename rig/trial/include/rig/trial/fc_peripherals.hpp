@@ -66,6 +66,12 @@ class FcPeripherals {
   // stream's feed.
   using TelemetryListener = std::function<void(double t_s, const protocols::TelemetryMessage&)>;
   void set_telemetry_listener(TelemetryListener listener) { listener_ = std::move(listener); }
+  // Called with the bytes of every packet the ground station received, as
+  // a radio modem would put them on its serial line: a packet that decodes
+  // gives its frame (the radio's padding after it left out), one that does
+  // not its whole payload as it arrived (`lgmd-rig run --tap radio=PATH`).
+  using RadioBytesListener = std::function<void(const uint8_t* data, size_t n)>;
+  void set_radio_bytes_listener(RadioBytesListener listener) { radio_bytes_ = std::move(listener); }
 
   // The devices on I2C1, for a board image's byte-level I2C master.
   emulators::mpu6050::Mpu6050Emulator& imu() { return imu_; }
@@ -89,6 +95,7 @@ class FcPeripherals {
   rig::sensor_bus::SensorBusServer server_;
   std::ostream& ground_station_;
   TelemetryListener listener_;
+  RadioBytesListener radio_bytes_;
   size_t radio_taken_ = 0;
   uint64_t packets_ = 0, bad_packets_ = 0;
   FcEstimate estimate_;
