@@ -21,7 +21,8 @@ echo "-- board images in the STM32F407 emulator (CTest label board, emulators/st
 host_build=${RIG_BUILD_DIR:-build}
 [ -f "$host_build/CTestTestfile.cmake" ] || { echo "50-board: no host build in '$host_build' (scripts/test.sh builds it)" >&2; exit 1; }
 cmake --build "$host_build" --target emulator_stm32f4_image_tests stm32f4-run -j "${RIG_JOBS:-2}"
-RIG_BOARD_IMAGES_DIR="$(cd "$build/bin" && pwd)" ctest --test-dir "$host_build" --output-on-failure --no-tests=error -L board
+RIG_BOARD_IMAGES_DIR="$(cd "$build/bin" && pwd)" ctest --test-dir "$host_build" --output-on-failure --no-tests=error \
+  -j "${RIG_JOBS:-2}" -L board
 "$host_build/bin/stm32f4-run" "$build/bin/board-smoke.elf" --absent I2C1 --max-sim-s 10 >/dev/null
 
 echo "-- firmware images boot under QEMU (tests/board/run-qemu-boot.sh)"

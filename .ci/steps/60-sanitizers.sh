@@ -60,7 +60,7 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
   if [ -d "$board_images" ]; then
     RIG_BOARD_IMAGES_DIR="$(cd "$board_images" && pwd)" \
-      ctest --test-dir build-asan --output-on-failure --no-tests=error -L board -LE whole_flight || status=1
+      ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -L board -LE whole_flight || status=1
   else
     echo "sanitizers: no board images in $board_images (50-board builds them): board tests not run" >&2
     status=1

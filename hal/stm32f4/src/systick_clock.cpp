@@ -1,11 +1,13 @@
 #include "hal/stm32f4/systick_clock.hpp"
 
+#include "hal/stm32f4/cpu.hpp"
 #include "hal/stm32f4/regs/core.hpp"
 
 namespace hal::stm32f4 {
 namespace {
 constexpr uint32_t kIcspPendStSet = bit(26);  // SCB ICSR: SysTick pending
 constexpr uint8_t kSysTickPriority = 2;       // above the peripherals' handlers
+constexpr uint64_t kWfiMarginUs = 20;         // far more than the few cycles from check to WFI
 }  // namespace
 
 void SysTickClock::start(uint32_t core_hz, uint32_t tick_hz) {
@@ -56,6 +58,22 @@ uint64_t SysTickClock::cycles() const {
 }
 
 void SysTickClock::sleep_until_us(hal::TimeUs t_us) {
+  const uint64_t cycles_per_tick = uint64_t{reload_} + 1u;
+  // The first cycle at which now_us() reads t_us or later.
+  const uint64_t due_cycle = (t_us * cycles_per_tick + us_per_tick_ - 1u) / us_per_tick_;
+  const uint64_t margin_cycles = kWfiMarginUs * cycles_per_tick / us_per_tick_;
+  while (idle_ == Idle::wait_for_interrupt) {
+    uint64_t ticks;
+    uint32_t elapsed;
+    sample(ticks, elapsed);
+    const uint64_t now_cycle = ticks * cycles_per_tick + elapsed;
+    const uint64_t tick_cycle = (ticks + 1u) * cycles_per_tick;
+    // Sleep only to a tick that comes no later than the due cycle, and not
+    // when that tick is so close that it may fire before the WFI: the core
+    // would then sleep to the tick after it.
+    if (now_cycle >= due_cycle || tick_cycle > due_cycle || tick_cycle - now_cycle <= margin_cycles) break;
+    cpu::wfi();  // that tick, or any other interrupt, wakes it
+  }
   while (now_us() < t_us) {
   }
 }

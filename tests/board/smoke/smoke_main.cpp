@@ -235,6 +235,8 @@ int firmware_main(hal::Board& board) {
   // This firmware tests the STM32F4 port itself, so it may look behind hal::Board.
   auto& port = static_cast<hal::stm32f4::Board&>(board);
   std::printf("board-smoke: STM32F4 port\n");
+  // Readings identical run to run under QEMU -icount: no WFI (systick_clock.hpp).
+  port.set_clock_idle(hal::stm32f4::SysTickClock::Idle::spin);
   check_clock(board.clock(), port);
   check_uart(board, board.clock());
   check_cycles(board, port);

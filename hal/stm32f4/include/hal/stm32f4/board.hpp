@@ -50,6 +50,8 @@ class Board final : public hal::Board {
   bool running() const override { return true; }  // a board runs until reset
 
   const ClockTree& clock_tree() const { return tree_; }
+  // How sleep_until_us() waits (systick_clock.hpp); WFI unless told otherwise.
+  void set_clock_idle(SysTickClock::Idle idle) { clock_.set_idle(idle); }
   const BoardFaults& faults() const { return faults_; }
   // Interrupts that fired without a handler (each was then disabled).
   uint32_t unexpected_interrupts() const;

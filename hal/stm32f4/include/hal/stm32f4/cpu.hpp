@@ -1,6 +1,6 @@
 #pragma once
 // Cortex-M4 instructions the drivers need: interrupt masking around short
-// read-modify-write sequences, barriers, and NVIC enable/disable.
+// read-modify-write sequences, barriers, sleep, and NVIC enable/disable.
 #include <cstdint>
 
 #include "hal/stm32f4/regs/core.hpp"
@@ -19,6 +19,9 @@ inline void irq_restore(uint32_t primask) {
 inline void dsb() { asm volatile("dsb" : : : "memory"); }
 inline void isb() { asm volatile("isb" : : : "memory"); }
 inline void nop() { asm volatile("nop"); }
+// Sleeps until an interrupt is pending (one that would preempt, were
+// PRIMASK clear); its handler runs before this returns.
+inline void wfi() { asm volatile("wfi" : : : "memory"); }
 
 // Masks interrupts for its lifetime (nested use keeps the outer state).
 class IrqLock {
