@@ -74,6 +74,7 @@ bool ProcessFaultInjector::apply_due(TimeUs now_us, const std::array<endpoint::F
     }
     if (s.phase == Phase::off && now_us >= s.restart_at_us) {
       ProcessFaultRecord& r = records_[static_cast<size_t>(s.record)];
+      if (on_restart_) on_restart_(k);
       if (!eps[k]->restart(now_us, error)) {
         error = std::string("processes.") + kNames[k] + ": reboot: " + error;
         return false;

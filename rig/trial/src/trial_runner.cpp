@@ -473,6 +473,10 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   // reboot maps it again by name, so then it lives until the trial ends.
   if (sc.processes.detector != scenario::ProcessFaultKind::reboot) det_bench->io().unlink_shm();
   ProcessFaultInjector process_faults(sc.processes);
+  process_faults.set_restart_listener([&](size_t k) {
+    if (k == ProcessFaultInjector::kFc) fc_bench.io().firmware_restarted();
+    else det_bench->io().firmware_restarted();
+  });
   fc->set_bus_handler(fc_bench.io().bus_handler());
   det->set_bus_handler(det_bench->io().bus_handler());
   if (!fc_bench.deliver_mission(*fc, error, options.fc_board_image.empty() ? 0 : FcBench::kBoardMissionAtUs))

@@ -161,6 +161,8 @@ TEST(ProcessFaultInjector, AHangNamedWithoutAWallBoundSaysWhatTheEndpointReporte
 TEST(ProcessFaultInjector, ARebootIsOffForItsDownTimeThenRestartsAtThatBoundary) {
   Rig r;
   rt::ProcessFaultInjector inj(faults(ProcessFaultKind::none, ProcessFaultKind::reboot, 0.004, 0.003));
+  std::string told;
+  inj.set_restart_listener([&](size_t k) { told += std::to_string(k) + "@" + r.detector.ops + ";"; });
   r.at(inj, 4000);
   EXPECT_EQ(r.detector.ops, "crash ");
   EXPECT_FALSE(r.lockstep.active(rt::ProcessFaultInjector::kDetector));
@@ -169,6 +171,7 @@ TEST(ProcessFaultInjector, ARebootIsOffForItsDownTimeThenRestartsAtThatBoundary)
   EXPECT_EQ(r.detector.ops, "crash ");
   r.at(inj, 8000);
   EXPECT_EQ(r.detector.ops, "crash restart@8000 ");
+  EXPECT_EQ(told, "1@crash ;");  // once, before the restart
   EXPECT_TRUE(r.lockstep.active(rt::ProcessFaultInjector::kDetector));
   EXPECT_FALSE(inj.gone(rt::ProcessFaultInjector::kDetector));
   EXPECT_NEAR(inj.records()[0].restarted_s, 0.008, 1e-12);

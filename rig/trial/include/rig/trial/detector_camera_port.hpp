@@ -38,6 +38,8 @@ class DetectorCameraPort {
   emulators::camera::StimulusInjector& injector() { return injector_; }
   const emulators::camera::StimulusInjector& injector() const { return injector_; }
   const rig::sensor_bus::SensorBusServer& server() const { return server_; }
+  // The detector started again: its sensor-bus transactions start over.
+  void firmware_restarted() { server_.reset_node(protocols::sensor_node::detector); }
 
   // Puts the frame due at injector().next_due_us() on the sensor and, when
   // the sensor streamed one, hands it to the firmware's camera port stamped

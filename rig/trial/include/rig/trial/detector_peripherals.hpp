@@ -70,6 +70,8 @@ class DetectorPeripherals {
   void inject_faults(const scenario::CameraFaults& faults, uint64_t seed) { faults_.emplace(faults, seed); }
   const std::optional<CameraFaultInjector>& faults() const { return faults_; }
   const rig::sensor_bus::SensorBusServer& server() const { return port_.server(); }
+  // The detector started again (a reboot): see DetectorCameraPort.
+  void firmware_restarted() { port_.firmware_restarted(); }
   // The OV7670 itself, for a board image's byte-level SCCB (I2C2).
   emulators::camera::Ov7670& sensor() { return port_.sensor(); }
   const cv::Mat& last_image() const { return image_; }

@@ -82,6 +82,11 @@ class FcPeripherals {
 
   const FcEstimate& estimate() const { return estimate_; }
   const rig::sensor_bus::SensorBusServer& server() const { return server_; }
+  // The FC started again (a reboot): its transaction counter starts over,
+  // so the server forgets its transaction in progress and its last one (a
+  // first request equal to the last one before the reboot would otherwise
+  // be dropped as a duplicate and time out).
+  void firmware_restarted() { server_.reset_node(protocols::sensor_node::flight_controller); }
   uint64_t telemetry_packets() const { return packets_; }
   uint64_t telemetry_bad() const { return bad_packets_; }
 

@@ -22,6 +22,7 @@
 // Every fault is recorded (when it struck, what happened) and counted; one
 // that never struck is named in faults_not_applied.
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,11 @@ class ProcessFaultInjector {
   static constexpr size_t kFc = 0, kDetector = 1;  // the loop's endpoint order
 
   explicit ProcessFaultInjector(const scenario::ProcessFaults& faults);
+  // Told, just before endpoint k is started again after a reboot, so that
+  // what the rig keeps per firmware (a sensor-bus server's transaction in
+  // progress and last completed one) starts over as the firmware does.
+  using RestartListener = std::function<void(size_t k)>;
+  void set_restart_listener(RestartListener listener) { on_restart_ = std::move(listener); }
 
   // What is due at the boundary now_us; false with `error` when an endpoint
   // could not do it.
@@ -76,6 +82,7 @@ class ProcessFaultInjector {
   TimeUs down_us_ = 0;
   std::array<Slot, 2> slots_;
   std::vector<ProcessFaultRecord> records_;
+  RestartListener on_restart_;
   uint64_t applied_ = 0, restarts_ = 0, hangs_named_ = 0;
 };
 
