@@ -32,6 +32,11 @@ BoardEndpoint::BoardEndpoint(BoardEndpointConfig config) : config_(std::move(con
   power_up();
 }
 
+BoardEndpoint::BoardEndpoint(BoardEndpointConfig config, emulators::stm32f4::ElfImage image)
+    : config_(std::move(config)), image_(std::move(image)) {
+  power_up();
+}
+
 void BoardEndpoint::power_up() {
   // A fresh emulator is the chip at power-on: core reset from the vector
   // table, RAM holding only what the image loads, every peripheral at its
@@ -66,22 +71,48 @@ void BoardEndpoint::power_up() {
   power_ = Power::on;
 }
 
-void BoardEndpoint::power_down() {
-  const uint64_t at_ps = origin_ps_ + machine_->now_ps();
+void BoardEndpoint::cut_devices(uint64_t at_ps) {
+  // The chip's pins go to their reset state: an open I2C or SPI transaction
+  // ends as released lines end it, and a frame on its way to the DCMI is
+  // not captured.
   for (auto& bus : i2c_)
     if (bus) bus->power_lost(at_ps);
   spi_wiring_.power_lost(at_ps);
-  // What was on its way in is lost with the receiver; what the image had
-  // put out by the last quantum's end was taken with that quantum's Done.
-  rx_.clear();
-  for (auto& t : tx_) t.clear();
-  pwm_.clear();
   if (camera_) frames_unreceived_ += camera_->drop_pending();
   const auto& dcmi = machine_->dcmi().stats();
   dcmi_before_.frames_sent += dcmi.frames_sent;
   dcmi_before_.frames_captured += dcmi.frames_captured;
   dcmi_before_.frames_missed += dcmi.frames_missed;
+}
+
+void BoardEndpoint::power_down() {
+  cut_devices(origin_ps_ + machine_->now_ps());
+  // What was on its way in is lost with the receiver; what the image had
+  // put out by the last quantum's end was taken with that quantum's Done.
+  rx_.clear();
+  for (auto& t : tx_) t.clear();
+  pwm_.clear();
   power_ = Power::off;
+}
+
+bool BoardEndpoint::system_reset(endpoint::QuantumResult& failure) {
+  // Unlike a power loss this comes inside a quantum: what the image sent
+  // before it stays for the quantum's Done, and bytes still on their way in
+  // reach the reset chip (its USARTs drop them until they are set up again).
+  const uint64_t at_ps = origin_ps_ + machine_->now_ps();
+  cut_devices(at_ps);
+  origin_ps_ = at_ps;
+  try {
+    power_up();
+  } catch (const std::exception& e) {
+    failure = {};
+    failure.outcome = endpoint::Outcome::faulted;
+    failure.message = config_.name + ": board image requested a system reset at " + std::to_string(at_ps / kPsPerUs) +
+                      " us, and it could not be started again: " + e.what();
+    return false;
+  }
+  ++system_resets_;
+  return true;
 }
 
 void BoardEndpoint::attach_i2c(int bus, emulators::stm32f4::I2cBusDevices* devices) {
@@ -195,19 +226,21 @@ bool BoardEndpoint::failed(endpoint::QuantumResult& failure) {
       failure.outcome = endpoint::Outcome::faulted;
       failure.message = config_.name + ": board emulation stopped: " + machine_->error();
       return true;
-    case RunState::reset_requested:
+    case RunState::reset_requested:  // run_to() carries it out; left only if that failed
       failure.outcome = endpoint::Outcome::faulted;
-      failure.message = config_.name + ": board image requested a system reset (not modelled)";
+      failure.message = config_.name + ": board image requested a system reset that was not carried out";
       return true;
   }
   return false;
 }
 
 bool BoardEndpoint::run_to(uint64_t t_ps, endpoint::QuantumResult& failure) {
-  if (t_ps > origin_ps_ + machine_->now_ps()) {
+  while (t_ps > origin_ps_ + machine_->now_ps()) {
     const double cpu0 = thread_cpu_s();
     machine_->run_until_ps(t_ps - origin_ps_);
     cpu_s_ += thread_cpu_s() - cpu0;
+    if (machine_->state() != RunState::reset_requested) break;
+    if (!system_reset(failure)) return false;
   }
   return !failed(failure);
 }

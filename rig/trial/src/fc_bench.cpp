@@ -53,6 +53,7 @@ std::vector<std::pair<std::string, uint64_t>> FcBench::board_counters() const {
       {"fc_board_spi_words_unserved", board_->spi().words_unserved()},
       {"fc_board_i2c_transactions", board_i2c_.transactions()},
       {"fc_board_i2c_mismatches", board_i2c_.mismatches()},
+      {"fc_board_system_resets", board_->system_resets()},
   };
 }
 

@@ -532,6 +532,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     o.counters.push_back({"detector_dcmi_frames_captured", dcmi.frames_captured});
     o.counters.push_back({"detector_dcmi_frames_missed", dcmi.frames_missed});
     o.counters.push_back({"detector_dcmi_frames_unreceived", det_board->frames_unreceived()});
+    o.counters.push_back({"detector_board_system_resets", det_board->system_resets()});
     o.counters.push_back({"detector_sccb_transactions", det_bench->board_sccb().transactions()});
     o.counters.push_back({"detector_sccb_mismatches", det_bench->board_sccb().mismatches()});
   }

@@ -31,6 +31,13 @@
 // (the next grant reports the endpoint hung, at once, as no wall-clock wait
 // can tell it here); restart is a power-on reset: a fresh emulator with the
 // image as flashed, whose own clock starts at 0 at the trial time start_us.
+// The image's own reset request (AIRCR.SYSRESETREQ, NVIC_SystemReset()) is
+// a system reset at the instant it is written: core and peripherals reset
+// (a fresh emulator from there, so RAM is cleared as well, where the chip
+// keeps SRAM; the start-up code sets .data and .bss either way), open I2C
+// and SPI transactions cut, bytes and frames after it reach the reset
+// chip; what the image sent before it in that quantum is kept. Counted in
+// system_resets().
 // Trial time = the power-on time + the emulator's time, in every time the
 // endpoint takes or gives (USART bytes, PWM events, I2C transactions).
 #include <array>
@@ -59,6 +66,8 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // Loads the image (throws std::runtime_error naming the file and why when
   // it cannot be read or loaded).
   explicit BoardEndpoint(BoardEndpointConfig config);
+  // An image already read (config.image_path names it in messages only).
+  BoardEndpoint(BoardEndpointConfig config, emulators::stm32f4::ElfImage image);
   BoardEndpoint(const BoardEndpoint&) = delete;  // the emulator's callbacks hold `this`
   BoardEndpoint& operator=(const BoardEndpoint&) = delete;
 
@@ -115,6 +124,8 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool restart(endpoint::TimeUs start_us, std::string& error) override;
 
   uint64_t frames_ignored() const { return frames_ignored_; }
+  // Resets the image requested itself (SYSRESETREQ).
+  uint32_t system_resets() const { return system_resets_; }
   const BxCanFarSideStats& can_stats() const { return can_far_side_.stats(); }
 
  private:
@@ -147,6 +158,8 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   void power_up();
   void power_down();
   bool run_to(uint64_t t_ps, endpoint::QuantumResult& failure);
+  bool system_reset(endpoint::QuantumResult& failure);
+  void cut_devices(uint64_t at_ps);
   bool failed(endpoint::QuantumResult& failure);
   void add_tx(uint8_t usart, const emulators::stm32f4::TxByte& b);
 
@@ -172,6 +185,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   std::string camera_error_;  // a frame that could not be fed: the next quantum fails with it
   emulators::stm32f4::DcmiStats dcmi_before_{};  // of the earlier power-ons
   uint64_t frames_unreceived_ = 0;
+  uint32_t system_resets_ = 0;
   bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);
 };
 
