@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -55,7 +56,7 @@ constexpr const char* kUsage =
     "  --firmware KIND          run/sweep: host (default) or board for both firmwares, or per\n"
     "                           firmware: fc=board,detector=host (board: the .elf in the\n"
     "                           STM32F407 emulator)\n"
-    "  --board-image WHO=PATH   run: a board image, fc=PATH or detector=PATH (default\n"
+    "  --board-image WHO=PATH   run/sweep: a board image, fc=PATH or detector=PATH (default\n"
     "                           build-arm/bin/fc-firmware.elf, build-arm/bin/lgmd-detector.elf)\n"
     "  --quantum-us N           run: lockstep quantum, a multiple of the 1 ms physics step\n"
     "                           (default 2000: one FC control cycle)\n"
@@ -591,12 +592,26 @@ int sweep(const Options& o, const char* argv0) {
     std::fprintf(stderr, "lgmd-rig sweep: --realtime is for `run` only\n");
     return 2;
   }
+  rig::campaign::CommonOptions c = common_options(o, argv0);
   if (o.fc_board || o.detector_board) {
-    // The campaign runner starts each trial with the common options only.
-    std::fprintf(stderr, "lgmd-rig sweep: --firmware board is for `run` only; sweeps run host builds\n");
-    return 2;
+    // Every trial runs the same images: checked once here, by absolute path
+    // (the trials run in their own folders).
+    c.trial_args = {"--firmware", std::string("fc=") + (o.fc_board ? "board" : "host") +
+                                      ",detector=" + (o.detector_board ? "board" : "host")};
+    for (const auto& [who, on, path] : {std::tuple{"fc", o.fc_board, o.fc_board_image},
+                                        std::tuple{"detector", o.detector_board, o.detector_board_image}}) {
+      if (!on) continue;
+      std::error_code ec;
+      const std::filesystem::path p = std::filesystem::absolute(path, ec);
+      if (ec || !std::filesystem::is_regular_file(p, ec)) {
+        std::fprintf(stderr, "lgmd-rig sweep: --board-image %s=%s: no such file (scripts/board-size.sh builds the images)\n",
+                     who, path.c_str());
+        return 2;
+      }
+      c.trial_args.insert(c.trial_args.end(), {"--board-image", std::string(who) + "=" + p.string()});
+    }
   }
-  return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, common_options(o, argv0));
+  return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, c);
 }
 
 }  // namespace

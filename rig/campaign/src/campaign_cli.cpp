@@ -152,6 +152,7 @@ int campaign_command(const std::vector<std::string>& args, CommonOptions o) {
   r.duration_s = o.duration_s;
   r.save_camera_every = o.save_camera_every;
   r.quantum_us = o.quantum_us;
+  r.trial_args = o.trial_args;
   std::string error;
   const auto run = run_campaign(*plan, r, error);
   if (!run) {
@@ -195,6 +196,7 @@ int sweep_command(const std::vector<std::string>& scenarios, uint64_t seeds,
   r.duration_s = o.duration_s;
   r.save_camera_every = o.save_camera_every;
   r.quantum_us = o.quantum_us;
+  r.trial_args = o.trial_args;
   std::string error;
   const auto run = run_campaign(plan, r, error);
   if (!run || !write_reports(run->summary, r.out_dir, run->wall_s, run->jobs, error)) {

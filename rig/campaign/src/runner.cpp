@@ -225,6 +225,7 @@ std::optional<CampaignRun> run_campaign(const Plan& plan, const RunOptions& o, s
                                        "--save-camera-every",
                                        std::to_string(o.save_camera_every.value_or(plan.save_camera_every))};
       if (!o.firmware_dir.empty()) args.insert(args.end(), {"--firmware-dir", o.firmware_dir});
+      args.insert(args.end(), o.trial_args.begin(), o.trial_args.end());
       const auto duration = o.duration_s ? o.duration_s : plan.duration_s;
       if (duration) {
         char d[32];

@@ -47,3 +47,10 @@ add_test(NAME trial.board_hil_hover
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_hil_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_hil_hover)
 set_tests_properties(trial.board_hil_hover PROPERTIES LABELS "board;trial;whole_flight" TIMEOUT 1800)
+
+# lgmd-rig sweep --firmware fc=board: every trial runs the given image
+# (label board: the image; trial: lgmd-rig).
+add_test(NAME trial.board_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_sweep_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_sweep)
+set_tests_properties(trial.board_sweep PROPERTIES LABELS "board;trial" TIMEOUT 600)

@@ -17,6 +17,9 @@ struct CommonOptions {
   uint32_t quantum_us = 2000;
   std::optional<double> duration_s;
   std::optional<uint32_t> save_camera_every;
+  // Given to every trial's `lgmd-rig run` after the options above (sweep:
+  // --firmware and --board-image).
+  std::vector<std::string> trial_args;
 };
 
 // lgmd-rig campaign PLAN.yaml [-j N] [--shard I/N] --out DIR

@@ -23,6 +23,7 @@ struct RunOptions {
   std::optional<double> duration_s;         // overrides the plan's
   std::optional<uint32_t> save_camera_every;  // overrides the plan's
   uint32_t quantum_us = 2000;
+  std::vector<std::string> trial_args;  // appended to every trial's command line
   FILE* progress = stderr;  // the progress line (rewritten in place on a terminal)
 };
 

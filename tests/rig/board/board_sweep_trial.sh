@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# lgmd-rig sweep --firmware fc=board: every trial of the sweep runs the FC's
+# board image given by --board-image (checked before any trial starts), and
+# its verdict names it; a missing image is refused by name.
+# usage: board_sweep_trial.sh LGMD_RIG BOARD_IMAGES_DIR WORKDIR
+set -euo pipefail
+rig=$1 images=${RIG_BOARD_IMAGES_DIR:-$2} work=$3
+rm -rf "$work"; mkdir -p "$work"
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+
+rc=0
+"$rig" sweep hover-push-left --seeds 2 -j 2 --duration-s 1.5 --firmware fc=board \
+  --board-image "fc=$images/fc-firmware.elf" --out "$work/sweep" > "$work/sweep.txt" 2>&1 || rc=$?
+# 1.5 s is too short for the hovering test's escape: the trials run and fail their verdict.
+[ "$rc" = 1 ] || fail "sweep: exit status $rc, expected 1 (trials ran, verdicts failed): $(tail -5 "$work/sweep.txt")"
+python3 - "$work/sweep" "$images/fc-firmware.elf" <<'PY' || status=1
+import glob, json, os, sys
+out, image = sys.argv[1], os.path.abspath(sys.argv[2])
+found = sorted(glob.glob(os.path.join(out, "trials", "*", "verdict.json")))
+p = []
+if len(found) != 2: p.append("%d verdicts, expected 2" % len(found))
+for f in found:
+    v = json.load(open(f))
+    fc, det = v["firmwares"]
+    if fc["kind"] != "board" or fc["image"] != image or len(fc.get("sha256", "")) != 64:
+        p.append("%s: fc %s" % (f, fc))
+    if det["kind"] != "host": p.append("%s: detector %s" % (f, det))
+    if v["sim_time_s"] < 1.4: p.append("%s: ran %.3f s" % (f, v["sim_time_s"]))
+if p: print("FAIL: " + "; ".join(p)); sys.exit(1)
+print("ok: sweep: both trials ran the FC's board image %s" % image)
+PY
+
+rc=0
+"$rig" sweep hover-push-left --seeds 1 --firmware detector=board --board-image "detector=$work/none.elf" \
+  --out "$work/missing" > "$work/missing.txt" 2>&1 || rc=$?
+[ "$rc" = 2 ] && grep -q "none.elf: no such file" "$work/missing.txt" && [ ! -d "$work/missing/trials" ] ||
+  fail "a missing image: exit $rc, $(cat "$work/missing.txt")"
+[ $status = 0 ] && echo "ok: a missing image is refused before any trial"
+exit $status
