@@ -3,7 +3,9 @@ target_link_libraries(rig_campaign_test PRIVATE rig_campaign GTest::gtest_main)
 target_compile_definitions(rig_campaign_test PRIVATE
   RIG_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 rig_warnings(rig_campaign_test)
-gtest_discover_tests(rig_campaign_test PROPERTIES LABELS unit)
+# ShippedPlan.Loads needs RIG_PLAN: it runs once per shipped plan below, not
+# as a discovered test (which could only skip).
+gtest_discover_tests(rig_campaign_test TEST_FILTER "-ShippedPlan.*" PROPERTIES LABELS unit)
 
 # Every shipped plan loads (a broken plan fails CI, not a campaign).
 file(GLOB _shipped_plans CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fixtures/campaigns/*.yaml)

@@ -123,7 +123,7 @@ TEST_F(PlanLoad, DigestFollowsThePlansMeaning) {
 
 TEST(ShippedPlan, Loads) {
   const char* plan = std::getenv("RIG_PLAN");
-  if (plan == nullptr) GTEST_SKIP() << "RIG_PLAN names a shipped plan (set by CTest)";
+  ASSERT_NE(plan, nullptr) << "RIG_PLAN must name a shipped plan (CTest sets it: fixtures_campaign_*_loads)";
   Diagnostics diag;
   EXPECT_TRUE(load_plan(plan, RIG_FIXTURES_DIR, diag)) << diag.joined();
 }
