@@ -9,5 +9,5 @@ add_library(rig_bringup STATIC
   src/probe_command.cpp
   src/replay_link_command.cpp)
 target_include_directories(rig_bringup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rig_bringup PUBLIC protocols rig_device rig_links)
+target_link_libraries(rig_bringup PUBLIC protocols rig_device rig_links rig_telemetry_out)
 rig_warnings(rig_bringup)

@@ -1,5 +1,7 @@
 #include "rig/bringup/stream_monitor.hpp"
 
+#include "rig/telemetry_out/telemetry_csv.hpp"
+
 #include <cstdio>
 
 namespace rig::bringup {
@@ -31,23 +33,17 @@ uint64_t rejected(const protocols::FrameStats& f) {
   return uint64_t{f.bad_length} + f.bad_version + f.unknown_id + f.bad_crc + f.truncated;
 }
 
-// The columns of each kind, in the order the records carry their fields.
+// The columns of the detector's and the console's records, in the order the
+// records carry their fields (telemetry has ground_station.csv's).
 const std::vector<std::string>& columns_of(StreamKind k) {
   static const std::vector<std::string> detector = {
       "seq", "capture_time_us", "U", "D", "L", "R", "kappa", "ffi", "flags", "escape", "status",
       "processing_time_us", "uptime_us", "frames_captured", "frames_processed", "frames_dropped",
       "link_tx_dropped"};
-  static const std::vector<std::string> telemetry = {
-      "time_ms", "roll_cdeg", "pitch_cdeg", "yaw_cdeg", "roll_rate_cdegps", "pitch_rate_cdegps",
-      "yaw_rate_cdegps", "x_mm", "y_mm", "z_mm", "vx_mmps", "vy_mmps", "vz_mmps", "motor_us",
-      "throttle_permille", "mode", "armed", "failsafe_flags", "battery_mv", "loop_time_us",
-      "last_command", "lgmd_flags", "detector_status", "U", "D", "L", "R", "link_crc_errors",
-      "link_framing_errors", "link_timeouts", "imu_errors", "flow_errors", "ranger_errors",
-      "radio_tx_failures", "bus_timeouts", "control_overruns", "escape_commands"};
   static const std::vector<std::string> console = {"text"};
   switch (k) {
     case StreamKind::detector: return detector;
-    case StreamKind::telemetry: return telemetry;
+    case StreamKind::telemetry: break;  // telemetry_out's columns (csv_columns)
     case StreamKind::console: return console;
   }
   return console;
@@ -181,6 +177,7 @@ void StreamMonitor::take_telemetry(double t_s, std::vector<Record>& out) {
   const auto& m = telemetry_.message();
   Record r;
   r.t_s = t_s;
+  r.telemetry = m;
   using protocols::TelemetryId;
   auto i = [](int64_t v) { return num(v); };
   switch (m.id) {
@@ -295,6 +292,7 @@ StreamCounts StreamMonitor::counts() const {
 }
 
 std::vector<std::string> StreamMonitor::csv_columns() const {
+  if (kind_ == StreamKind::telemetry) return telemetry_out::telemetry_csv_columns();
   std::vector<std::string> cols = {"t_s", "message"};
   const auto& own = columns_of(kind_);
   cols.insert(cols.end(), own.begin(), own.end());
@@ -302,12 +300,16 @@ std::vector<std::string> StreamMonitor::csv_columns() const {
 }
 
 std::string StreamMonitor::csv_header() const {
+  // Telemetry as the ground station logs it: the same columns as a trial's
+  // ground_station.csv, so one reader takes both.
+  if (kind_ == StreamKind::telemetry) return telemetry_out::telemetry_csv_header();
   std::string s;
   for (const auto& c : csv_columns()) s += (s.empty() ? "" : ",") + c;
   return s + "\n";
 }
 
 std::string StreamMonitor::csv_row(const Record& r) const {
+  if (kind_ == StreamKind::telemetry) return r.telemetry ? telemetry_out::telemetry_csv_row(r.t_s, *r.telemetry) : "";
   std::string s = num(r.t_s, 6) + "," + r.message;
   for (const auto& col : columns_of(kind_)) {
     s += ",";

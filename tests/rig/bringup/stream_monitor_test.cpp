@@ -6,6 +6,7 @@
 #include <string>
 
 #include "frames.hpp"
+#include "rig/telemetry_out/telemetry_csv.hpp"
 
 namespace rig::bringup {
 namespace {
@@ -104,6 +105,23 @@ TEST(StreamMonitor, CsvHasOneColumnPerFieldAndEmptyCellsWhereAMessageLacksOne) {
   EXPECT_EQ(header.rfind("t_s,message,seq,capture_time_us,U,D,L,R,", 0), 0u) << header;
   const auto row = m.csv_row(out[0]);
   EXPECT_EQ(row.rfind("1.250000,heartbeat,,,,,,,,,,,0x0000,,5,30,29,1,0\n", 0), 0u) << row;
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+}
+
+TEST(StreamMonitor, TelemetryCsvIsTheGroundStationsCsv) {
+  // The same columns and the same row text as a trial's ground_station.csv,
+  // so one reader takes a bench capture and a trial's log alike.
+  StreamMonitor m(StreamKind::telemetry);
+  std::vector<Record> out;
+  const auto bytes = test::attitude_packet(1234);
+  m.feed(bytes.data(), bytes.size(), 2.5, out);
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_TRUE(out[0].telemetry.has_value());
+  EXPECT_EQ(m.csv_header(), telemetry_out::telemetry_csv_header());
+  EXPECT_EQ(m.csv_row(out[0]), telemetry_out::telemetry_csv_row(2.5, *out[0].telemetry));
+  EXPECT_EQ(m.csv_row(out[0]).rfind("2.500000,attitude,1234,150,-220,9000,", 0), 0u) << m.csv_row(out[0]);
+  const auto header = m.csv_header();
+  const auto row = m.csv_row(out[0]);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
 }
 

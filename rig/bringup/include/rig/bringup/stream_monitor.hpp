@@ -38,6 +38,7 @@ struct Record {
   double t_s = 0.0;
   std::string message;  // result, heartbeat, attitude, ..., line, bad-line
   std::vector<std::pair<std::string, std::string>> fields;
+  std::optional<protocols::TelemetryMessage> telemetry;  // a telemetry record: the message itself
 };
 // "12.345678 result seq=3 U=1.50 ...": the live one-line form.
 std::string format_line(const Record& r);
