@@ -170,6 +170,19 @@ void SerialPort::hang_up() {
   close();
 }
 
+ReadResult SerialPort::read_available(std::vector<uint8_t>& out) {
+  uint8_t buf[512];
+  size_t total = 0;
+  for (;;) {
+    ReadResult r = read(buf, sizeof buf, 0);
+    out.insert(out.end(), buf, buf + r.bytes);
+    total += r.bytes;
+    if (r.status == ReadStatus::data) continue;
+    r.bytes = total;
+    return r;
+  }
+}
+
 ReadResult SerialPort::read(uint8_t* out, size_t cap, int timeout_ms) {
   ReadResult r;
   if (fd_ < 0) {

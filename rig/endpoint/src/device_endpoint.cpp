@@ -50,16 +50,9 @@ void DeviceEndpoint::poll_fds(std::vector<pollfd>& out) const {
 
 void DeviceEndpoint::service(const pollfd* fds, TimeUs now_us, FreeRunOutput& out) {
   if (!port_.is_open() || fds == nullptr || fds[0].revents == 0) return;
-  uint8_t buf[512];
-  auto& rx = out.rx[usart_ - 1];
-  for (;;) {
-    const rig::device::ReadResult r = port_.read(buf, sizeof buf, 0);
-    if (r.bytes > 0) rx.insert(rx.end(), buf, buf + r.bytes);
-    if (r.status == rig::device::ReadStatus::data) continue;
-    if (r.status == rig::device::ReadStatus::hung_up) gone("hung up: " + r.error, now_us);
-    else if (r.status == rig::device::ReadStatus::error) gone("failed: " + r.error, now_us);
-    return;
-  }
+  const rig::device::ReadResult r = port_.read_available(out.rx[usart_ - 1]);
+  if (r.status == rig::device::ReadStatus::hung_up) gone("hung up: " + r.error, now_us);
+  else if (r.status == rig::device::ReadStatus::error) gone("failed: " + r.error, now_us);
 }
 
 QuantumResult DeviceEndpoint::shutdown(TimeUs) {

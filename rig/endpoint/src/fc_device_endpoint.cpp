@@ -98,15 +98,9 @@ void FcDeviceEndpoint::poll_fds(std::vector<pollfd>& out) const {
 }
 
 void FcDeviceEndpoint::drain(rig::device::SerialPort& port, std::vector<uint8_t>& rx, TimeUs now_us) {
-  uint8_t buf[512];
-  for (;;) {
-    const rig::device::ReadResult r = port.read(buf, sizeof buf, 0);
-    if (r.bytes > 0) rx.insert(rx.end(), buf, buf + r.bytes);
-    if (r.status == rig::device::ReadStatus::data) continue;
-    if (r.status == rig::device::ReadStatus::hung_up) fail("hung up: " + r.error, now_us);
-    else if (r.status == rig::device::ReadStatus::error) fail("failed: " + r.error, now_us);
-    return;
-  }
+  const rig::device::ReadResult r = port.read_available(rx);
+  if (r.status == rig::device::ReadStatus::hung_up) fail("hung up: " + r.error, now_us);
+  else if (r.status == rig::device::ReadStatus::error) fail("failed: " + r.error, now_us);
 }
 
 void FcDeviceEndpoint::service(const pollfd* fds, TimeUs now_us, FreeRunOutput& out) {

@@ -3,6 +3,7 @@
 #include "rig/device/serial_port.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <pty.h>
 #include <sys/stat.h>
 #include <termios.h>
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -183,6 +185,36 @@ TEST(SerialPort, FarEndClosingIsAHangUpAfterPendingBytesAreRead) {
   EXPECT_EQ(port->hang_ups(), 1u);
   EXPECT_FALSE(port->write_all(msg, 4, 100, error));
   EXPECT_NE(error.find(pty.slave_path), std::string::npos) << error;
+}
+
+TEST(SerialPort, ReadAvailableTakesEverythingThatArrivedThenTheHangUpBehindIt) {
+  Pty pty;
+  std::string error;
+  auto port = SerialPort::open(pty.slave_path, 115200, error);
+  ASSERT_TRUE(port) << error;
+  std::vector<uint8_t> sent(1500);  // more than one internal read of 512
+  for (size_t i = 0; i < sent.size(); ++i) sent[i] = static_cast<uint8_t>(i * 7);
+  ASSERT_EQ(::write(pty.master, sent.data(), sent.size()), static_cast<ssize_t>(sent.size()));
+  pollfd p{port->fd(), POLLIN, 0};
+  ASSERT_EQ(::poll(&p, 1, 1000), 1);
+  std::vector<uint8_t> got = {0xEE};  // appended to, not replaced
+  for (int i = 0; i < 50 && got.size() < sent.size() + 1; ++i) {
+    const ReadResult r = port->read_available(got);
+    EXPECT_EQ(r.status, ReadStatus::timeout);
+    if (got.size() < sent.size() + 1) ::poll(&p, 1, 20);
+  }
+  ASSERT_EQ(got.size(), sent.size() + 1);
+  EXPECT_EQ(got[0], 0xEE);
+  EXPECT_TRUE(std::equal(sent.begin(), sent.end(), got.begin() + 1));
+  pty.close_master();
+  ReadResult r;
+  for (int i = 0; i < 10 && r.status == ReadStatus::timeout; ++i) {
+    r = port->read_available(got);
+    if (r.status == ReadStatus::timeout) ::poll(&p, 1, 100);
+  }
+  EXPECT_EQ(r.status, ReadStatus::hung_up);
+  EXPECT_EQ(r.bytes, 0u);
+  EXPECT_FALSE(port->is_open());
 }
 
 // A udev-style link (/dev/serial/by-id/...) that follows the adapter: after

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rig::device {
 
@@ -65,6 +66,10 @@ class SerialPort {
 
   // Waits up to timeout_ms (0: no wait) for bytes; reads at most cap.
   ReadResult read(uint8_t* out, size_t cap, int timeout_ms);
+  // Appends every byte that has arrived to `out`, without waiting. The
+  // result says how it stopped: timeout (nothing more for now), hung_up or
+  // error (then closed, as read()); `bytes` counts what was appended.
+  ReadResult read_available(std::vector<uint8_t>& out);
   // Writes every byte, waiting up to timeout_ms in total for the line to
   // take them. False with `error` set on timeout, hang-up or error (a
   // hang-up also closes the port: is_open() turns false).
