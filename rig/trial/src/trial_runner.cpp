@@ -39,15 +39,15 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The telemetry radio's name, for --tap (the detector link's is its config's).
+constexpr const char* kRadioLink = "radio";
+
 // The detector -> FC link as the scenario describes it. Both firmwares run a
 // quantum at the same time, so a byte the detector finishes inside quantum k
 // can reach the FC in quantum k+1 at the earliest: the rig adds one quantum
 // of latency to the line (2 ms by default, deterministic), on top of the
 // scenario's. Without it every byte would be "late" and delivered at the
 // start of the next quantum instead.
-// The telemetry radio's name, for --tap (the detector link's is its config's).
-constexpr const char* kRadioLink = "radio";
-
 links::LinkConfig detector_link_config(const scenario::Scenario& sc, uint32_t quantum_us, bool realtime) {
   links::LinkConfig lc;
   lc.name = "detector_fc";
