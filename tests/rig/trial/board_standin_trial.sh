@@ -9,6 +9,8 @@
 # console or with one device for two USARTs are refused.
 # usage: board_standin_trial.sh LGMD_RIG LGMD_DETECTOR STANDIN WORKDIR
 set -euo pipefail
+support=$(cd "$(dirname "$0")/../../support/scripts" && pwd)
+source "$support/realtime_trial.sh"
 rig=$1 detector=$2 standin=$3 work=$4
 rm -rf "$work"; mkdir -p "$work"
 status=0
@@ -71,25 +73,12 @@ start_standin "$work/dev2" "$work/standin2.txt"
 "$rig" run "$work/hover.yaml" --realtime --max-behind-ms 5000 --board "detector=$work/dev2" --duration-s 60 \
   --save-camera-every 0 --out "$work/hup" > "$work/hup.txt" 2>&1 &
 pid=$!
-for _ in $(seq 200); do
-  [ -f "$work/hup/timeline.csv" ] && [ "$(stat -c %s "$work/hup/timeline.csv")" -gt 20000 ] && break
-  sleep 0.1
-done
+wait_for_timeline "$work/hup" 200
 kill $standin_pid; wait $standin_pid || true
 rc=0
 wait $pid || rc=$?
 [ "$rc" = 1 ] || fail "hang-up: exit status $rc, expected 1: $(tail -5 "$work/hup.txt")"
-python3 - "$work/hup/verdict.json" "$work/dev2" <<'PY' || status=1
-import json, sys
-v = json.load(open(sys.argv[1]))
-f = v["firmware_failure"]
-p = []
-if v["result"] != "fail": p.append("result " + v["result"])
-if v["completed"] is not False: p.append("completed")
-if "hung up" not in f or sys.argv[2] not in f: p.append("firmware_failure does not name the hang-up and the device: " + f)
-if p: print("FAIL: hang-up: " + "; ".join(p)); sys.exit(1)
-print("ok: hang-up: " + f)
-PY
+python3 "$support/hang_up_verdict.py" "$work/hup/verdict.json" "$work/dev2" || status=1
 
 # 3. Refusals.
 rc=0; "$rig" run "$work/hover.yaml" --board "detector=$work/dev" --out "$work/x" > "$work/r1.txt" 2>&1 || rc=$?

@@ -13,6 +13,8 @@
 # flight is checked to boot with every sensor and take off, not to hover.
 # usage: fc_board_standin_trial.sh LGMD_RIG STANDIN_SH BIN_DIR WORKDIR
 set -euo pipefail
+support=$(cd "$(dirname "$0")/../../support/scripts" && pwd)
+source "$support/realtime_trial.sh"
 rig=$1 standin=$2 bin=$3 work=$4
 rm -rf "$work"; mkdir -p "$work"
 status=0
@@ -83,23 +85,10 @@ start_standin "$work/s2"
 "$rig" run "$work/hover.yaml" --realtime --max-behind-ms 60000 --board "$(board_arg "$work/s2")" --duration-s 60 \
   --save-camera-every 0 --out "$work/hup" > "$work/hup.txt" 2>&1 &
 pid=$!
-for _ in $(seq 300); do
-  [ -f "$work/hup/timeline.csv" ] && [ "$(stat -c %s "$work/hup/timeline.csv")" -gt 20000 ] && break
-  sleep 0.1
-done
+wait_for_timeline "$work/hup" 300
 kill $standin_pid; wait $standin_pid || true
 rc=0
 wait $pid || rc=$?
 [ "$rc" = 1 ] || fail "hang-up: exit status $rc, expected 1: $(tail -5 "$work/hup.txt")"
-python3 - "$work/hup/verdict.json" <<'PY' || status=1
-import json, sys
-v = json.load(open(sys.argv[1]))
-f = v["firmware_failure"]
-p = []
-if v["result"] != "fail": p.append("result " + v["result"])
-if v["completed"] is not False: p.append("completed")
-if "hung up" not in f or "fc-firmware" not in f: p.append("firmware_failure does not name the FC's hang-up: " + f)
-if p: print("FAIL: hang-up: " + "; ".join(p)); sys.exit(1)
-print("ok: hang-up: " + f)
-PY
+python3 "$support/hang_up_verdict.py" "$work/hup/verdict.json" fc-firmware || status=1
 exit $status
