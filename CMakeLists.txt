@@ -17,6 +17,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# No fused multiply-add unless the source asks for one: the Cortex-M4F has
+# VFMA.F32 and GCC contracts a*b+c into it by default, where x86-64 without
+# FMA cannot, so the board image's C-LGMD potentials differed from the host
+# build's in the last bit (la.avi frame 33). With contraction off both builds
+# round every product, and the detector image's results equal the host's
+# frame for frame (tests/tools/openloop, openloop_board_stimuli).
+add_compile_options(-ffp-contract=off)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(ProjectWarnings)   # rig_warnings(target), rig_firmware_flags(target)
 

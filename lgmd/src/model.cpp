@@ -15,6 +15,7 @@
 #include <cstring>
 
 #include "lgmd/model.hpp"
+#include "lgmd/portable_math.hpp"
 
 namespace lgmd::detail {
 
@@ -302,9 +303,9 @@ const FrameResult& Core::process(const uint8_t* luminance, uint32_t stride_bytes
     // Reading of eq. 10: 255 * max(0, tanh((sqrt(K0) - C1 sqrt(n)) / (C2 sqrt(n)))),
     // i.e. a function of sqrt(K0 / n_cell), the RMS-like excitation per cell.
     const float x = (std::sqrt(res.k0 / n_cell) - params_.c1) / params_.c2;
-    kappa = x > 0.0f ? 255.0f * std::tanh(x) : 0.0f;
+    kappa = x > 0.0f ? 255.0f * portable::tanh(x) : 0.0f;  // the same bits on board and host
   } else {
-    kappa = 255.0f / (1.0f + std::exp(-res.k0 / n_cell));
+    kappa = 255.0f / (1.0f + portable::exp(-res.k0 / n_cell));
   }
   res.kappa = kappa;
   if (res.k0 > 0.0f) {

@@ -1,6 +1,7 @@
 # Tests of lgmd/ (the model library and its YAML loader).
 add_executable(lgmd_tests test_layers.cpp test_subfield.cpp test_model.cpp test_escape.cpp
-                          test_params.cpp test_directional.cpp test_distractors.cpp)
+                          test_params.cpp test_directional.cpp test_distractors.cpp
+                          test_portable_math.cpp)
 target_link_libraries(lgmd_tests PRIVATE lgmd stimgen GTest::gtest_main)
 target_include_directories(lgmd_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_include_directories(lgmd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
