@@ -6,6 +6,10 @@
 #   stimuli  read the public stimuli from LGMD_STIMULI_DIR (outside the repo)
 #   trial    whole-system trials (firmware processes, rig)
 #   socketcan  need vcan0 (run inside User-Mode Linux when the kernel has none)
+#   board    need the board images (RIG_BOARD_IMAGES_DIR, or the environment
+#            variable of that name at run time); whole_flight: the long ones
+set(RIG_BOARD_IMAGES_DIR "${CMAKE_SOURCE_DIR}/build-arm/bin"
+    CACHE PATH "Folder with the board images (scripts/board-size.sh builds them)")
 file(GLOB _test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *)
 list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)

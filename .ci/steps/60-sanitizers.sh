@@ -56,7 +56,7 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   t1=$SECONDS
   # The README's test selection, then the stimuli and the board images.
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board' || status=1
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L stimuli || status=1
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L stimuli -LE board || status=1
   board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
   if [ -d "$board_images" ]; then
     RIG_BOARD_IMAGES_DIR="$(cd "$board_images" && pwd)" \

@@ -10,14 +10,16 @@ DetectorBench::DetectorBench(const scenario::Scenario& sc, const world::World& w
                              const std::string& shm_name)
     : sc_(sc), io_(sc.camera, world, candump, shm_name) {}
 
-std::unique_ptr<rig::board::BoardEndpoint> DetectorBench::board_endpoint(const std::string& image_path) {
+std::unique_ptr<rig::board::BoardEndpoint> DetectorBench::board_endpoint(const std::string& image_path,
+                                                                         emulators::camera::Ov7670& sensor,
+                                                                         const std::string& camera_shm,
+                                                                         rig::board::I2cTargetDevices& sccb) {
   auto det = std::make_unique<rig::board::BoardEndpoint>(rig::board::BoardEndpointConfig{"lgmd-detector", image_path, {}});
-  board_i2c_.attach(io_.sensor());
-  det->attach_i2c(detector::pinout::kSccbI2c, &board_i2c_);
-  emulators::camera::Ov7670& sensor = io_.sensor();
+  sccb.attach(sensor);
+  det->attach_i2c(detector::pinout::kSccbI2c, &sccb);
   std::string error;
   auto feed = rig::board::DcmiCameraFeed::open(
-      io_.shm_name(),
+      camera_shm,
       [&sensor] {
         return uint64_t{sensor.mode().frame_period_us} * 1'000'000ull * kReadoutLines / kFrameLines;
       },

@@ -25,8 +25,6 @@ target_link_libraries(emulator_stm32f4_tests PRIVATE emulator_stm32f4 GTest::gte
 rig_warnings(emulator_stm32f4_tests)
 gtest_discover_tests(emulator_stm32f4_tests PROPERTIES LABELS unit)
 
-set(RIG_BOARD_IMAGES_DIR "${CMAKE_SOURCE_DIR}/build-arm/bin"
-    CACHE PATH "Folder with board-smoke.elf and board-fault.elf (scripts/board-size.sh builds them)")
 add_executable(emulator_stm32f4_image_tests board_images_test.cpp)
 target_link_libraries(emulator_stm32f4_image_tests PRIVATE emulator_stm32f4 GTest::gtest_main)
 target_compile_definitions(emulator_stm32f4_image_tests PRIVATE

@@ -30,8 +30,13 @@ gtest_discover_tests(openloop_directional_test PROPERTIES LABELS trial DISCOVERY
 add_executable(openloop_stimuli_test openloop_stimuli_test.cpp)
 target_link_libraries(openloop_stimuli_test PRIVATE openloop_trial_support GTest::gtest_main)
 add_dependencies(openloop_stimuli_test lgmd-detector)
-target_compile_definitions(openloop_stimuli_test PRIVATE LGMD_STIMULI_DIR="${LGMD_STIMULI_DIR}")
+target_compile_definitions(openloop_stimuli_test PRIVATE LGMD_STIMULI_DIR="${LGMD_STIMULI_DIR}"
+                                                   RIG_BOARD_IMAGES_DIR_DEFAULT="${RIG_BOARD_IMAGES_DIR}")
 rig_warnings(openloop_stimuli_test)
-# One CTest test for the six (gtest_discover_tests cannot carry two labels).
-add_test(NAME openloop_shared_stimuli COMMAND openloop_stimuli_test)
+# One CTest test for the six (gtest_discover_tests cannot carry two labels),
+# and one for the six through the detector's board image (board-size.sh
+# builds it; the board step runs it).
+add_test(NAME openloop_shared_stimuli COMMAND openloop_stimuli_test --gtest_filter=-*BoardImage*)
 set_tests_properties(openloop_shared_stimuli PROPERTIES LABELS "trial;stimuli" TIMEOUT 600)
+add_test(NAME openloop_board_stimuli COMMAND openloop_stimuli_test --gtest_filter=*BoardImage*)
+set_tests_properties(openloop_board_stimuli PROPERTIES LABELS "trial;stimuli;board" TIMEOUT 900)

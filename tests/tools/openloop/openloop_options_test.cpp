@@ -45,5 +45,34 @@ TEST(OpenloopOptions, ErrorsNameTheArgument) {
   EXPECT_NE(e.find("needs a value"), std::string::npos);
 }
 
+TEST(OpenloopOptions, FirmwareIsHostBoardOrAHostBuild) {
+  OpenloopOptions o;
+  std::string e;
+  ASSERT_TRUE(parse({"v.avi", "--csv", "o.csv"}, o, e)) << e;
+  EXPECT_EQ(o.firmware_kind, OpenloopOptions::FirmwareKind::host);
+  EXPECT_EQ(o.firmware, "");
+  EXPECT_EQ(o.board_image, "build-arm/bin/lgmd-detector.elf");
+  ASSERT_TRUE(parse({"v.avi", "--csv", "o.csv", "--firmware", "board"}, o, e)) << e;
+  EXPECT_EQ(o.firmware_kind, OpenloopOptions::FirmwareKind::board);
+  EXPECT_EQ(o.board_image, "build-arm/bin/lgmd-detector.elf");
+  ASSERT_TRUE(parse({"v.avi", "--csv", "o.csv", "--firmware", "board", "--board-image", "x/det.elf"}, o, e)) << e;
+  EXPECT_EQ(o.board_image, "x/det.elf");
+  ASSERT_TRUE(parse({"v.avi", "--csv", "o.csv", "--firmware", "host"}, o, e)) << e;
+  EXPECT_EQ(o.firmware_kind, OpenloopOptions::FirmwareKind::host);
+  EXPECT_EQ(o.firmware, "");
+  ASSERT_TRUE(parse({"v.avi", "--csv", "o.csv", "--firmware", "./my-detector"}, o, e)) << e;
+  EXPECT_EQ(o.firmware_kind, OpenloopOptions::FirmwareKind::host);
+  EXPECT_EQ(o.firmware, "./my-detector");
+}
+
+TEST(OpenloopOptions, BoardImageWithoutABoardIsRefused) {
+  OpenloopOptions o;
+  std::string e;
+  EXPECT_FALSE(parse({"v.avi", "--csv", "o.csv", "--board-image", "x/det.elf"}, o, e));
+  EXPECT_NE(e.find("--board-image x/det.elf needs --firmware board"), std::string::npos) << e;
+  EXPECT_FALSE(parse({"v.avi", "--csv", "o.csv", "--firmware", ""}, o, e));
+  EXPECT_NE(e.find("--firmware needs"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace tools::openloop

@@ -187,6 +187,20 @@ TEST(OpenloopTrial, BadInputIsAClearErrorAndLeavesNoCsv) {
   EXPECT_EQ(tools::openloop::run_openloop(o, out, err), 1);
   EXPECT_NE(err.str().find(params + ":1: key 't_s'"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(csv));
+
+  // A board image that is not there, or is not an image, is named.
+  o.params_path.clear();
+  o.firmware_kind = tools::openloop::OpenloopOptions::FirmwareKind::board;
+  o.board_image = "/no/such/lgmd-detector.elf";
+  err.str("");
+  EXPECT_EQ(tools::openloop::run_openloop(o, out, err), 1);
+  EXPECT_NE(err.str().find("/no/such/lgmd-detector.elf"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("board-size.sh"), std::string::npos) << err.str();
+  o.board_image = params;  // a YAML file
+  err.str("");
+  EXPECT_EQ(tools::openloop::run_openloop(o, out, err), 1);
+  EXPECT_NE(err.str().find(params), std::string::npos) << err.str();
+  EXPECT_FALSE(fs::exists(csv));
 }
 
 }  // namespace

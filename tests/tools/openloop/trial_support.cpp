@@ -31,11 +31,13 @@ std::string read_text(const std::string& path) {
 }
 
 tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir,
-                                                        const std::string& params_path) {
+                                                        const std::string& params_path,
+                                                        const std::string& board_image) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const std::string stem = fs::path(video).stem().string();
-  const std::string tag = params_path.empty() ? "" : "_" + fs::path(params_path).stem().string();
+  const std::string tag = (params_path.empty() ? "" : "_" + fs::path(params_path).stem().string()) +
+                          (board_image.empty() ? "" : "_board");
   const std::string ol_csv = dir + "/" + stem + tag + "_openloop.csv";
   const std::string rp_csv = dir + "/" + stem + tag + "_replay.csv";
 
@@ -43,6 +45,10 @@ tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video
   std::ostringstream out, err;
   tools::openloop::OpenloopOptions oo = trial_options(video, ol_csv);
   oo.params_path = params_path;
+  if (!board_image.empty()) {
+    oo.firmware_kind = tools::openloop::OpenloopOptions::FirmwareKind::board;
+    oo.board_image = board_image;
+  }
   const int rc = tools::openloop::run_openloop(oo, out, err, &s);
   EXPECT_EQ(rc, 0) << err.str();
   lgmd::Params params = detector::flight_model_params();

@@ -14,9 +14,11 @@ namespace openloop_test {
 // Without params_path both run the detector's flight set (lgmd-replay
 // --params detector-flight.yaml, lgmd-openloop the compiled-in set); with it,
 // both get `--params params_path` (lgmd-openloop sends it to the firmware,
-// which must acknowledge exactly that set).
+// which must acknowledge exactly that set). With board_image the detector
+// is that board image in the STM32F407 emulator instead of its host build.
 tools::openloop::OpenloopSummary expect_equal_to_replay(const std::string& video, const std::string& dir,
-                                                        const std::string& params_path = "");
+                                                        const std::string& params_path = "",
+                                                        const std::string& board_image = "");
 
 tools::openloop::OpenloopOptions trial_options(const std::string& video, const std::string& csv);
 

@@ -8,13 +8,17 @@ namespace tools::openloop {
 
 std::string openloop_usage() {
   return "usage: lgmd-openloop VIDEO --csv OUT.csv [--size WxH] [--params FILE] [--plot OUT.png]\n"
-         "                     [--loop N] [--firmware PATH] [--stop-after-frames N] [--no-camera]\n"
+         "                     [--loop N] [--firmware host|board|PATH] [--board-image ELF]\n"
+         "                     [--stop-after-frames N] [--no-camera]\n"
          "Runs the detector firmware (lgmd-detector) as a process in lockstep simulated time,\n"
          "its OV7670 emulated and fed from VIDEO, decodes its USART1 results and writes them\n"
          "as lgmd-replay's CSV (and plot). --loop N plays the video N times.\n"
          "--params FILE: lgmd::Params{} with FILE's keys (as lgmd-replay --params reads it), sent\n"
          "to the firmware over its USART (LgmdParamSet) before the first frame; the run fails\n"
-         "unless the firmware acknowledges exactly that set. Without it: the compiled-in flight set.\n";
+         "unless the firmware acknowledges exactly that set. Without it: the compiled-in flight set.\n"
+         "--firmware host (default): the lgmd-detector host build beside lgmd-openloop; PATH: another\n"
+         "host build; board: the detector's board image in the STM32F407 emulator, --board-image ELF\n"
+         "(default build-arm/bin/lgmd-detector.elf, as scripts/board-size.sh builds it).\n";
 }
 
 namespace {
@@ -30,6 +34,7 @@ bool parse_u32(const std::string& text, uint32_t& out) {
 bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& out,
                             std::string& error) {
   out = OpenloopOptions{};
+  bool board_image_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string& v) {
@@ -51,7 +56,16 @@ bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& 
     } else if (a == "--plot") {
       if (!value(out.plot_path)) return false;
     } else if (a == "--firmware") {
-      if (!value(out.firmware)) return false;
+      if (!value(v)) return false;
+      if (v.empty()) {
+        error = "--firmware needs host, board or the path of a host build";
+        return false;
+      }
+      out.firmware_kind = v == "board" ? OpenloopOptions::FirmwareKind::board : OpenloopOptions::FirmwareKind::host;
+      out.firmware = v == "board" || v == "host" ? std::string() : v;
+    } else if (a == "--board-image") {
+      if (!value(out.board_image)) return false;
+      board_image_given = true;
     } else if (a == "--size") {
       if (!value(v)) return false;
       if (!tools::replay::parse_size(v, 160, 120, out.width, out.height, error)) {
@@ -81,6 +95,10 @@ bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& 
       error = "unexpected argument '" + a + "' (VIDEO is already '" + out.video + "')";
       return false;
     }
+  }
+  if (board_image_given && out.firmware_kind != OpenloopOptions::FirmwareKind::board) {
+    error = "--board-image " + out.board_image + " needs --firmware board";
+    return false;
   }
   if (out.video.empty()) {
     error = "missing VIDEO";

@@ -21,6 +21,9 @@
 #include "protocols/sensor_bus.hpp"
 #include "tools/replay/result_csv.hpp"
 #include "rig/process/camera_writer.hpp"
+#include "rig/board/i2c_target_devices.hpp"
+#include "rig/board/image_digest.hpp"
+#include "rig/endpoint/lockstep.hpp"
 #include "rig/process/firmware_process.hpp"
 #include "rig/trial/detector_bench.hpp"
 #include "rig/trial/detector_camera_port.hpp"
@@ -138,14 +141,37 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   if (o.no_camera) sensor.set_fault(cam::Ov7670Fault::absent);
   if (o.stop_after_frames > 0) sensor.stop_streaming_after(o.stop_after_frames);
 
-  // The same wiring as a trial's detector bench (its pin-out).
-  const std::string executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
-  if (::access(executable.c_str(), X_OK) != 0)
-    return fail("firmware '" + executable + "' is not an executable (use --firmware PATH)");
-  const rig::process::FirmwareSpec spec = rig::trial::DetectorBench::host_firmware_spec(
-      executable, port->shm_name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
-  auto fw = rig::process::FirmwareProcess::launch(spec, error);
-  if (!fw) return fail(error);
+  // The same wiring as a trial's detector bench (its pin-out). `sccb` is
+  // declared before the endpoint that holds it, so it outlives it.
+  rig::board::I2cTargetDevices sccb;
+  std::unique_ptr<rig::endpoint::FirmwareEndpoint> fw;
+  rig::board::BoardEndpoint* board = nullptr;
+  std::string what_runs;  // in the summary line
+  if (o.firmware_kind == OpenloopOptions::FirmwareKind::host) {
+    const std::string executable = o.firmware.empty() ? self_directory() + "/lgmd-detector" : o.firmware;
+    if (::access(executable.c_str(), X_OK) != 0)
+      return fail("firmware '" + executable + "' is not an executable (use --firmware PATH)");
+    const rig::process::FirmwareSpec spec = rig::trial::DetectorBench::host_firmware_spec(
+        executable, port->shm_name(), protocols::kDetectorLinkBaud, 0, rig::process::FirmwareSpec{}.reply_timeout_ms);
+    fw = rig::process::FirmwareProcess::launch(spec, error);
+    if (!fw) return fail(error);
+    s.firmware_kind = "host";
+    what_runs = "lgmd-detector";
+  } else {
+    const auto sha = rig::board::sha256_hex_of_file(o.board_image, error);
+    if (!sha) return fail("--board-image: " + error + " (scripts/board-size.sh builds the images)");
+    try {
+      auto b = rig::trial::DetectorBench::board_endpoint(o.board_image, sensor, port->shm_name(), sccb);
+      board = b.get();
+      fw = std::move(b);
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+    s.firmware_kind = "board";
+    s.board_image = o.board_image;
+    s.board_image_sha256 = *sha;
+    what_runs = "the board image " + o.board_image;
+  }
   port->unlink_shm();  // mapped by both sides now: a crash cannot leak it
   fw->set_bus_handler(port->bus_handler());
 
@@ -210,7 +236,7 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
         stop_at = end + 2'000'000;  // watch the firmware report it for 2 s, then stop
     }
 
-    rig::process::QuantumResult q = fw->run_until(end);
+    rig::endpoint::QuantumResult q = rig::endpoint::run_until(*fw, end);
     if (!q.ok()) {
       s.firmware_stderr = fw->stderr_text();
       return fail(q.message + (s.firmware_stderr.empty() ? "" : "\nfirmware stderr:\n" + s.firmware_stderr));
@@ -230,8 +256,10 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
     s.sensor_yuyv = m.supported && m.format == cam::SensorFormat::yuv422 &&
                     m.yuv_order == cam::YuvOrder::yuyv;
   }
-  rig::process::QuantumResult last = fw->shutdown();
-  if (last.outcome != rig::process::Outcome::exited || last.exit_status != 0) {
+  if (board != nullptr) s.compute_cycles = rig::trial::read_compute_cycles(*board);
+  s.firmware_cpu_s = fw->cpu_s();
+  rig::endpoint::QuantumResult last = fw->shutdown();
+  if (last.outcome != rig::endpoint::Outcome::exited || last.exit_status != 0) {
     s.firmware_stderr = fw->stderr_text();
     return fail("lgmd-detector did not end cleanly at shutdown: " + last.message);
   }
@@ -269,11 +297,20 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
   if (!o.plot_path.empty() &&
       !tools::replay::write_lgmd_png(rows, params.t_s, "lgmd-openloop: " + o.video, o.plot_path, error, plot_inputs))
     return fail(error + " (the CSV " + o.csv_path + " was written)");
-  out << "lgmd-openloop: " << rows.size() << " frames through lgmd-detector in "
+  out << "lgmd-openloop: " << rows.size() << " frames through " << what_runs << " in "
       << static_cast<double>(s.end_us) / 1e6 << " s simulated, " << s.heartbeats.size()
       << " heartbeats" << (upload ? ", parameters " + o.params_path + " acknowledged" : std::string()) << " (last status 0x" << std::hex
       << (s.heartbeats.empty() ? 0u : unsigned{s.heartbeats.back().status}) << std::dec << ") -> "
       << o.csv_path << "\n";
+  if (board != nullptr) {
+    const auto& c = s.compute_cycles;
+    if (c.read)
+      out << "  C-LGMD on the M4: " << static_cast<uint64_t>(c.mean() + 0.5) << " cycles per frame (mean of "
+          << c.frames_processed << " frames, max " << c.max
+          << "; one emulated cycle per instruction: a lower bound); emulator CPU " << s.firmware_cpu_s << " s\n";
+    else
+      out << "  C-LGMD cycles per frame not read: " << c.why_not << "\n";
+  }
   return 0;
 }
 

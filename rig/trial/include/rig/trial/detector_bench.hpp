@@ -38,7 +38,15 @@ class DetectorBench {
   // each read out over the sensor mode's active lines (kReadoutLines of
   // kFrameLines of the frame period: the OV7670's VGA timing, which QQVGA
   // keeps). Throws std::runtime_error naming the image or the shm and why.
-  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
+  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path) {
+    return board_endpoint(image_path, io_.sensor(), io_.shm_name(), board_i2c_);
+  }
+  // The same wiring on any OV7670 and camera shm (lgmd-openloop's): `sccb`
+  // carries the sensor to the image's I2C2 and must outlive the endpoint.
+  static std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path,
+                                                                   emulators::camera::Ov7670& sensor,
+                                                                   const std::string& camera_shm,
+                                                                   rig::board::I2cTargetDevices& sccb);
   static constexpr uint32_t kReadoutLines = 480;
   static constexpr uint32_t kFrameLines = 510;
   const rig::board::I2cTargetDevices& board_sccb() const { return board_i2c_; }

@@ -1,7 +1,8 @@
 #pragma once
 // Command line of lgmd-openloop:
 //   lgmd-openloop VIDEO --csv OUT.csv [--size WxH] [--params FILE] [--plot OUT.png]
-//                 [--loop N] [--firmware PATH] [--stop-after-frames N] [--no-camera]
+//                 [--loop N] [--firmware host|board|PATH] [--board-image ELF]
+//                 [--stop-after-frames N] [--no-camera]
 #include <cstdint>
 #include <string>
 
@@ -15,7 +16,14 @@ struct OpenloopOptions {
   int width = 99;
   int height = 72;
   uint32_t loops = 1;        // plays of the video, >= 1
-  std::string firmware;      // lgmd-detector; empty: beside lgmd-openloop
+  // What runs the detector: its host build as a process (`firmware`, empty:
+  // the lgmd-detector beside lgmd-openloop) or its board image in the
+  // STM32F407 emulator (`board_image`, relative to the working directory,
+  // where scripts/board-size.sh puts it).
+  enum class FirmwareKind : uint8_t { host, board };
+  FirmwareKind firmware_kind = FirmwareKind::host;
+  std::string firmware;
+  std::string board_image = "build-arm/bin/lgmd-detector.elf";
   // Fault knobs for trials: the camera stops streaming after N frames (0 =
   // never); the camera does not answer SCCB at all.
   uint32_t stop_after_frames = 0;

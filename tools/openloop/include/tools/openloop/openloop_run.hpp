@@ -4,8 +4,11 @@
 //
 // Per run:
 //   1. the camera shm (160x120 YUV422, the mode the firmware configures) and
-//      the firmware process (rig/process) with USART1 on a PTY and I2C2
-//      carried over the rig-internal sensor bus to the OV7670 emulator;
+//      the firmware: its host build as a process (rig/process) with USART1
+//      on a PTY and I2C2 carried over the rig-internal sensor bus to the
+//      OV7670 emulator, or its board image in the STM32F407 emulator
+//      (rig/board, wired as a trial's detector bench wires it: SCCB on I2C2,
+//      the shm's frames into the DCMI); either is a firmware endpoint;
 //   2. quanta of simulated time: each ends at the next camera VSYNC (or 10 ms
 //      on); frames are rendered by the stimulus injector (replay's reader at
 //      the model size, replicate optics) and named in the grant;
@@ -27,6 +30,7 @@
 
 #include "tools/openloop/openloop_options.hpp"
 #include "protocols/detector_link.hpp"
+#include "rig/trial/board_compute_cycles.hpp"
 #include "rig/trial/outcome.hpp"
 
 namespace tools::openloop {
@@ -45,6 +49,12 @@ struct OpenloopSummary {
   protocols::DetectorLinkStats link{};
   uint64_t end_us = 0;
   std::string firmware_stderr;
+  // What ran the detector: "host" or "board"; for a board, the image, its
+  // SHA-256 and the C-LGMD's cycles per frame as the image counted them.
+  std::string firmware_kind;
+  std::string board_image, board_image_sha256;
+  rig::trial::BoardComputeCycles compute_cycles;
+  double firmware_cpu_s = 0.0;
   // The OV7670 emulator as the firmware left it: register file, SCCB writes
   // (register, value) in order, and the mode they select.
   std::array<uint8_t, 256> sensor_registers{};
