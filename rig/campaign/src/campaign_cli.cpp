@@ -153,6 +153,8 @@ int campaign_command(const std::vector<std::string>& args, CommonOptions o) {
   r.save_camera_every = o.save_camera_every;
   r.quantum_us = o.quantum_us;
   r.trial_args = o.trial_args;
+  const auto firmware_args = plan->firmware.trial_args();  // the plan's firmware: board images
+  r.trial_args.insert(r.trial_args.end(), firmware_args.begin(), firmware_args.end());
   std::string error;
   const auto run = run_campaign(*plan, r, error);
   if (!run) {

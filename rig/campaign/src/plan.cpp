@@ -3,6 +3,7 @@
 #include "rig/scenario/load.hpp"
 
 #include <cstdio>
+#include <tuple>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -56,6 +57,10 @@ std::string digest_of(const Plan& p) {
   }
   mix(h, p.duration_s ? std::to_string(*p.duration_s) : "-");
   mix(h, std::to_string(p.save_camera_every));
+  // Only a plan that flies a board image mixes more, so the digests of
+  // host-only plans (and the shards already run with them) stay as they were.
+  if (p.firmware.fc_board) mix(h, "fc=board:" + file_text(p.firmware.fc_image));
+  if (p.firmware.detector_board) mix(h, "detector=board:" + file_text(p.firmware.detector_image));
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
@@ -106,7 +111,47 @@ std::vector<uint64_t> read_seeds(const YAML::Node& root, const std::string& file
   return seeds;
 }
 
+// firmware: {fc: host|board, detector: host|board, fc_image: PATH, detector_image: PATH}
+PlanFirmware read_firmware(scenario::Fields& top) {
+  PlanFirmware fw;
+  auto f = top.opt_map("firmware");
+  if (!f) return fw;
+  fw.fc_board = f->choice_or("fc", "host", {"host", "board"}) == "board";
+  fw.detector_board = f->choice_or("detector", "host", {"host", "board"}) == "board";
+  for (const auto& [key, on, fallback, out] :
+       {std::tuple{"fc_image", fw.fc_board, "build-arm/bin/fc-firmware.elf", &fw.fc_image},
+        std::tuple{"detector_image", fw.detector_board, "build-arm/bin/lgmd-detector.elf", &fw.detector_image}}) {
+    const bool given = f->has(key);
+    const std::string path = f->string_or(key, fallback);
+    if (given && !on) {
+      f->error(key, std::string("names an image, but ") + (std::string(key) == "fc_image" ? "fc" : "detector") +
+                        " is not board");
+      continue;
+    }
+    if (!on) continue;
+    std::error_code ec;
+    const fs::path abs = fs::absolute(path, ec);
+    if (ec || !fs::is_regular_file(abs, ec)) {
+      f->error(key, path + ": no such file (relative to the working folder " + fs::current_path(ec).string() +
+                        "; scripts/board-size.sh builds the images)");
+      continue;
+    }
+    *out = abs.lexically_normal().string();
+  }
+  f->finish();
+  return fw;
+}
+
 }  // namespace
+
+std::vector<std::string> PlanFirmware::trial_args() const {
+  if (!any_board()) return {};
+  std::vector<std::string> a{"--firmware", std::string("fc=") + (fc_board ? "board" : "host") +
+                                               ",detector=" + (detector_board ? "board" : "host")};
+  if (fc_board) a.insert(a.end(), {"--board-image", "fc=" + fc_image});
+  if (detector_board) a.insert(a.end(), {"--board-image", "detector=" + detector_image});
+  return a;
+}
 
 std::string resolve_scenario(const std::string& name, const std::string& base_dir,
                              const std::string& fixtures_dir) {
@@ -142,6 +187,7 @@ std::optional<Plan> load_plan(const std::string& path, const std::string& fixtur
   p.seeds = read_seeds(*root, path, diag);
   p.duration_s = top.opt_number("duration_s", 0.01, 3600.0);
   p.save_camera_every = static_cast<uint32_t>(top.integer_or("save_camera_every", 0, 0, 1000000));
+  p.firmware = read_firmware(top);
 
   const YAML::Node matrix = (*root)["matrix"];
   if (matrix.IsDefined() && !matrix.IsNull()) {

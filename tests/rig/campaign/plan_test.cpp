@@ -121,6 +121,47 @@ TEST_F(PlanLoad, DigestFollowsThePlansMeaning) {
   EXPECT_NE(a->digest, c->digest);
 }
 
+// firmware: the trials' --firmware and --board-image words, the images by
+// absolute path; their bytes (not their names) are in the digest.
+TEST_F(PlanLoad, FirmwareBoardImagesGoToEveryTrialAndIntoTheDigest) {
+  std::ofstream(dir_ / "fc-a.elf") << "image a";
+  std::ofstream(dir_ / "fc-b.elf") << "image b";
+  std::ofstream(dir_ / "fc-a-copy.elf") << "image a";
+  const std::string base = "name: p\nscenarios: [hover-push-left]\nseeds: [1]\n";
+  Diagnostics diag;
+  const auto host = load(base, diag);
+  const auto a = load(base + "firmware: {fc: board, fc_image: " + (dir_ / "fc-a.elf").string() + "}\n", diag);
+  const auto b = load(base + "firmware: {fc: board, fc_image: " + (dir_ / "fc-b.elf").string() + "}\n", diag);
+  const auto a2 = load(base + "firmware: {fc: board, fc_image: " + (dir_ / "fc-a-copy.elf").string() + "}\n", diag);
+  const auto both_host = load(base + "firmware: {fc: host, detector: host}\n", diag);
+  ASSERT_TRUE(host && a && b && a2 && both_host) << all(diag);
+  EXPECT_TRUE(host->firmware.trial_args().empty());
+  EXPECT_TRUE(both_host->firmware.trial_args().empty());
+  EXPECT_EQ(host->digest, both_host->digest);
+  EXPECT_EQ(a->firmware.trial_args(),
+            (std::vector<std::string>{"--firmware", "fc=board,detector=host", "--board-image",
+                                      "fc=" + (dir_ / "fc-a.elf").string()}));
+  EXPECT_NE(host->digest, a->digest);
+  EXPECT_NE(a->digest, b->digest);
+  EXPECT_EQ(a->digest, a2->digest);
+}
+
+TEST_F(PlanLoad, FirmwareMistakesNameTheField) {
+  const std::string base = "name: p\nscenarios: [hover-push-left]\nseeds: [1]\n";
+  Diagnostics diag;
+  EXPECT_FALSE(load(base + "firmware: {fc: boards}\n", diag));
+  EXPECT_TRUE(has_error(diag, path() + ":4: firmware.fc:")) << all(diag);
+  diag = {};
+  EXPECT_FALSE(load(base + "firmware: {detector: board, detector_image: /no/such.elf}\n", diag));
+  EXPECT_TRUE(has_error(diag, path() + ":4: firmware.detector_image: /no/such.elf: no such file")) << all(diag);
+  diag = {};
+  EXPECT_FALSE(load(base + "firmware: {fc_image: /no/such.elf}\n", diag));
+  EXPECT_TRUE(has_error(diag, "firmware.fc_image: names an image, but fc is not board")) << all(diag);
+  diag = {};
+  EXPECT_FALSE(load(base + "firmware: {fc: board, radio: board}\n", diag));
+  EXPECT_TRUE(has_error(diag, "firmware.radio: unknown field")) << all(diag);
+}
+
 TEST(ShippedPlan, Loads) {
   const char* plan = std::getenv("RIG_PLAN");
   ASSERT_NE(plan, nullptr) << "RIG_PLAN must name a shipped plan (CTest sets it: fixtures_campaign_*_loads)";

@@ -11,6 +11,11 @@
 //   save_camera_every: 0                             # optional (default 0: no frames)
 //   matrix:
 //     links.detector_fc.faults.bit_error_rate: [0, 1e-4]
+//   firmware:                                        # optional: what flies every trial
+//     fc: board                                      # host (default) or board
+//     detector: host
+//     fc_image: build-arm/bin/fc-firmware.elf        # optional, relative to the working
+//     detector_image: build-arm/bin/lgmd-detector.elf  # folder (the defaults shown)
 //
 // The schema is docs/campaigns.md; load_plan() checks every field and reports
 // "file:line: field: what is wrong", as the scenario loader does.
@@ -37,6 +42,19 @@ struct PlanScenario {
   std::string file;  // resolved path
 };
 
+// Which firmware builds the plan's trials fly (lgmd-rig run --firmware,
+// --board-image). An image is named by absolute path and its bytes are in
+// the plan's digest, so shards flown with other images do not merge.
+struct PlanFirmware {
+  bool fc_board = false;
+  bool detector_board = false;
+  std::string fc_image;        // absolute; set when fc_board
+  std::string detector_image;  // absolute; set when detector_board
+  bool any_board() const { return fc_board || detector_board; }
+  // The trial command-line words (empty for host builds only).
+  std::vector<std::string> trial_args() const;
+};
+
 struct Plan {
   std::string file;
   std::string name;
@@ -46,6 +64,7 @@ struct Plan {
   std::vector<MatrixAxis> matrix;
   std::optional<double> duration_s;
   uint32_t save_camera_every = 0;
+  PlanFirmware firmware;
   std::string digest;  // of the plan's meaning, so merge refuses shards of different plans
 };
 
