@@ -15,6 +15,18 @@ using emulators::stm32f4::RunState;
 
 namespace {
 
+// One power-on's share of the emulation figures.
+void add_emulation(EmulationStats& sum, const emulators::stm32f4::Machine& m) {
+  sum.instructions += m.instructions();
+  sum.cycles += m.cycles();
+  sum.sleep_cycles += m.sleep_cycles();
+  sum.simulated_ps += m.now_ps();
+  sum.core_hz = m.core_hz();
+  sum.stack_high_water_bytes = std::max(sum.stack_high_water_bytes, m.stack_high_water_bytes());
+  sum.stack_bytes = m.stack_bytes();
+}
+
+
 double thread_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -83,6 +95,7 @@ void BoardEndpoint::cut_devices(uint64_t at_ps) {
   dcmi_before_.frames_sent += dcmi.frames_sent;
   dcmi_before_.frames_captured += dcmi.frames_captured;
   dcmi_before_.frames_missed += dcmi.frames_missed;
+  add_emulation(emulation_before_, *machine_);
 }
 
 void BoardEndpoint::power_down() {
@@ -167,6 +180,12 @@ void BoardEndpoint::deliver_frame(const ls::FrameEvent& frame) {
   }
   std::string error;
   if (!camera_->take(frame, error) && camera_error_.empty()) camera_error_ = config_.name + ": " + error;
+}
+
+EmulationStats BoardEndpoint::emulation_stats() const {
+  EmulationStats s = emulation_before_;
+  if (power_ != Power::off) add_emulation(s, *machine_);
+  return s;
 }
 
 emulators::stm32f4::DcmiStats BoardEndpoint::dcmi_stats() const {

@@ -432,6 +432,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
 
   // --- the two firmware endpoints -----------------------------------------
   std::unique_ptr<endpoint::FirmwareEndpoint> fc;
+  rig::board::BoardEndpoint* fc_board = nullptr;  // a board FC, for its emulation figures
   FirmwareRun fc_run{"fc-firmware", "host", options.fc_executable, ""};
   if (options.fc_board_image.empty()) {
     fc = rig::process::FirmwareProcess::launch(fc_bench.firmware_spec(options.fc_executable, options.reply_timeout_ms),
@@ -441,7 +442,9 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     const auto sha = rig::board::sha256_hex_of_file(options.fc_board_image, error);
     if (!sha) return std::nullopt;
     try {
-      fc = fc_bench.board_endpoint(options.fc_board_image);
+      auto board = fc_bench.board_endpoint(options.fc_board_image);
+      fc_board = board.get();
+      fc = std::move(board);
     } catch (const std::exception& e) {
       error = e.what();
       return std::nullopt;
@@ -505,6 +508,18 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   record_clearance(*world, o);
   report.fc_cpu_s = fc->cpu_s();
   report.detector_cpu_s = det->cpu_s();
+  for (const auto& [board, run] : {std::pair{fc_board, &o.firmwares[0]}, std::pair{det_board, &o.firmwares[1]}})
+    if (board != nullptr) {
+      const rig::board::EmulationStats e = board->emulation_stats();
+      run->has_emulation = true;
+      run->instructions = e.instructions;
+      run->cycles = e.cycles;
+      run->sleep_cycles = e.sleep_cycles;
+      run->powered_s = e.simulated_s();
+      run->core_hz = e.core_hz;
+      run->stack_high_water_bytes = e.stack_high_water_bytes;
+      run->stack_bytes = e.stack_bytes;
+    }
   if (det_board != nullptr) {
     // Read before shutdown, from the board's RAM as it is at the trial's end.
     report.detector_cycles = read_compute_cycles(*det_board);

@@ -58,10 +58,23 @@ esc = v["escapes"]
 check(len(esc) >= 1 and all(e["fc_decision"] == "ignored_not_flying" for e in esc),
       "the FC decided on the board detector's escape commands (not flying yet): " + str(esc))
 
+em = fw.get("emulation", {})
+check(em.get("powered_s") == v["sim_time_s"] and em.get("instructions", 0) > 0 and
+      em["cycles"] > em["sleep_cycles"] > 0 and em["core_hz"] == 168000000 and
+      abs(em["cycles_per_sim_s"] - 168e6) < 1e6 and
+      abs(em["instructions_per_sim_s"] - em["instructions"] / em["powered_s"]) <= 1 and
+      abs(em["awake_fraction"] - (em["cycles"] - em["sleep_cycles"]) / em["cycles"]) < 1e-4 and
+      0 < em["stack_high_water_bytes"] < em["stack_bytes"] == 8192,
+      "the board's emulation figures (instructions, cycles asleep and awake, stack high-water): " + str(em))
+check("emulation" not in v["firmwares"][0], "no emulation figures for the host FC")
+
 v = json.load(open(f"{work}/both/verdict.json"))
 kinds = [f["kind"] for f in v["firmwares"]]
 check(kinds == ["board", "board"] and v["firmware_failure"] == "" and v["counters"]["detector_dcmi_frames_captured"] >= 10,
       "--firmware board: both images, frames captured (%d)" % v["counters"]["detector_dcmi_frames_captured"])
+fc_em = v["firmwares"][0].get("emulation", {})
+check(0 < fc_em.get("awake_fraction", 0) < 1 and 0 < fc_em.get("stack_high_water_bytes", 0) < fc_em.get("stack_bytes", 0),
+      "the board FC's emulation figures: " + str(fc_em))
 sys.exit(0 if ok else 1)
 PY
 for f in timeline.csv link_detector_fc.log console_fc.log ground_station.csv sensor_bus_fc.candump; do

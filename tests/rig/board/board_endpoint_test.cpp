@@ -68,6 +68,17 @@ TEST(BoardEndpoint, AnImagesOwnResetRequestIsASystemResetAndTheTrialGoesOn) {
   // Each reset restarts the emulator's clock: its time counts from the last one.
   EXPECT_GT(board.power_on_us(), 70u);
   EXPECT_LE(board.power_on_us(), 100u);
+  // The emulation figures count every power-on, not only the last: 100 us
+  // of a core that never sleeps, at the 16 MHz it starts on (one cycle per
+  // instruction), and the last power-on's instructions alone are fewer.
+  const rig::board::EmulationStats e = board.emulation_stats();
+  EXPECT_EQ(e.simulated_ps, 100'000'000u);
+  EXPECT_EQ(e.sleep_cycles, 0u);
+  EXPECT_EQ(e.core_hz, 16'000'000u);
+  EXPECT_NEAR(static_cast<double>(e.cycles), 1600.0, 2.0 * (board.system_resets() + 1));
+  EXPECT_EQ(e.instructions, e.cycles);
+  EXPECT_GT(e.instructions, board.machine().instructions() * 5);
+  EXPECT_DOUBLE_EQ(e.awake_fraction(), 1.0);
 }
 
 }  // namespace

@@ -55,6 +55,24 @@
 
 namespace rig::board {
 
+// What the emulated core did over every power-on so far: the basis of the
+// per-board figures in verdict.json (docs/board_endpoint.md, "Measures").
+struct EmulationStats {
+  uint64_t instructions = 0;
+  uint64_t cycles = 0;        // at the core clock the image set up, asleep or not
+  uint64_t sleep_cycles = 0;  // of those, asleep in WFI/WFE
+  uint64_t simulated_ps = 0;  // powered time
+  uint32_t core_hz = 0;       // the last power-on's core clock at the end
+  uint32_t stack_high_water_bytes = 0;  // the most of the painted stack any power-on wrote
+  uint32_t stack_bytes = 0;
+  double simulated_s() const { return static_cast<double>(simulated_ps) * 1e-12; }
+  // Instructions per simulated second; the fraction of cycles awake.
+  double instructions_per_s() const { return simulated_ps > 0 ? static_cast<double>(instructions) / simulated_s() : 0.0; }
+  double awake_fraction() const {
+    return cycles > 0 ? static_cast<double>(cycles - sleep_cycles) / static_cast<double>(cycles) : 0.0;
+  }
+};
+
 struct BoardEndpointConfig {
   std::string name;        // in every message ("fc", "detector")
   std::string image_path;  // the .elf
@@ -94,6 +112,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // Frames delivered while the board was off or its CPU stuck, or on their
   // way when the power went: never sent to the DCMI.
   uint64_t frames_unreceived() const { return frames_unreceived_; }
+  EmulationStats emulation_stats() const;
 
   // FirmwareEndpoint
   const std::string& name() const override { return config_.name; }
@@ -184,6 +203,7 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   std::unique_ptr<DcmiCameraFeed> camera_;
   std::string camera_error_;  // a frame that could not be fed: the next quantum fails with it
   emulators::stm32f4::DcmiStats dcmi_before_{};  // of the earlier power-ons
+  EmulationStats emulation_before_{};            // of the earlier power-ons
   uint64_t frames_unreceived_ = 0;
   uint32_t system_resets_ = 0;
   bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);

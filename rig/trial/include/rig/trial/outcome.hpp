@@ -54,6 +54,15 @@ struct FirmwareRun {
   uint32_t frames_processed = 0;
   double compute_cycles_mean = 0;
   uint32_t compute_cycles_max = 0;
+  // A board image: what its emulated core did (rig::board::EmulationStats,
+  // over every power-on): instructions, cycles at the clock the image set
+  // up and the share of them asleep in WFI, the powered simulated time, the
+  // stack's high-water mark (painted at reset) and size.
+  bool has_emulation = false;
+  uint64_t instructions = 0, cycles = 0, sleep_cycles = 0;
+  double powered_s = 0;
+  uint32_t core_hz = 0;
+  uint32_t stack_high_water_bytes = 0, stack_bytes = 0;
 };
 
 // One process fault of the scenario (processes.*) and what came of it.
