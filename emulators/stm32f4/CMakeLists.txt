@@ -19,6 +19,7 @@ add_library(emulator_stm32f4 STATIC
   src/machine_run.cpp
   src/nvic.cpp
   src/peripheral.cpp
+  src/poll_skipper.cpp
   src/rcc.cpp
   src/semihosting.cpp
   src/spi.cpp

@@ -517,11 +517,13 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   for (const auto& f : out.firmwares)
     if (f.has_emulation)
       std::printf("  %s board: %.1f M instructions per simulated second, awake %.1f %% of %.0f MHz cycles "
-                  "(the rest asleep in WFI), stack high-water %u of %u bytes\n",
+                  "(the rest asleep in WFI; %.1f %% fast-forwarded in wait loops), stack high-water %u of %u bytes\n",
                   f.name.c_str(), f.powered_s > 0 ? static_cast<double>(f.instructions) / f.powered_s * 1e-6 : 0.0,
                   f.cycles > 0 ? 100.0 * static_cast<double>(f.cycles - f.sleep_cycles) / static_cast<double>(f.cycles)
                                : 0.0,
-                  f.core_hz * 1e-6, f.stack_high_water_bytes, f.stack_bytes);
+                  f.core_hz * 1e-6,
+                  f.cycles > 0 ? 100.0 * static_cast<double>(f.poll_skipped_cycles) / static_cast<double>(f.cycles) : 0.0,
+                  f.stack_high_water_bytes, f.stack_bytes);
   if (o.detector_board) {
     const auto& c = report->detector_cycles;
     if (c.read)

@@ -171,7 +171,31 @@ uint64_t Machine::mmio_read(uint32_t address, unsigned size) {
   }
   if (!why.empty()) note(address, std::string(m->model->name()), why);
   core_->dirty = true;
+  if (config_.skip_polls) watch_poll(address, value);
   return value;
+}
+
+void Machine::watch_poll(uint32_t address, uint32_t value) {
+  switch (PollSkipper::classify_read(address)) {
+    case PollSkipper::Access::clock: polls_.on_clock_read(); return;
+    case PollSkipper::Access::benign: return;
+    case PollSkipper::Access::other: polls_.on_other_access(); return;
+    case PollSkipper::Access::status: break;
+  }
+  // An interrupt about to be taken ends the wait at the next block: no skip.
+  uint64_t limit = 0;
+  if (!nvic_.attention()) {
+    limit = core_->stop_cycle_target;
+    const uint64_t ev = next_event_ps();
+    if (ev != kNever) limit = std::min(limit, clock_.cycle_at_or_after(ev));
+    const uint64_t st = systick_.next_event_cycle();
+    if (st != kNever) limit = std::min(limit, st);
+  }
+  const uint64_t skip =
+      polls_.on_status_read(address, value, core_->last_block, clock_.cycles(), exceptions_taken_, limit);
+  if (skip == 0) return;
+  clock_.add_cycles(skip);
+  instructions_ += skip;  // what the chip would have executed, one cycle each
 }
 
 void Machine::mmio_write(uint32_t address, unsigned size, uint32_t value) {
@@ -189,6 +213,7 @@ void Machine::mmio_write(uint32_t address, unsigned size, uint32_t value) {
   }
   if (!why.empty()) note(address, std::string(m->model->name()), why);
   core_->dirty = true;
+  polls_.on_other_access();
 }
 
 void Machine::load(const ElfImage& image) {

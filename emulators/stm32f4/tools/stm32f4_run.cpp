@@ -1,6 +1,7 @@
 // stm32f4-run: runs an STM32F407 board image in the emulator.
 //
 //   stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]
+//               [--no-poll-skip]
 //
 // Semihosting output goes to stdout/stderr as the image writes it; a USART
 // named with --usart N=stdout has its TX bytes written to stdout. At the end
@@ -24,11 +25,13 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "stm32f4-run: %s\n"
                "usage: stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]\n"
+               "                   [--no-poll-skip]\n"
                "  --max-sim-s S     stop after S simulated seconds (default 10), exit status 124\n"
                "  --usart N=stdout  write USART N's (1..6) transmitted bytes to stdout\n"
                "  --absent NAME     treat the RM0090 block NAME (I2C1, CAN1, TIM1, DCMI, DMA2, ...) as\n"
                "                    not bonded out: reads 0, writes dropped, accesses counted\n"
-               "  --exact-pc        name the exact instruction of an access error (slower)\n",
+               "  --exact-pc        name the exact instruction of an access error (slower)\n"
+               "  --no-poll-skip    emulate every iteration of a status-polling wait loop\n",
                why);
   return 2;
 }
@@ -63,6 +66,8 @@ int main(int argc, char** argv) {
       config.absent.emplace_back(v);
     } else if (a == "--exact-pc") {
       config.exact_pc = true;
+    } else if (a == "--no-poll-skip") {
+      config.skip_polls = false;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (image_path.empty()) {
@@ -104,6 +109,9 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(board.core_starts()), wall_s,
                  wall_s > 0 ? static_cast<double>(board.instructions()) / wall_s * 1e-6 : 0.0,
                  wall_s > 0 ? sim_s / wall_s : 0.0);
+    std::fprintf(stderr, "stm32f4-run: %llu wait-loop cycles fast-forwarded in %llu skips\n",
+                 static_cast<unsigned long long>(board.poll_skipped_cycles()),
+                 static_cast<unsigned long long>(board.poll_skips()));
     if (board.stack_bytes() > 0) {
       std::fprintf(stderr, "stm32f4-run: stack high-water mark %lu of %lu bytes\n",
                    static_cast<unsigned long>(board.stack_high_water_bytes()),

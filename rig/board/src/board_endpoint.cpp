@@ -20,6 +20,7 @@ void add_emulation(EmulationStats& sum, const emulators::stm32f4::Machine& m) {
   sum.instructions += m.instructions();
   sum.cycles += m.cycles();
   sum.sleep_cycles += m.sleep_cycles();
+  sum.poll_skipped_cycles += m.poll_skipped_cycles();
   sum.simulated_ps += m.now_ps();
   sum.core_hz = m.core_hz();
   sum.stack_high_water_bytes = std::max(sum.stack_high_water_bytes, m.stack_high_water_bytes());

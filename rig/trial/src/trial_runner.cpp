@@ -515,6 +515,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
       run->instructions = e.instructions;
       run->cycles = e.cycles;
       run->sleep_cycles = e.sleep_cycles;
+      run->poll_skipped_cycles = e.poll_skipped_cycles;
       run->powered_s = e.simulated_s();
       run->core_hz = e.core_hz;
       run->stack_high_water_bytes = e.stack_high_water_bytes;

@@ -229,6 +229,7 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
                               .add("instructions", unsigned_integer(f.instructions))
                               .add("cycles", unsigned_integer(f.cycles))
                               .add("sleep_cycles", unsigned_integer(f.sleep_cycles))
+                              .add("poll_skipped_cycles", unsigned_integer(f.poll_skipped_cycles))
                               .add("instructions_per_sim_s", number(static_cast<double>(f.instructions) * per_s, 0))
                               .add("cycles_per_sim_s", number(static_cast<double>(f.cycles) * per_s, 0))
                               .add("awake_fraction",

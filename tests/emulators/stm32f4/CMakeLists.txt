@@ -14,6 +14,7 @@ add_executable(emulator_stm32f4_tests
   i2c_test.cpp
   machine_test.cpp
   nvic_test.cpp
+  poll_skipper_test.cpp
   rcc_test.cpp
   semihosting_test.cpp
   spi_test.cpp

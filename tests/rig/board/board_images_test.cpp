@@ -40,10 +40,11 @@ struct FcRun {
   std::vector<ls::ByteRun> console_runs;
   uint64_t instructions = 0;
   uint64_t i2c_transactions = 0, i2c_mismatches = 0;
+  uint64_t cycles = 0, sleep_cycles = 0, poll_skipped_cycles = 0;
   std::string failure;
 };
 
-FcRun run_fc(uint64_t until_us, uint64_t type_at_us) {
+FcRun run_fc(uint64_t until_us, uint64_t type_at_us, bool skip_polls = true) {
   FcRun r;
   emulators::mpu6050::Mpu6050Emulator imu(11);
   emulators::px4flow::Px4FlowEmulator flow(12);
@@ -52,7 +53,9 @@ FcRun run_fc(uint64_t until_us, uint64_t type_at_us) {
   EXPECT_TRUE(i2c1.attach(imu));
   EXPECT_TRUE(i2c1.attach(flow));
   EXPECT_TRUE(i2c1.attach(ranger));
-  rig::board::BoardEndpoint fc({"fc", image("fc-firmware.elf"), {}});
+  emulators::stm32f4::MachineConfig machine;
+  machine.skip_polls = skip_polls;
+  rig::board::BoardEndpoint fc({"fc", image("fc-firmware.elf"), machine});
   fc.attach_i2c(1, &i2c1);
   for (uint64_t t = 1000; t <= until_us; t += 1000) {
     if (t == type_at_us) {
@@ -78,6 +81,9 @@ FcRun run_fc(uint64_t until_us, uint64_t type_at_us) {
     EXPECT_EQ(q.done.can_tx[0], 0);
   }
   r.instructions = fc.machine().instructions();
+  r.cycles = fc.machine().cycles();
+  r.sleep_cycles = fc.machine().sleep_cycles();
+  r.poll_skipped_cycles = fc.machine().poll_skipped_cycles();
   r.i2c_transactions = i2c1.transactions();
   r.i2c_mismatches = i2c1.mismatches();
   return r;
@@ -122,6 +128,35 @@ TEST(BoardEndpointImages, FcBootsWithTheRigsSensorsAndDrivesItsEscs) {
     EXPECT_EQ(a.pwm[i].pulse_us, b.pwm[i].pulse_us);
     EXPECT_EQ(a.pwm[i].time_us, b.pwm[i].time_us);
   }
+}
+
+// Fast-forwarding the I2C driver's wait loops (emulators/stm32f4
+// poll_skipper.hpp) changes nothing the image does: the same console bytes
+// at the same times, the same ESC pulses, the same I2C transactions and the
+// same instruction count as with every iteration emulated.
+TEST(BoardEndpointImages, FastForwardedWaitLoopsChangeNothingTheFcDoes) {
+  const std::string path = image("fc-firmware.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  const FcRun fast = run_fc(300'000, 200'000, true);
+  const FcRun slow = run_fc(300'000, 200'000, false);
+  ASSERT_TRUE(fast.failure.empty() && slow.failure.empty()) << fast.failure << slow.failure;
+  EXPECT_GT(fast.poll_skipped_cycles, fast.cycles / 20) << "the I2C waits were not fast-forwarded";
+  EXPECT_EQ(slow.poll_skipped_cycles, 0u);
+  EXPECT_EQ(fast.console, slow.console);
+  ASSERT_EQ(fast.console_runs.size(), slow.console_runs.size());
+  for (size_t i = 0; i < fast.console_runs.size(); ++i) {
+    EXPECT_EQ(fast.console_runs[i].first_us, slow.console_runs[i].first_us) << "run " << i;
+    EXPECT_EQ(fast.console_runs[i].count, slow.console_runs[i].count) << "run " << i;
+  }
+  ASSERT_EQ(fast.pwm.size(), slow.pwm.size());
+  for (size_t i = 0; i < fast.pwm.size(); ++i) {
+    EXPECT_EQ(fast.pwm[i].pulse_us, slow.pwm[i].pulse_us) << i;
+    EXPECT_EQ(fast.pwm[i].time_us, slow.pwm[i].time_us) << i;
+  }
+  EXPECT_EQ(fast.i2c_transactions, slow.i2c_transactions);
+  EXPECT_EQ(fast.instructions, slow.instructions);
+  EXPECT_EQ(fast.cycles, slow.cycles);
+  EXPECT_EQ(fast.sleep_cycles, slow.sleep_cycles);
 }
 
 // Process faults on the board (docs/board_endpoint.md): a crash is a power

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "emulators/stm32f4/poll_skipper.hpp"
 #include "emulators/stm32f4/absent_peripheral.hpp"
 #include "emulators/stm32f4/advanced_timer.hpp"
 #include "emulators/stm32f4/bxcan.hpp"
@@ -47,6 +48,11 @@ struct MachineConfig {
   // Track the PC of every instruction (a code hook, 10-25 % slower) so that
   // an access error names the exact instruction instead of its block.
   bool exact_pc = false;
+  // Fast-forward wait loops that poll a status register against the clock
+  // (poll_skipper.hpp): the loop's reads land on the cycles they would
+  // have had, and the skipped cycles count as executed (one per
+  // instruction). Off: every iteration is emulated.
+  bool skip_polls = true;
 };
 
 // A note a model left on an access it served (see Peripheral): counted per
@@ -87,6 +93,9 @@ class Machine {
   uint64_t instructions() const { return instructions_; }
   uint64_t cycles() const { return clock_.cycles(); }
   uint64_t sleep_cycles() const { return sleep_cycles_; }
+  // Of cycles() and instructions(): those fast-forwarded in wait loops.
+  uint64_t poll_skipped_cycles() const { return polls_.skipped_cycles(); }
+  uint64_t poll_skips() const { return polls_.skips(); }
   uint32_t core_hz() const { return clock_.hz(); }
   uint64_t exceptions_taken() const { return exceptions_taken_; }
   static constexpr uint32_t kStackPaint = 0xA5A5A5A5u;
@@ -135,6 +144,7 @@ class Machine {
   void mmio_write(uint32_t address, unsigned size, uint32_t value);
   void access_error(uint32_t address, bool write, const std::string& peripheral, const std::string& why);
 
+  void watch_poll(uint32_t address, uint32_t value);
   void advance_models();
   uint64_t next_event_ps() const;
   void recompute_stop();
@@ -167,6 +177,7 @@ class Machine {
   std::vector<std::unique_ptr<AbsentPeripheral>> absent_;
   std::vector<Mapped> mapped_;  // sorted by base
   Semihosting semihosting_;
+  PollSkipper polls_;
   std::unique_ptr<Core> core_;
   std::unique_ptr<Dma2> dma2_;  // writes guest memory through the core
   std::unique_ptr<Dcmi> dcmi_;

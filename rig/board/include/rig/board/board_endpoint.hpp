@@ -61,6 +61,7 @@ struct EmulationStats {
   uint64_t instructions = 0;
   uint64_t cycles = 0;        // at the core clock the image set up, asleep or not
   uint64_t sleep_cycles = 0;  // of those, asleep in WFI/WFE
+  uint64_t poll_skipped_cycles = 0;  // of those, awake in wait loops the emulator fast-forwarded
   uint64_t simulated_ps = 0;  // powered time
   uint32_t core_hz = 0;       // the last power-on's core clock at the end
   uint32_t stack_high_water_bytes = 0;  // the most of the painted stack any power-on wrote

@@ -59,7 +59,7 @@ struct FirmwareRun {
   // up and the share of them asleep in WFI, the powered simulated time, the
   // stack's high-water mark (painted at reset) and size.
   bool has_emulation = false;
-  uint64_t instructions = 0, cycles = 0, sleep_cycles = 0;
+  uint64_t instructions = 0, cycles = 0, sleep_cycles = 0, poll_skipped_cycles = 0;
   double powered_s = 0;
   uint32_t core_hz = 0;
   uint32_t stack_high_water_bytes = 0, stack_bytes = 0;
