@@ -47,7 +47,7 @@ const char* check_params(const Params& p) {
   }
   if (static_cast<uint8_t>(p.normalisation) > 1) return "normalisation: unknown value";
   if (static_cast<uint8_t>(p.selectivity) >= kSelectivityCount) return "selectivity: unknown value";
-  if (static_cast<uint8_t>(p.escape_policy) > 1) return "escape_policy: unknown value";
+  if (static_cast<uint8_t>(p.escape_policy) >= kEscapePolicyCount) return "escape_policy: unknown value";
   return nullptr;
 }
 

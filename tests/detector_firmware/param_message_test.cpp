@@ -66,7 +66,7 @@ TEST(ParamMessage, IntegersEnumsAndLayoutAreChecked) {
        pf::normalisation, "normalisation"},
       {[](protocols::LgmdParamSet& s) { s.selectivity = lgmd::kSelectivityCount; }, protocols::ParamAckResult::out_of_range,
        pf::selectivity, "selectivity"},
-      {[](protocols::LgmdParamSet& s) { s.escape_policy = 2; }, protocols::ParamAckResult::out_of_range,
+      {[](protocols::LgmdParamSet& s) { s.escape_policy = lgmd::kEscapePolicyCount; }, protocols::ParamAckResult::out_of_range,
        pf::escape_policy, "escape_policy"},
       {[](protocols::LgmdParamSet& s) { s.n_sp = 0; }, protocols::ParamAckResult::out_of_range, pf::n_sp, "n_sp"},
       {[](protocols::LgmdParamSet& s) { s.n_sp = lgmd::kMaxSpikeHistory + 1; },

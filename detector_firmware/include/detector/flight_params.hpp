@@ -19,7 +19,12 @@
 // Measured on recorded flights (scripts/lgmd-lead-time.sh; the figures are in
 // docs/detector.md): collisions confirmed before contact in the hovering test
 // and the arena flights, no confirmation on dr, lr, dth or grating, da/la at
-// frame 24. What it gives up: big objects (0.4 of the view) sliding in from
+// frame 24. Escape: algorithm1_ties_away, Algorithm 1 with a tie for the
+// least broken away from the most excited subfield (lgmd/params.hpp): an
+// unexcited subfield is exactly 0, and Algorithm 1's order sent such a tie
+// to a side-step over the vertical escape away from an object pushed from
+// below (hover-push-down seed 5 kept 0.132 m, docs/detector.md).
+// What it gives up: big objects (0.4 of the view) sliding in from
 // an edge can confirm (8 of the 16 translating distractors of
 // tests/lgmd/test_distractors.cpp, which tests the library default), and on
 // the evaluation's training set 10 of 34 distractors confirm.
@@ -36,6 +41,7 @@ constexpr lgmd::Params flight_model_params() {
   p.rise_ratio = 1.2f;
   p.accel_ratio = 1.2f;
   p.rise_floor = 0.1f;
+  p.escape_policy = lgmd::EscapePolicy::algorithm1_ties_away;
   return p;
 }
 

@@ -30,7 +30,17 @@ enum class EscapePolicy : uint8_t {
   // For comparison: move away from the most excited C-LGMD (strongest L ->
   // right, R -> left, U -> down, D -> up). Ties go to the earlier of U, D, L, R.
   opposite_of_strongest = 1,
+  // Algorithm 1, except for a tie for the least: when the most excited C-LGMD
+  // is unique and the direction away from it (its opposite) is among those
+  // tied for the least, fly that one; otherwise Algorithm 1's order. Why: an
+  // unexcited subfield's potential is exactly 0, so ties are common, and
+  // Algorithm 1's order gives them to L and R over U and D. For an object
+  // growing in one subfield, the escape away from it is the shortest path off
+  // its edge; a side-step has to clear half its width and half the vehicle's
+  // as well (docs/lgmd_model.md, "Spikes, collision, escape").
+  algorithm1_ties_away = 2,
 };
+inline constexpr uint8_t kEscapePolicyCount = 3;
 
 // The selectivity rule that separates approach from recession, translation
 // and onsets (docs/lgmd_model.md, "Known limits"). Both rules look at a
@@ -83,7 +93,9 @@ constexpr const char* to_string(Normalisation n) {
   return n == Normalisation::tanh_reading ? "tanh_reading" : "sigmoid_classic";
 }
 constexpr const char* to_string(EscapePolicy p) {
-  return p == EscapePolicy::algorithm1_least ? "algorithm1_least" : "opposite_of_strongest";
+  return p == EscapePolicy::algorithm1_least        ? "algorithm1_least"
+         : p == EscapePolicy::opposite_of_strongest ? "opposite_of_strongest"
+                                                    : "algorithm1_ties_away";
 }
 constexpr const char* to_string(Selectivity s) {
   return s == Selectivity::off                   ? "off"

@@ -96,7 +96,7 @@ bool set_param(const std::string& key, const std::string& value, Params& params,
     enum_ok = parse_enum(value, out.selectivity, names, kSelectivityCount);
   } else if (key == "escape_policy") {
     known = true;
-    enum_ok = parse_enum(value, out.escape_policy, names, 2);
+    enum_ok = parse_enum(value, out.escape_policy, names, kEscapePolicyCount);
   }
   if (!enum_ok) {
     error = prefix + yaml_input::shown(value) + " is not one of " + names;

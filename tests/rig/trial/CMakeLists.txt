@@ -76,13 +76,12 @@ set_tests_properties(trial.arena_margin PROPERTIES LABELS trial TIMEOUT 900)
 
 # The paper's hovering test: an object pushed toward the hovering vehicle from
 # each of four directions, 10 seeds each. Every trial must pass (escapes away
-# from the object, no collision) with at least 0.10 m of clearance: measured
-# worst 0.132 m (hover-push-down seed 5, where the detector sends a side-step
-# for a centred object 0.56 s before the closest approach), 39 of 40 at
-# 0.15 m or more (docs/scenarios.md, "Margins").
+# from the object, no collision) with at least 0.15 m of clearance: measured
+# worst 0.152 m (hover-push-up seed 3, a drop confirmed 0.25 s before the
+# closest approach; docs/scenarios.md, "Margins").
 add_test(NAME trial.hovering_sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/margin_sweep.sh $<TARGET_FILE:lgmd-rig>
-                 ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep 0.10 10
+                 ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep 0.15 10
                  hover-push-left hover-push-right hover-push-up hover-push-down)
 set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
 
