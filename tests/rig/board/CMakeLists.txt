@@ -54,3 +54,12 @@ add_test(NAME trial.board_sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_sweep_trial.sh $<TARGET_FILE:lgmd-rig>
                  ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_sweep)
 set_tests_properties(trial.board_sweep PROPERTIES LABELS "board;trial" TIMEOUT 600)
+
+# The paper's experiments flown by both board images (hovering test seeds
+# 1-2, the six arena flights seed 1): every trial passes. whole_flight: run
+# in the board step only, not under the sanitizers.
+add_test(NAME trial.board_paper_experiments
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/board_paper_trials.sh $<TARGET_FILE:lgmd-rig>
+                 ${RIG_BOARD_IMAGES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/board_paper_experiments
+                 ${PROJECT_SOURCE_DIR}/scripts/margin-table.py)
+set_tests_properties(trial.board_paper_experiments PROPERTIES LABELS "board;trial;whole_flight" TIMEOUT 1200 PROCESSORS 2)
