@@ -62,55 +62,47 @@ TEST(PollSkipper, ALimitOnTheGridIsReadThere) {
   EXPECT_EQ(three_polls(p, 0, 10, 100), 70u);
 }
 
+// Two iterations of a 40-cycle loop (reads at 100 and 140, the clock read
+// before each) and the clock read of the third: what the third read then
+// does decides.
+PollSkipper after_two_polls() {
+  PollSkipper p;
+  for (const uint64_t at : {100u, 140u}) {
+    p.on_clock_read();
+    p.on_status_read(kI2c1Sr1, 1, kBlock, at, 0, kNoLimit);
+  }
+  p.on_clock_read();
+  return p;
+}
+
 TEST(PollSkipper, NothingIsSkippedUnlessItIsAPureTimedWait) {
+  {  // the baseline: the third read skips
+    PollSkipper p = after_two_polls();
+    EXPECT_GT(p.on_status_read(kI2c1Sr1, 1, kBlock, 180, 0, kNoLimit), 0u);
+  }
   {  // no clock read: a loop bounded by a count of iterations
     PollSkipper p;
     for (int k = 0; k < 3; ++k) EXPECT_EQ(p.on_status_read(kI2c1Sr1, 1, kBlock, 100u + 40u * k, 0, kNoLimit), 0u);
   }
   {  // the value changed
-    PollSkipper p;
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 100, 0, kNoLimit);
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 140, 0, kNoLimit);
-    p.on_clock_read();
+    PollSkipper p = after_two_polls();
     EXPECT_EQ(p.on_status_read(kI2c1Sr1, 3, kBlock, 180, 0, kNoLimit), 0u);
   }
   {  // another access in between (a write, another register)
-    PollSkipper p;
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 100, 0, kNoLimit);
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 140, 0, kNoLimit);
+    PollSkipper p = after_two_polls();
     p.on_other_access();
-    p.on_clock_read();
     EXPECT_EQ(p.on_status_read(kI2c1Sr1, 1, kBlock, 180, 0, kNoLimit), 0u);
   }
   {  // an exception taken in between
-    PollSkipper p;
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 100, 0, kNoLimit);
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 140, 0, kNoLimit);
-    p.on_clock_read();
+    PollSkipper p = after_two_polls();
     EXPECT_EQ(p.on_status_read(kI2c1Sr1, 1, kBlock, 180, 1, kNoLimit), 0u);
   }
   {  // another block reads it (another wait)
-    PollSkipper p;
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 100, 0, kNoLimit);
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 140, 0, kNoLimit);
-    p.on_clock_read();
+    PollSkipper p = after_two_polls();
     EXPECT_EQ(p.on_status_read(kI2c1Sr1, 1, kBlock + 8, 180, 0, kNoLimit), 0u);
   }
   {  // an unsteady period
-    PollSkipper p;
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 100, 0, kNoLimit);
-    p.on_clock_read();
-    p.on_status_read(kI2c1Sr1, 1, kBlock, 140, 0, kNoLimit);
-    p.on_clock_read();
+    PollSkipper p = after_two_polls();
     EXPECT_EQ(p.on_status_read(kI2c1Sr1, 1, kBlock, 190, 0, kNoLimit), 0u);
   }
   {  // the limit is less than two iterations on, or already here
