@@ -227,7 +227,13 @@ int Detector::run() {
   while (board_.running()) {
     step();
     next += params_.poll_us;
-    if (next <= clock.now_us()) next = clock.now_us() + params_.poll_us;  // set-up took longer
+    // After a step that overran (a frame's model, the camera set-up) the
+    // schedule goes back onto its poll_us grid, not to now + poll_us: off
+    // the grid every deadline falls inside a SysTick tick, and the board
+    // port's sleep_until_us busy-waits the rest of each tick (about a third
+    // of the detector image's cycles in a trial).
+    const hal::TimeUs now = clock.now_us();
+    if (next <= now) next = (now / params_.poll_us + 1) * params_.poll_us;
     clock.sleep_until_us(next);
   }
   return 0;
