@@ -3,7 +3,7 @@
 # emulator: the hovering test from the four sides (seeds 1-2) and the six
 # arena flights (seed 1), every trial must pass its verdict. A subset of the
 # host builds' trial.hovering_sweep and trial.arena_margin, for time: the
-# board images run at about half real time. The per-trial table is printed.
+# board images run at about 0.85x real time. The per-trial table is printed.
 # usage: board_paper_trials.sh LGMD_RIG BOARD_IMAGES_DIR WORKDIR MARGIN_TABLE_PY
 set -euo pipefail
 rig=$1 images=${RIG_BOARD_IMAGES_DIR:-$2} work=$3 table=$4
