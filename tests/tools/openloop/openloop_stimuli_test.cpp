@@ -41,8 +41,8 @@ std::string detector_image() {
   return std::string(env != nullptr && *env != '\0' ? env : RIG_BOARD_IMAGES_DIR_DEFAULT) + "/lgmd-detector.elf";
 }
 
-// The C-LGMD's budget on the M4: one 30 fps frame at 168 MHz, less the
-// capture and the link (LGMD_MODEL.md's 5.6 M cycles in a 33 ms frame).
+// The C-LGMD's budget on the M4: one 30 fps frame period at 168 MHz
+// (docs/board_endpoint.md, "Cycles per frame").
 constexpr uint32_t kFrameBudgetCycles = 5'600'000;
 
 TEST_P(SharedStimulus, BoardImageEqualsReplayFrameByFrame) {
