@@ -22,6 +22,7 @@
 
 #include "rig/bringup/commands.hpp"
 #include "rig/campaign/campaign_cli.hpp"
+#include "rig/campaign/plan.hpp"
 #include "rig/process/child_guard.hpp"
 #include "rig/scenario/load.hpp"
 #include "rig/scenario/yaml_fields.hpp"
@@ -518,12 +519,9 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
     if (f.has_emulation)
       std::printf("  %s board: %.1f M instructions per simulated second, awake %.1f %% of %.0f MHz cycles "
                   "(the rest asleep in WFI; %.1f %% fast-forwarded in wait loops), stack high-water %u of %u bytes\n",
-                  f.name.c_str(), f.powered_s > 0 ? static_cast<double>(f.instructions) / f.powered_s * 1e-6 : 0.0,
-                  f.cycles > 0 ? 100.0 * static_cast<double>(f.cycles - f.sleep_cycles) / static_cast<double>(f.cycles)
-                               : 0.0,
-                  f.core_hz * 1e-6,
-                  f.cycles > 0 ? 100.0 * static_cast<double>(f.poll_skipped_cycles) / static_cast<double>(f.cycles) : 0.0,
-                  f.stack_high_water_bytes, f.stack_bytes);
+                  f.name.c_str(), f.per_powered_s(f.instructions) * 1e-6, 100.0 * f.awake_fraction(),
+                  f.core_hz * 1e-6, 100.0 * f.share_of_cycles(f.poll_skipped_cycles), f.stack_high_water_bytes,
+                  f.stack_bytes);
   if (o.detector_board) {
     const auto& c = report->detector_cycles;
     if (c.read)
@@ -606,10 +604,12 @@ int sweep(const Options& o, const char* argv0) {
   if (o.fc_board || o.detector_board) {
     // Every trial runs the same images: checked once here, by absolute path
     // (the trials run in their own folders).
-    c.trial_args = {"--firmware", std::string("fc=") + (o.fc_board ? "board" : "host") +
-                                      ",detector=" + (o.detector_board ? "board" : "host")};
-    for (const auto& [who, on, path] : {std::tuple{"fc", o.fc_board, o.fc_board_image},
-                                        std::tuple{"detector", o.detector_board, o.detector_board_image}}) {
+    rig::campaign::PlanFirmware firmware;
+    firmware.fc_board = o.fc_board;
+    firmware.detector_board = o.detector_board;
+    for (const auto& [who, on, path, out] :
+         {std::tuple{"fc", o.fc_board, o.fc_board_image, &firmware.fc_image},
+          std::tuple{"detector", o.detector_board, o.detector_board_image, &firmware.detector_image}}) {
       if (!on) continue;
       std::error_code ec;
       const std::filesystem::path p = std::filesystem::absolute(path, ec);
@@ -618,8 +618,9 @@ int sweep(const Options& o, const char* argv0) {
                      who, path.c_str());
         return 2;
       }
-      c.trial_args.insert(c.trial_args.end(), {"--board-image", std::string(who) + "=" + p.string()});
+      *out = p.string();
     }
+    c.trial_args = firmware.trial_args();  // the words a plan's firmware field gives its trials
   }
   return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, c);
 }

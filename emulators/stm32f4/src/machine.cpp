@@ -182,15 +182,11 @@ void Machine::watch_poll(uint32_t address, uint32_t value) {
     case PollSkipper::Access::other: polls_.on_other_access(); return;
     case PollSkipper::Access::status: break;
   }
-  // An interrupt about to be taken ends the wait at the next block: no skip.
-  uint64_t limit = 0;
-  if (!nvic_.attention()) {
-    limit = core_->stop_cycle_target;
-    const uint64_t ev = next_event_ps();
-    if (ev != kNever) limit = std::min(limit, clock_.cycle_at_or_after(ev));
-    const uint64_t st = systick_.next_event_cycle();
-    if (st != kNever) limit = std::min(limit, st);
-  }
+  // The limit is the block hook's stop (the next model event, SysTick
+  // tick or the run's end), as the models stand after this read. An
+  // interrupt about to be taken ends the wait at the next block: no skip.
+  recompute_stop();
+  const uint64_t limit = nvic_.attention() ? 0 : core_->stop_cycle;
   const uint64_t skip =
       polls_.on_status_read(address, value, core_->last_block, clock_.cycles(), exceptions_taken_, limit);
   if (skip == 0) return;

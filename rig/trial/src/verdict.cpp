@@ -223,20 +223,15 @@ std::string verdict_json(const Verdict& v, const TrialOutcome& o) {
                                         .add("max_per_frame", unsigned_integer(f.compute_cycles_max))
                                         .value());
     if (f.has_emulation) {
-      const double per_s = f.powered_s > 0 ? 1.0 / f.powered_s : 0.0;
       fw.add("emulation", Object()
                               .add("powered_s", number(f.powered_s, 6))
                               .add("instructions", unsigned_integer(f.instructions))
                               .add("cycles", unsigned_integer(f.cycles))
                               .add("sleep_cycles", unsigned_integer(f.sleep_cycles))
                               .add("poll_skipped_cycles", unsigned_integer(f.poll_skipped_cycles))
-                              .add("instructions_per_sim_s", number(static_cast<double>(f.instructions) * per_s, 0))
-                              .add("cycles_per_sim_s", number(static_cast<double>(f.cycles) * per_s, 0))
-                              .add("awake_fraction",
-                                   number(f.cycles > 0 ? static_cast<double>(f.cycles - f.sleep_cycles) /
-                                                             static_cast<double>(f.cycles)
-                                                       : 0.0,
-                                          4))
+                              .add("instructions_per_sim_s", number(f.per_powered_s(f.instructions), 0))
+                              .add("cycles_per_sim_s", number(f.per_powered_s(f.cycles), 0))
+                              .add("awake_fraction", number(f.awake_fraction(), 4))
                               .add("core_hz", unsigned_integer(f.core_hz))
                               .add("stack_high_water_bytes", unsigned_integer(f.stack_high_water_bytes))
                               .add("stack_bytes", unsigned_integer(f.stack_bytes))

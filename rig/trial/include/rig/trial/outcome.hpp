@@ -63,6 +63,11 @@ struct FirmwareRun {
   double powered_s = 0;
   uint32_t core_hz = 0;
   uint32_t stack_high_water_bytes = 0, stack_bytes = 0;
+  double per_powered_s(uint64_t count) const { return powered_s > 0 ? static_cast<double>(count) / powered_s : 0.0; }
+  double share_of_cycles(uint64_t count) const {
+    return cycles > 0 ? static_cast<double>(count) / static_cast<double>(cycles) : 0.0;
+  }
+  double awake_fraction() const { return share_of_cycles(cycles - sleep_cycles); }
 };
 
 // One process fault of the scenario (processes.*) and what came of it.
