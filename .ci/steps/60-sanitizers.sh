@@ -15,8 +15,10 @@
 #               BoardEndpointImages.HilFcFindsItsSensorsOverCan and
 #               BoardEndpointRadio.*;
 #   build-tsan: ThreadSanitizer on the threaded parts: the renderer's row
-#               threads, the shared-memory rings and channels, and the
-#               process supervision (firmware processes, the child guard).
+#               threads, the shared-memory rings and channels, the process
+#               supervision (firmware processes, the child guard), and a
+#               board image's quanta in a thread of their own (QuantumWorker;
+#               the FC image with own_thread, with the board images).
 # Any sanitizer report fails the step. Prints how long each part took.
 #   SANITIZERS_ONLY=asan|tsan   run one of the two
 set -euo pipefail
@@ -73,8 +75,8 @@ if [ -z "$only" ] || [ "$only" = tsan ]; then
   t0=$SECONDS
   configure build-tsan "-fsanitize=thread -fno-omit-frame-pointer"
   threaded=(rig_render_test hal_host_channel_test hal_host_fd_can_link_test rig_process_test
-            rig_process_guard_test)
-  cmake --build build-tsan -j "$jobs" --target "${threaded[@]}"
+            rig_process_guard_test rig_board_tests)
+  cmake --build build-tsan -j "$jobs" --target "${threaded[@]}" rig_board_image_tests
   t_build=$((SECONDS - t0))
   # handle_segv=0: the crash tests' firmware must die by its signal, not TSan's report.
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:exitcode=66:handle_segv=0
@@ -83,7 +85,11 @@ if [ -z "$only" ] || [ "$only" = tsan ]; then
     echo "== TSan: $t"
     "build-tsan/bin/$t" --gtest_brief=1 || status=1
   done
-  echo "sanitizers: TSan: build ${t_build} s, ${threaded[*]} $((SECONDS - t1)) s"
+  board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
+  echo "== TSan: rig_board_image_tests (own_thread)"
+  RIG_BOARD_IMAGES_DIR="$board_images" build-tsan/bin/rig_board_image_tests --gtest_brief=1 \
+    --gtest_filter='*OwnThread*' || status=1
+  echo "sanitizers: TSan: build ${t_build} s, ${threaded[*]} rig_board_image_tests $((SECONDS - t1)) s"
   unset TSAN_OPTIONS
 fi
 exit $status

@@ -43,11 +43,17 @@ BoardEndpoint::BoardEndpoint(BoardEndpointConfig config) : config_(std::move(con
     throw std::runtime_error(config_.name + ": board image " + config_.image_path + ": " + e.what());
   }
   power_up();
+  if (config_.own_thread) worker_ = std::make_unique<QuantumWorker>();
 }
 
 BoardEndpoint::BoardEndpoint(BoardEndpointConfig config, emulators::stm32f4::ElfImage image)
     : config_(std::move(config)), image_(std::move(image)) {
   power_up();
+  if (config_.own_thread) worker_ = std::make_unique<QuantumWorker>();
+}
+
+void BoardEndpoint::require_idle(const char* what) const {
+  if (running_) throw std::logic_error(config_.name + ": " + what + " while its quantum runs in its own thread");
 }
 
 void BoardEndpoint::power_up() {
@@ -156,6 +162,7 @@ bool BoardEndpoint::alive() const { return power_ != Power::off && machine_->sta
 
 bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
                                   uint32_t spacing_ns, std::string& error, uint8_t line_flags) {
+  require_idle("bytes were delivered");
   if (usart < 1 || usart > 6) {
     error = config_.name + ": no USART" + std::to_string(usart) + " on the STM32F407 (1..6)";
     return false;
@@ -169,6 +176,7 @@ bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, 
 }
 
 void BoardEndpoint::deliver_frame(const ls::FrameEvent& frame) {
+  require_idle("a camera frame was delivered");
   // Without a feed the frame has nowhere to go: the next quantum fails with
   // that said, rather than the image missing frames.
   if (!camera_) {
@@ -285,6 +293,35 @@ void BoardEndpoint::add_tx(uint8_t usart, const emulators::stm32f4::TxByte& b) {
 }
 
 bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) {
+  require_idle("a quantum was granted");
+  if (!worker_) return run_quantum(end_us, failure);
+  worker_ok_ = true;
+  running_ = true;
+  worker_->post([this, end_us] { worker_ok_ = run_quantum(end_us, worker_failure_); });
+  return true;
+}
+
+void BoardEndpoint::collect_worker() {
+  running_ = false;
+  worker_->collect();  // rethrows what the quantum threw, as the synchronous endpoint would
+  if (!worker_ok_) result_ = std::move(worker_failure_);
+}
+
+void BoardEndpoint::poll_fds(std::vector<pollfd>& out) const {
+  if (running_) out.push_back(pollfd{worker_->fd(), POLLIN, 0});
+}
+
+void BoardEndpoint::service(const pollfd*) {
+  if (running_ && worker_->finished()) collect_worker();
+}
+
+void BoardEndpoint::on_deadline() {
+  // The wall bound is the other endpoints' (reply_timeout_ms() is 0 here):
+  // an emulated quantum always ends, so it is waited for.
+  if (running_) collect_worker();
+}
+
+bool BoardEndpoint::run_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) {
   if (frames_ignored_ > 0) {
     failure = {};
     failure.outcome = endpoint::Outcome::io_error;
@@ -365,6 +402,7 @@ bool BoardEndpoint::collect_ahead(endpoint::TimeUs end_us, endpoint::QuantumResu
 endpoint::QuantumResult BoardEndpoint::take_result() { return std::move(result_); }
 
 endpoint::QuantumResult BoardEndpoint::shutdown() {
+  if (running_) collect_worker();
   endpoint::QuantumResult r;
   r.outcome = endpoint::Outcome::exited;
   r.exit_status = machine_->state() == RunState::exited ? machine_->exit_status() : 0;
@@ -374,6 +412,7 @@ endpoint::QuantumResult BoardEndpoint::shutdown() {
 }
 
 bool BoardEndpoint::crash(std::string& how, std::string& error) {
+  require_idle("a crash was injected");
   error.clear();
   if (power_ == Power::off) {
     error = config_.name + " (board): already powered off";
@@ -390,6 +429,7 @@ bool BoardEndpoint::crash(std::string& how, std::string& error) {
 }
 
 bool BoardEndpoint::stop_answering(std::string& error) {
+  require_idle("a hang was injected");
   error.clear();
   if (power_ != Power::on) {
     error = config_.name + " (board): not running, cannot hang";
@@ -406,6 +446,7 @@ bool BoardEndpoint::stop_answering(std::string& error) {
 }
 
 bool BoardEndpoint::restart(endpoint::TimeUs start_us, std::string& error) {
+  require_idle("a restart was injected");
   error.clear();
   const uint64_t start_ps = start_us * kPsPerUs;
   if (power_ != Power::off) {

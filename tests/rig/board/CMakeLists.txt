@@ -3,7 +3,7 @@
 # arm-none-eabi build from scripts/board-size.sh; RIG_BOARD_IMAGES_DIR as in
 # tests/emulators/stm32f4).
 add_executable(rig_board_tests i2c_target_devices_test.cpp board_endpoint_test.cpp image_digest_test.cpp
-               spi_devices_test.cpp)
+               quantum_worker_test.cpp spi_devices_test.cpp)
 target_link_libraries(rig_board_tests PRIVATE rig_board emulator_mpu6050 emulator_px4flow emulator_ranger
                       emulators_camera emulator_nrf24l01 GTest::gtest_main)
 # The hand-assembled Thumb programs of the emulator's own tests.

@@ -44,7 +44,7 @@ struct FcRun {
   std::string failure;
 };
 
-FcRun run_fc(uint64_t until_us, uint64_t type_at_us, bool skip_polls = true) {
+FcRun run_fc(uint64_t until_us, uint64_t type_at_us, bool skip_polls = true, bool own_thread = false) {
   FcRun r;
   emulators::mpu6050::Mpu6050Emulator imu(11);
   emulators::px4flow::Px4FlowEmulator flow(12);
@@ -55,7 +55,7 @@ FcRun run_fc(uint64_t until_us, uint64_t type_at_us, bool skip_polls = true) {
   EXPECT_TRUE(i2c1.attach(ranger));
   emulators::stm32f4::MachineConfig machine;
   machine.skip_polls = skip_polls;
-  rig::board::BoardEndpoint fc({"fc", image("fc-firmware.elf"), machine});
+  rig::board::BoardEndpoint fc({"fc", image("fc-firmware.elf"), machine, own_thread});
   fc.attach_i2c(1, &i2c1);
   for (uint64_t t = 1000; t <= until_us; t += 1000) {
     if (t == type_at_us) {
@@ -157,6 +157,64 @@ TEST(BoardEndpointImages, FastForwardedWaitLoopsChangeNothingTheFcDoes) {
   EXPECT_EQ(fast.instructions, slow.instructions);
   EXPECT_EQ(fast.cycles, slow.cycles);
   EXPECT_EQ(fast.sleep_cycles, slow.sleep_cycles);
+}
+
+// A quantum run in the endpoint's own thread (own_thread) is the same
+// quantum: the same console bytes at the same times, ESC pulses, I2C
+// transactions and instruction and cycle counts as in the caller's thread.
+TEST(BoardEndpointImages, AQuantumInItsOwnThreadIsTheSameQuantum) {
+  const std::string path = image("fc-firmware.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  const FcRun threaded = run_fc(300'000, 200'000, true, true);
+  const FcRun inline_run = run_fc(300'000, 200'000, true, false);
+  ASSERT_TRUE(threaded.failure.empty() && inline_run.failure.empty()) << threaded.failure << inline_run.failure;
+  EXPECT_NE(threaded.console.find("ok arm"), std::string::npos) << threaded.console;
+  EXPECT_EQ(threaded.console, inline_run.console);
+  ASSERT_EQ(threaded.console_runs.size(), inline_run.console_runs.size());
+  for (size_t i = 0; i < threaded.console_runs.size(); ++i) {
+    EXPECT_EQ(threaded.console_runs[i].first_us, inline_run.console_runs[i].first_us) << "run " << i;
+    EXPECT_EQ(threaded.console_runs[i].count, inline_run.console_runs[i].count) << "run " << i;
+  }
+  ASSERT_EQ(threaded.pwm.size(), inline_run.pwm.size());
+  for (size_t i = 0; i < threaded.pwm.size(); ++i) {
+    EXPECT_EQ(threaded.pwm[i].pulse_us, inline_run.pwm[i].pulse_us) << i;
+    EXPECT_EQ(threaded.pwm[i].time_us, inline_run.pwm[i].time_us) << i;
+  }
+  EXPECT_EQ(threaded.i2c_transactions, inline_run.i2c_transactions);
+  EXPECT_EQ(threaded.instructions, inline_run.instructions);
+  EXPECT_EQ(threaded.cycles, inline_run.cycles);
+}
+
+// A quantum that fails in the endpoint's own thread (the fault image ends
+// in its HardFault handler) is reported as the caller's thread would
+// report it, and a delivery while a quantum runs there is refused.
+TEST(BoardEndpointImages, AFailureInItsOwnThreadIsReportedAsInTheCallers) {
+  const std::string path = image("board-fault.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  auto run = [&](bool own_thread) {
+    rig::board::BoardEndpoint board({"fault", path, {}, own_thread});
+    rig::endpoint::QuantumResult q;
+    for (uint64_t t = 1000; t <= 2'000'000 && q.ok(); t += 1000) q = rig::endpoint::run_until(board, t);
+    return q;
+  };
+  const rig::endpoint::QuantumResult threaded = run(true);
+  const rig::endpoint::QuantumResult inline_run = run(false);
+  ASSERT_FALSE(inline_run.ok()) << "the fault image never stopped";
+  EXPECT_EQ(threaded.outcome, inline_run.outcome);
+  EXPECT_EQ(threaded.message, inline_run.message);
+  EXPECT_EQ(inline_run.exit_status, 70);  // its semihosting exit
+  EXPECT_EQ(threaded.exit_status, inline_run.exit_status);
+
+  rig::board::BoardEndpoint board({"fc", image("fc-firmware.elf"), {}, true});
+  rig::endpoint::QuantumResult failure;
+  ASSERT_TRUE(board.begin_quantum(1000, failure));
+  EXPECT_TRUE(board.waiting());
+  const uint8_t byte = 'a';
+  std::string error;
+  EXPECT_THROW(board.deliver_usart(kConsoleUsart, &byte, 1, 500, 86806, error), std::logic_error);
+  board.on_deadline();  // waits for the quantum
+  EXPECT_FALSE(board.waiting());
+  EXPECT_TRUE(board.take_result().ok());
 }
 
 // Process faults on the board (docs/board_endpoint.md): a crash is a power

@@ -2,11 +2,20 @@
 // A board image (.elf) running in the STM32F407 emulator, as a firmware
 // endpoint of lockstep trials (rig::endpoint::FirmwareEndpoint).
 //
-// Synchronous: begin_quantum() runs the emulator to the quantum's end in the
-// caller's thread, so waiting() is false as soon as it returns and
-// poll_fds() adds nothing; a Lockstep with host processes runs the board's
-// quantum first, then waits for the processes. Nothing depends on wall time:
-// the same image and the same deliveries give the same Done every run.
+// Synchronous by default: begin_quantum() runs the emulator to the quantum's
+// end in the caller's thread, so waiting() is false as soon as it returns
+// and poll_fds() adds nothing; a Lockstep with host processes runs the
+// board's quantum first, then waits for the processes. With own_thread the
+// quantum runs in a QuantumWorker (quantum_worker.hpp) from begin_quantum()
+// until the Lockstep collects it (service() once ring_ready(), or
+// on_deadline(), which waits for it: an emulation always ends, so no wall
+// bound applies to it), while the caller's thread runs the endpoints after
+// it: a Lockstep of two boards, the first with own_thread, runs both at
+// once. Between quanta the endpoint is used from the caller's thread only,
+// as a synchronous one; a delivery or fault while its quantum runs is a
+// logic error (std::logic_error). Nothing depends on wall time or on the
+// threads: the same image and the same deliveries give the same Done every
+// run, with or without own_thread.
 //
 // Far sides: USART bytes delivered with deliver_usart() enter the USART's RX
 // line one frame time before the time given for each (the time its stop bit
@@ -50,6 +59,7 @@
 #include "emulators/stm32f4/machine.hpp"
 #include "rig/board/bxcan_far_side.hpp"
 #include "rig/board/dcmi_camera_feed.hpp"
+#include "rig/board/quantum_worker.hpp"
 #include "rig/board/spi_devices.hpp"
 #include "rig/endpoint/firmware_endpoint.hpp"
 
@@ -78,6 +88,7 @@ struct BoardEndpointConfig {
   std::string name;        // in every message ("fc", "detector")
   std::string image_path;  // the .elf
   emulators::stm32f4::MachineConfig machine;
+  bool own_thread = false;  // run each quantum in a thread of its own (see above)
 };
 
 class BoardEndpoint final : public endpoint::FirmwareEndpoint {
@@ -129,13 +140,13 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool grant_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
   bool granted_ahead() const override { return false; }
   bool collect_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
-  bool waiting() const override { return false; }
-  void poll_fds(std::vector<pollfd>&) const override {}
-  void service(const pollfd*) override {}
-  bool ring_ready() const override { return false; }
-  bool ringed() const override { return false; }
+  bool waiting() const override { return running_; }
+  void poll_fds(std::vector<pollfd>& out) const override;
+  void service(const pollfd* fds) override;
+  bool ring_ready() const override { return running_ && worker_->finished(); }
+  bool ringed() const override { return worker_ != nullptr; }
   void arm_rings(bool) override {}
-  void on_deadline() override {}
+  void on_deadline() override;
   endpoint::QuantumResult take_result() override;
   uint32_t reply_timeout_ms() const override { return 0; }
   endpoint::QuantumResult shutdown() override;
@@ -175,6 +186,11 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   };
   enum class Power : uint8_t { on, off, stuck };
 
+  // The quantum's work, wherever it runs.
+  bool run_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure);
+  // Ends the worker's turn: its failure, if any, becomes the result.
+  void collect_worker();
+  void require_idle(const char* what) const;
   void power_up();
   void power_down();
   bool run_to(uint64_t t_ps, endpoint::QuantumResult& failure);
@@ -208,6 +224,11 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   uint64_t frames_unreceived_ = 0;
   uint32_t system_resets_ = 0;
   bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);
+  // Last, so that it is destroyed first: its thread may be using the rest.
+  std::unique_ptr<QuantumWorker> worker_;  // own_thread
+  bool running_ = false;                   // a quantum is in the worker
+  bool worker_ok_ = true;                  // written by the worker's job
+  endpoint::QuantumResult worker_failure_;  // likewise
 };
 
 }  // namespace rig::board
