@@ -132,7 +132,7 @@ bool parse_u64(const std::string& text, uint64_t max, uint64_t& out) {
   for (const char c : text) {
     if (c < '0' || c > '9') return false;
     const uint64_t d = static_cast<uint64_t>(c - '0');
-    if (v > (max - d) / 10) return false;
+    if (d > max || v > (max - d) / 10) return false;  // d > max: max - d would wrap
     v = v * 10 + d;
   }
   out = v;

@@ -1,4 +1,5 @@
-add_executable(rig_scenario_test load_test.cpp sensor_faults_test.cpp process_faults_test.cpp bus_faults_test.cpp)
+add_executable(rig_scenario_test load_test.cpp sensor_faults_test.cpp process_faults_test.cpp bus_faults_test.cpp
+               yaml_fields_test.cpp)
 target_link_libraries(rig_scenario_test PRIVATE rig_scenario detector_flight_params GTest::gtest_main)
 rig_warnings(rig_scenario_test)
 gtest_discover_tests(rig_scenario_test PROPERTIES LABELS unit)
