@@ -51,18 +51,21 @@ constexpr const char* kUsage =
     "options:\n"
     "  --fixtures DIR           fixtures folder (default: " RIG_DEFAULT_FIXTURES_DIR ")\n"
     "  --seed N                 run: override the scenario's seed\n"
-    "  --out DIR                run: output folder (default: out/SCENARIO)\n"
-    "  --firmware-dir DIR       run: where fc-firmware and lgmd-detector are\n"
+    "  --out DIR                run/sweep: output folder (default: out/SCENARIO; sweep: out/sweep)\n"
+    "  --firmware-dir DIR       run/sweep: where fc-firmware and lgmd-detector are\n"
     "                           (default: beside lgmd-rig)\n"
     "  --firmware KIND          run/sweep: host (default) or board for both firmwares, or per\n"
     "                           firmware: fc=board,detector=host (board: the .elf in the\n"
     "                           STM32F407 emulator)\n"
     "  --board-image WHO=PATH   run/sweep: a board image, fc=PATH or detector=PATH (default\n"
     "                           build-arm/bin/fc-firmware.elf, build-arm/bin/lgmd-detector.elf)\n"
-    "  --quantum-us N           run: lockstep quantum, a multiple of the 1 ms physics step\n"
+    "  --board-threads N        run/sweep: 2 (default) runs the FC's board image in a thread\n"
+    "                           of its own, beside the detector's; 1: all board emulation in\n"
+    "                           the rig's thread (the same logs; for profilers, debuggers)\n"
+    "  --quantum-us N           run/sweep: lockstep quantum, a multiple of the 1 ms physics step\n"
     "                           (default 2000: one FC control cycle)\n"
-    "  --duration-s S           run: stop after S simulated seconds (default: the scenario's)\n"
-    "  --save-camera-every N    run: save every N-th camera frame as PNG (default 30; 0 none)\n"
+    "  --duration-s S           run/sweep: stop after S simulated seconds (default: the scenario's)\n"
+    "  --save-camera-every N    run/sweep: save every N-th camera frame as PNG (default 30; 0 none)\n"
     "  --mavlink-udp PORT       run: send the ground station's telemetry live as MAVLink v2\n"
     "                           datagrams to 127.0.0.1:PORT (QGroundControl, MAVProxy: 14550);\n"
     "                           sends never wait, refused ones are counted (default: off)\n"
@@ -95,6 +98,27 @@ constexpr const char* kUsage =
     "A scenario is a YAML file (docs/scenarios.md); a bare name such as\n"
     "'hover-push-left' means fixtures/scenarios/hover-push-left.yaml.\n";
 
+// An option's line of kUsage names the commands that take it in the first
+// word of its description, before a colon: "run:", "run/sweep:",
+// "run --realtime:".
+bool names(const std::string& option_line, const std::string& command) {
+  const size_t gap = option_line.find("  ", 2);  // after the option and its value
+  const size_t start = gap == std::string::npos ? gap : option_line.find_first_not_of(' ', gap);
+  if (start == std::string::npos) return false;
+  const size_t colon = option_line.find(':', start);
+  if (colon == std::string::npos) return false;
+  const size_t space = option_line.find(' ', start);
+  // "run:", "run/sweep:", or "run --realtime:"; not a sentence with a colon.
+  if (space < colon && option_line.compare(space, 3, " --") != 0) return false;
+  const std::string label = option_line.substr(start, std::min(space, colon) - start);
+  for (size_t at = 0; at <= label.size();) {
+    const size_t slash = std::min(label.find('/', at), label.size());
+    if (label.compare(at, slash - at, command) == 0 && slash - at == command.size()) return true;
+    at = slash + 1;
+  }
+  return false;
+}
+
 // The help of one command: its usage line and the options it takes (the
 // lines of kUsage that name it), or all of kUsage.
 std::string usage_of(const std::string& command) {
@@ -119,8 +143,7 @@ std::string usage_of(const std::string& command) {
       continue;
     }
     in_command = false;
-    in_option = line.rfind("  --", 0) == 0 &&
-                (line.find(" " + command + ":") != std::string::npos || line.find("--fixtures") != std::string::npos);
+    in_option = line.rfind("  -", 0) == 0 && (line.find("--fixtures") != std::string::npos || names(line, command));
     if (in_option) options += line + "\n";
   }
   out += "\noptions:\n" + options + "  -h, --help               this text\n";
@@ -146,6 +169,7 @@ struct Options {
   bool fc_board = false;
   std::string fc_board_image = "build-arm/bin/fc-firmware.elf";
   bool detector_board = false;
+  std::optional<unsigned> board_threads;  // --board-threads; run's default 2
   std::string detector_board_image = "build-arm/bin/lgmd-detector.elf";
   unsigned jobs = 0;  // sweep: 0 is the runner's default
   bool realtime = false;
@@ -240,7 +264,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
                              a == "--min-pass" || a == "--max-collisions" || a == "--duration-s" ||
                              a == "--save-camera-every" || a == "--firmware" || a == "--board-image" ||
                              a == "--mavlink-udp" || a == "--tap" || a == "-j" ||
-                             a == "--max-behind-ms" || a == "--realtime-step-load-us" || a == "--board";
+                             a == "--max-behind-ms" || a == "--realtime-step-load-us" || a == "--board" ||
+                             a == "--board-threads";
     if (takes_value && i + 1 >= argc) {
       error = a + " needs a value";
       return false;
@@ -331,6 +356,13 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       (bound ? o.max_behind_ms : o.realtime_step_load_us) = static_cast<uint32_t>(v);
+    } else if (a == "--board-threads") {
+      uint64_t v = 0;
+      if (!parse_u64(argv[++i], 2, v) || v < 1) {
+        error = std::string("--board-threads '") + argv[i] + "': expected 1 or 2";
+        return false;
+      }
+      o.board_threads = static_cast<unsigned>(v);  // checked 1..2 above
     } else if (a == "--quantum-us") {
       uint64_t v = 0;
       if (!parse_u64(argv[++i], 100000, v) || v < 1000 || v % 1000 != 0) {
@@ -466,6 +498,7 @@ int run_one(const Options& o, const char* argv0, const std::string& name,
   t.detector_executable = dir + "/lgmd-detector";
   if (o.fc_board) t.fc_board_image = o.fc_board_image;
   if (o.detector_board) t.detector_board_image = o.detector_board_image;
+  t.board_threads = o.board_threads.value_or(2);
   // A first Ctrl-C (or SIGTERM) ends the trial at the next quantum with its
   // logs flushed and a verdict that says so; a second one ends the rig.
   static volatile sig_atomic_t interrupted = 0;
@@ -622,6 +655,7 @@ int sweep(const Options& o, const char* argv0) {
     }
     c.trial_args = firmware.trial_args();  // the words a plan's firmware field gives its trials
   }
+  if (o.board_threads) c.trial_args.insert(c.trial_args.end(), {"--board-threads", std::to_string(*o.board_threads)});
   return rig::campaign::sweep_command(o.args, o.seeds, o.min_pass, o.max_collisions, c);
 }
 

@@ -25,8 +25,12 @@ rig::process::FirmwareSpec FcBench::firmware_spec(const std::string& executable,
   return s;
 }
 
-std::unique_ptr<rig::board::BoardEndpoint> FcBench::board_endpoint(const std::string& image_path) {
-  auto fc = std::make_unique<rig::board::BoardEndpoint>(rig::board::BoardEndpointConfig{"fc-firmware", image_path, {}});
+std::unique_ptr<rig::board::BoardEndpoint> FcBench::board_endpoint(const std::string& image_path, bool own_thread) {
+  // The Lockstep grants the FC first, so a worker thread of its own runs the
+  // FC's quantum while the rig's thread runs the detector's.
+  rig::board::BoardEndpointConfig fc_config{"fc-firmware", image_path, {}};
+  fc_config.own_thread = own_thread;
+  auto fc = std::make_unique<rig::board::BoardEndpoint>(std::move(fc_config));
   board_i2c_.attach(io_.imu());
   board_i2c_.attach(io_.flow());
   board_i2c_.attach(io_.ranger());

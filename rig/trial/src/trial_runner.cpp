@@ -442,7 +442,7 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     const auto sha = rig::board::sha256_hex_of_file(options.fc_board_image, error);
     if (!sha) return std::nullopt;
     try {
-      auto board = fc_bench.board_endpoint(options.fc_board_image);
+      auto board = fc_bench.board_endpoint(options.fc_board_image, options.board_threads > 1);
       fc_board = board.get();
       fc = std::move(board);
     } catch (const std::exception& e) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # lgmd-rig's command line on bad input: a missing scenario lists the paths
-# tried; 'run --help' is run's help; check reads the vehicle file (and
+# tried; 'run --help' and 'sweep --help' are each command's help; check reads the vehicle file (and
 # quotes none of it); two scenario files of one name get two sweep folders.
 # usage: cli_test.sh LGMD_RIG FIXTURES_DIR WORKDIR
 set -uo pipefail
@@ -21,6 +21,15 @@ grep -q -- '--seeds N' "$work/o" && fail "run --help shows sweep's --seeds"
 
 grep -q -- '--mavlink-udp PORT' "$work/o" || fail "run --help lacks --mavlink-udp"
 grep -q -- '--tap LINK=PATH' "$work/o" || fail "run --help lacks --tap"
+# Options of run and sweep ("run/sweep:") and of run --realtime are in run's help.
+for opt in '--firmware KIND' '--board-threads N' '--quantum-us N' '--realtime ' '--board detector=DEV'; do
+  grep -q -- "$opt" "$work/o" || fail "run --help lacks $opt"
+done
+"$rig" sweep --help > "$work/o" 2>&1 || fail "sweep --help exited non-zero"
+for opt in '--firmware KIND' '--board-image WHO=PATH' '--out DIR' '--seeds N' '-j N'; do
+  grep -q -- "$opt" "$work/o" || fail "sweep --help lacks $opt"
+done
+grep -q -- '--mavlink-udp' "$work/o" && fail "sweep --help shows run's --mavlink-udp"
 for bad in 0 65536 x; do
   "$rig" run --mavlink-udp "$bad" > "$work/o" 2> "$work/e"; rc=$?
   [ $rc = 2 ] && grep -q -- "--mavlink-udp '$bad': expected a UDP port in 1..65535" "$work/e" ||
@@ -28,6 +37,12 @@ for bad in 0 65536 x; do
 done
 "$rig" sweep hover-push-left --mavlink-udp 14550 > "$work/o" 2> "$work/e"; rc=$?
 [ $rc = 2 ] && grep -q "for \`run\` only" "$work/e" || fail "sweep --mavlink-udp: exit $rc, $(cat "$work/e")"
+
+for bad in 0 3 x; do
+  "$rig" run hover-push-left --board-threads "$bad" > "$work/o" 2> "$work/e"; rc=$?
+  [ $rc = 2 ] && grep -q -- "--board-threads '$bad': expected 1 or 2" "$work/e" ||
+    fail "run --board-threads $bad: exit $rc, $(head -1 "$work/e")"
+done
 
 mkdir -p "$work/a" "$work/b"
 sed "s|^vehicle: .*|vehicle: /etc/passwd|" "$fixtures/scenarios/hover-push-left.yaml" > "$work/a/passwd.yaml"

@@ -42,8 +42,10 @@ class FcBench {
   // fc-firmware-hil.elf leaves those pins alone and reaches all four
   // devices over CAN1, through the sensor-bus server that the bus handler
   // serves.
+  // own_thread: its quanta run in a thread of their own, beside the
+  // detector's (BoardEndpointConfig::own_thread).
   // Throws std::runtime_error when the image cannot be loaded.
-  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path);
+  std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path, bool own_thread = true);
   // The scenario's mission, typed on the console at start as an operator
   // would (mission_console.hpp), at the console's baud, from first_us on.
   bool deliver_mission(rig::endpoint::FirmwareEndpoint& fc, std::string& error, uint64_t first_us = 0) const;
