@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # A stand-in board for rehearsing a bring-up without hardware: a host
 # firmware build, free-running, behind PTY relays (scripts/board-standin.py)
-# that present the serial devices a board's USB-serial adapters would.
+# that present the serial devices a board's USB-serial adapters would; or,
+# with --image, the board image itself free-running in the STM32F407
+# emulator (stm32f4-standin), its USARTs on PTYs and CAN1 on the interface.
 #
 # usage: scripts/board-standin.sh detector|fc [--can IFACE] [--dir DIR] [--image ELF]
 #
@@ -22,8 +24,12 @@
 # writes to it (board-standin.py --start-on-input): the FC probes its
 # sensors at boot, and they answer only once the rig serves the bus.
 #   --dir DIR    where the device symlinks go (default: a new temporary folder)
-#   --image ELF  a board image in the STM32F407 emulator as the stand-in: not
-#                built yet (the emulator runs in lockstep only); refused
+#   --image ELF  fc only: this board image (fc-firmware-hil.elf: its sensors
+#                and motor reports on CAN1) in the STM32F407 emulator,
+#                free-running on the wall clock, instead of the host FC; the
+#                same three lines. The detector image needs camera frames on
+#                its DCMI, which a free-running stand-in has no source for:
+#                refused for the detector
 #   RIG_BIN      folder of the host builds (default build/bin)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -31,14 +37,12 @@ usage() { echo "usage: scripts/board-standin.sh detector|fc [--can IFACE] [--dir
 [ $# -ge 1 ] || usage
 who=$1
 shift
-can=vcan0 dir=""
+can=vcan0 dir="" image=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --can) [ $# -ge 2 ] || usage; can=$2; shift 2 ;;
     --dir) [ $# -ge 2 ] || usage; dir=$2; shift 2 ;;
-    --image)
-      echo "board-standin: --image: a board image as a stand-in needs the STM32F407 emulator free-running, not built yet (it runs in lockstep only: lgmd-rig run --firmware board)" >&2
-      exit 2 ;;
+    --image) [ $# -ge 2 ] || usage; image=$2; shift 2 ;;
     *) echo "board-standin: unknown option '$1'" >&2; usage ;;
   esac
 done
@@ -48,6 +52,11 @@ case "$who" in
   fc) exe=$bin/fc-firmware ;;
   *) echo "board-standin: '$who': expected detector or fc" >&2; usage ;;
 esac
+if [ -n "$image" ]; then
+  [ "$who" = fc ] || { echo "board-standin: --image: the detector image needs camera frames on its DCMI, which a free-running stand-in has no source for (lgmd-rig run --firmware detector=board flies it in lockstep)" >&2; exit 2; }
+  [ -f "$image" ] || { echo "board-standin: --image $image: no such file (scripts/board-size.sh builds the images)" >&2; exit 2; }
+  exe=$bin/stm32f4-standin
+fi
 [ -x "$exe" ] || { echo "board-standin: $exe is not built (scripts/test.sh builds it, or set RIG_BIN)" >&2; exit 2; }
 if [ -z "$dir" ]; then
   dir=$(mktemp -d "${TMPDIR:-/tmp}/board-standin.XXXXXX")
@@ -56,6 +65,32 @@ fi
 mkdir -p "$dir"
 
 log=$dir/standin.log
+if [ -n "$image" ]; then
+  # USART2 (detector link) and USART3 (console) on PTYs, CAN1 on the
+  # interface; the core starts when the rig first writes (as the relay does).
+  "$exe" "$image" --usart 2 --usart 3 --can1 "$can" --start-on-input > "$dir/standin.devices" 2> "$log" &
+  relay=$!
+  trap 'kill -TERM $relay 2>/dev/null || true' TERM INT
+  for _ in $(seq 200); do
+    grep -q '^ready$' "$dir/standin.devices" 2>/dev/null && break
+    kill -0 $relay 2>/dev/null || { cat "$log" >&2; exit 1; }
+    sleep 0.05
+  done
+  grep -q '^ready$' "$dir/standin.devices" || { echo "board-standin: stm32f4-standin did not start: $(cat "$log")" >&2; kill $relay; exit 1; }
+  fc_pty=$(sed -n 's/^usart2=//p' "$dir/standin.devices")
+  console_pty=$(sed -n 's/^usart3=//p' "$dir/standin.devices")
+  ln -sfn "$fc_pty" "$dir/fc"
+  ln -sfn "$console_pty" "$dir/console"
+  echo "fc=$fc_pty"
+  echo "console=$console_pty"
+  echo "can=$can"
+  status=0
+  wait $relay || status=$?
+  if kill -0 $relay 2>/dev/null; then wait $relay || status=$?; fi
+  rm -f "$dir/fc" "$dir/console"
+  cat "$log" >&2
+  exit $status
+fi
 if [ "$who" = detector ]; then
   devs=("$dir/detector")
   "$here/board-standin.py" "${devs[@]}" -- "$exe" "--usart1={tty1}:115200" --node-id=2 > "$log" 2>&1 &

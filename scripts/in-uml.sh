@@ -48,6 +48,10 @@ mount -t devpts -o newinstance,ptmxmode=0666 devpts /dev/pts
 [ -e /dev/ptmx ] || ln -s pts/ptmx /dev/ptmx
 mount -t tmpfs tmpfs /dev/shm
 mount -t tmpfs tmpfs /run 2>/dev/null || true
+# Unicorn 2.0.1 maps a 1 GiB translation buffer per emulated board, more
+# than the guest's memory, and touches only what it translates: without
+# overcommit the map fails ("Could not allocate dynamic translator buffer").
+echo 1 > /proc/sys/vm/overcommit_memory
 fail() { echo "in-uml.sh (guest): \$*" >&2; echo 125 > "$work/status"; poweroff -f; }
 for m in kernel/net/can/can.ko kernel/net/can/can-raw.ko \\
          kernel/drivers/net/can/dev/can-dev.ko kernel/drivers/net/can/vcan.ko; do

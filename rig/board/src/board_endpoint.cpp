@@ -175,6 +175,18 @@ bool BoardEndpoint::deliver_usart(uint8_t usart, const uint8_t* data, size_t n, 
   return true;
 }
 
+bool BoardEndpoint::deliver_can(const protocols::CanFrame& frame, endpoint::TimeUs at_us, std::string& error) {
+  require_idle("a CAN frame was delivered");
+  if (power_ != Power::on) {
+    error = config_.name + ": a CAN frame was delivered while the board is not powered";
+    return false;
+  }
+  const uint64_t now_ps = machine_->now_ps();
+  const uint64_t at_ps = at_us * kPsPerUs > origin_ps_ ? at_us * kPsPerUs - origin_ps_ : 0;
+  machine_->can1().receive_at(to_wire_frame(frame), std::max(at_ps, now_ps));
+  return true;
+}
+
 void BoardEndpoint::deliver_frame(const ls::FrameEvent& frame) {
   require_idle("a camera frame was delivered");
   // Without a feed the frame has nowhere to go: the next quantum fails with

@@ -197,3 +197,14 @@ add_test(NAME trial.fc_board_standin
                  ${PROJECT_SOURCE_DIR}/scripts/board-standin.sh $<TARGET_FILE_DIR:fc-firmware>
                  ${CMAKE_CURRENT_BINARY_DIR}/fc_board_standin)
 set_tests_properties(trial.fc_board_standin PROPERTIES LABELS "socketcan;trial" TIMEOUT 600)
+
+# The same against fc-firmware-hil.elf itself, free-running in the STM32F407
+# emulator (board-standin.sh fc --image, tools/board_standin): the frames
+# and bytes a real HIL board sends. Label socketcan only (vcan0: UML); it
+# reads the image from RIG_BOARD_IMAGES_DIR (scripts/board-size.sh, which
+# CI runs before the SocketCAN step) and fails when it is not there.
+add_test(NAME trial.fc_board_standin_image
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fc_board_standin_trial.sh $<TARGET_FILE:lgmd-rig>
+                 ${PROJECT_SOURCE_DIR}/scripts/board-standin.sh $<TARGET_FILE_DIR:stm32f4-standin>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fc_board_standin_image ${RIG_BOARD_IMAGES_DIR}/fc-firmware-hil.elf)
+set_tests_properties(trial.fc_board_standin_image PROPERTIES LABELS "socketcan;trial" TIMEOUT 600)

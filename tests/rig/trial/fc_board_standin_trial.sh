@@ -11,11 +11,22 @@
 # sensor transactions (about 2500 a second at its 500 Hz loop) do not keep
 # up with the wall clock there, so the bound on lateness is wide and the
 # flight is checked to boot with every sensor and take off, not to hover.
-# usage: fc_board_standin_trial.sh LGMD_RIG STANDIN_SH BIN_DIR WORKDIR
+# With IMAGE (fc-firmware-hil.elf) the stand-in is that board image
+# free-running in the STM32F407 emulator (board-standin.sh --image), which
+# sends the frames and bytes the real HIL board would. Inside UML each
+# sensor-bus round trip through the rig takes about 20 ms of wall time, so
+# the image's own clock runs at a few per cent of the wall clock (the
+# stand-in waits for each answer, stm32f4-standin --reply-wait-ms): in the
+# trial's 6 s it boots, finds every sensor and its radio over vcan0, takes
+# the typed mission and arms on its console, and sends telemetry and motor
+# reports, but does not get as far as taking off.
+# usage: fc_board_standin_trial.sh LGMD_RIG STANDIN_SH BIN_DIR WORKDIR [IMAGE]
 set -euo pipefail
 support=$(cd "$(dirname "$0")/../../support/scripts" && pwd)
 source "$support/realtime_trial.sh"
-rig=$1 standin=$2 bin=$3 work=$4
+rig=$1 standin=$2 bin=$3 work=$4 image=${5:-}
+image_args=()
+[ -n "$image" ] && image_args=(--image "$image")
 rm -rf "$work"; mkdir -p "$work"
 status=0
 fail() { echo "FAIL: $*"; status=1; }
@@ -34,7 +45,7 @@ pass:
 YAML
 
 start_standin() {  # DIR: the stand-in in the background ($standin_pid); its NAME=DEVICE lines in DIR/devices
-  RIG_BIN=$bin "$standin" fc --can vcan0 --dir "$1" > "$1.devices" 2> "$1.err" &
+  RIG_BIN=$bin "$standin" fc --can vcan0 --dir "$1" "${image_args[@]}" > "$1.devices" 2> "$1.err" &
   standin_pid=$!
   for _ in $(seq 200); do [ "$(grep -c = "$1.devices" 2>/dev/null)" = 3 ] && return 0; sleep 0.05; done
   fail "the stand-in printed no devices: $(cat "$1.devices" "$1.err")"
@@ -55,19 +66,24 @@ fc_dev=$(sed -n 's/^fc=//p' "$work/s1.devices")
 grep -q "fc: device $fc_dev (USART2" "$work/run.txt" || fail "the run does not announce the FC's devices: $(head -5 "$work/run.txt")"
 grep -q "fc: boot imu=ok flow=ok ranger=ok radio=ok pwm=ok" "$work/run/console_fc.log" ||
   fail "the FC did not find every sensor on the interface at boot: $(grep boot "$work/run/console_fc.log")"
-python3 - "$work/run/verdict.json" "$fc_dev" <<'PY' || status=1
+if [ -n "$image" ]; then
+  grep -q "ok arm" "$work/run/console_fc.log" || fail "the image did not take the typed arm command: $(tail -3 "$work/run/console_fc.log")"
+fi
+python3 - "$work/run/verdict.json" "$fc_dev" "$image" <<'PY' || status=1
 import json, sys
 v = json.load(open(sys.argv[1]))
+image = sys.argv[3]
 p = []
 if v["result"] != "pass": p.append("result %s: %s" % (v["result"], v["reasons"]))
 fc = v["firmwares"][0]
 if fc["kind"] != "device" or not fc["image"].startswith(sys.argv[2]) or "vcan0" not in fc["image"]:
     p.append("fc firmware record " + str(fc))
 modes = [m["mode"] for m in v.get("fc_modes", [])]
-if "takeoff" not in modes: p.append("the FC never took off: modes %s" % modes)
+if not image and "takeoff" not in modes: p.append("the FC never took off: modes %s" % modes)
 c = v["counters"]
-for k, least in [("fc_device_can_frames_received", 1000), ("fc_device_can_frames_sent", 1000),
-                 ("fc_device_motor_reports", 100), ("telemetry_packets", 5)]:
+least_frames, least_reports = (300, 1) if image else (1000, 100)
+for k, least in [("fc_device_can_frames_received", least_frames), ("fc_device_can_frames_sent", least_frames),
+                 ("fc_device_motor_reports", least_reports), ("telemetry_packets", 5)]:
     if c.get(k, 0) < least: p.append("%s %s < %d" % (k, c.get(k), least))
 if c.get("fc_device_can_frames_rejected", 0) != 0: p.append("rejected frames %d" % c["fc_device_can_frames_rejected"])
 if p: print("FAIL: trial: " + "; ".join(p)); sys.exit(1)
@@ -79,8 +95,11 @@ print("ok: trial: passed; %d frames in, %d out, %d motor reports off vcan0, %d t
 PY
 kill $standin_pid; wait $standin_pid || true
 [ -L "$work/s1/fc" ] && fail "the stand-in left its symlink"
+[ -z "$image" ] || sed -n 's/^stm32f4-standin: /stand-in: /p' "$work/s1.err"
 
-# 2. The stand-in goes away mid-trial.
+# 2. The stand-in goes away mid-trial (the rig's hang-up detection; not
+# again for the image, whose PTYs close the same way, inside UML's time).
+[ -z "$image" ] || exit $status
 start_standin "$work/s2"
 "$rig" run "$work/hover.yaml" --realtime --max-behind-ms 60000 --board "$(board_arg "$work/s2")" --duration-s 60 \
   --save-camera-every 0 --out "$work/hup" > "$work/hup.txt" 2>&1 &

@@ -136,6 +136,11 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool deliver_usart(uint8_t usart, const uint8_t* data, size_t n, endpoint::TimeUs first_us,
                      uint32_t spacing_ns, std::string& error, uint8_t line_flags = 0) override;
   void deliver_frame(const protocols::lockstep::FrameEvent& frame) override;
+  // A frame another node sends on CAN1, on the wire from at_us on (its
+  // present if earlier): for a far side that is not the bus handler's
+  // request/reply, such as a SocketCAN interface (tools/board_standin).
+  // False, with `error`, when the board is not powered.
+  bool deliver_can(const protocols::CanFrame& frame, endpoint::TimeUs at_us, std::string& error);
   bool begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
   bool grant_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
   bool granted_ahead() const override { return false; }
