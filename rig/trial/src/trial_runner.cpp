@@ -350,10 +350,13 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
   }
 
   std::vector<std::unique_ptr<LinkTap>> taps;
+  // The detector link's other direction has a tap of its own, named the
+  // other way round: what the detector's USART receives.
+  const std::string reverse_name = lc.end_b + "_" + lc.end_a;
   for (const auto& [name, path] : options.taps) {
-    if (name != lc.name && name != kRadioLink) {
+    if (name != lc.name && name != reverse_name && name != kRadioLink) {
       error = "--tap " + name + "=" + path + ": no link '" + name + "' (the trial's links: " + lc.name + ", " +
-              kRadioLink + ")";
+              reverse_name + " (its other direction), " + kRadioLink + ")";
       return std::nullopt;
     }
     for (const auto& earlier : taps)
@@ -365,16 +368,19 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     if (!tap) return std::nullopt;
     taps.push_back(std::move(tap));
   }
-  LinkTap* link_tap = nullptr;
+  LinkTap* link_tap = nullptr;     // detector -> FC
+  LinkTap* reverse_tap = nullptr;  // FC -> detector
   LinkTap* radio_tap = nullptr;
-  for (const auto& tap : taps) (tap->link() == kRadioLink ? radio_tap : link_tap) = tap.get();
-  if (link_tap != nullptr) {
-    // What the FC's USART receives, as the line delivered it (faults included).
-    link->set_delivery_tap([link_tap](links::Direction dir, const std::vector<links::Delivery>& due) {
-      if (dir != links::Direction::a_to_b) return;
+  for (const auto& tap : taps)
+    (tap->link() == kRadioLink ? radio_tap : tap->link() == reverse_name ? reverse_tap : link_tap) = tap.get();
+  if (link_tap != nullptr || reverse_tap != nullptr) {
+    // What each USART receives, as the line delivered it (faults included).
+    link->set_delivery_tap([link_tap, reverse_tap](links::Direction dir, const std::vector<links::Delivery>& due) {
+      LinkTap* tap = dir == links::Direction::a_to_b ? link_tap : reverse_tap;
+      if (tap == nullptr) return;
       std::vector<uint8_t> bytes(due.size());
       for (size_t i = 0; i < due.size(); ++i) bytes[i] = due[i].value;
-      link_tap->write(bytes.data(), bytes.size());
+      tap->write(bytes.data(), bytes.size());
     });
   }
   if (options.announce) {
@@ -387,6 +393,8 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
                        std::to_string(FcBench::kDetectorUsart) + ", " +
                        std::to_string(lc.line.baud) + " baud";
     if (link_tap != nullptr) line += "; tap " + link_tap->path() + " -> " + link_tap->device();
+    if (reverse_tap != nullptr)
+      line += "; " + reverse_name + " tap " + reverse_tap->path() + " -> " + reverse_tap->device();
     options.announce(line);
     options.announce(std::string("link ") + kRadioLink +
                      ": emulated, fc nRF24L01 (SPI1) -> ground station (ground_station.csv)" +

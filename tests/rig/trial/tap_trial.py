@@ -32,14 +32,15 @@ check = checks.check
 scenario = hover_scenario(work, "tap-hover", seed=3)
 
 
-def args(name, *extra):
-    return [rig, "run", scenario, "--save-camera-every", "0", "--out", os.path.join(work, name), *extra]
+def args(name, *extra, scenario_path=scenario):
+    return [rig, "run", scenario_path, "--save-camera-every", "0", "--out", os.path.join(work, name), *extra]
 
 
-def run_with_tap(name, read):
-    """Runs with a tap; what a reader that opened it at the start got."""
+def run_with_tap(name, read, link="detector_fc", scenario_path=scenario):
+    """Runs with a tap on `link`; what a reader that opened it at the start got."""
     tap = os.path.join(work, name + ".tap")
-    proc = subprocess.Popen(args(name, "--tap", f"detector_fc={tap}"), stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(args(name, "--tap", f"{link}={tap}", scenario_path=scenario_path),
+                            stdout=subprocess.PIPE, text=True)
     fd, got, lines = None, bytearray(), []
     for line in proc.stdout:  # the links are announced before the first quantum
         lines.append(line)
@@ -71,9 +72,9 @@ def run_with_tap(name, read):
     return proc.returncode, json.load(open(os.path.join(work, name, "verdict.json"))), bytes(got)
 
 
-def delivered(name):
+def delivered(name, direction="detector>fc"):
     log = open(os.path.join(work, name, "link_detector_fc.log")).read()
-    return bytes.fromhex("".join(re.findall(r"^\S+ detector>fc .*?delivered=([0-9a-f]*)", log, re.M)))
+    return bytes.fromhex("".join(re.findall(r"^\S+ " + direction + r" .*?delivered=([0-9a-f]*)", log, re.M)))
 
 
 status, v, got = run_with_tap("read", read=True)
@@ -181,6 +182,22 @@ check(f"monitored: monitor decoded {radio} telemetry frames; the ground station 
 
 print(f"monitored: monitor on the taps: detector {det}, telemetry {radio} (good, bad); detector sent {sent}, "
       f"station decoded {c.get('telemetry_packets')}")
+
+# The link's other direction: what the detector's USART receives (here the
+# scenario's parameter set, the only thing the FC end sends in a trial).
+with_params = os.path.join(work, "params.yaml")
+with open(with_params, "w") as f:
+    f.write("name: tap-params\nduration_s: 2\nseed: 4\n"
+            "mission: {kind: hover, start_m: [-2, 0, 0], altitude_m: 1.0}\n"
+            "lgmd: {params: {t_s: 28}}\n")
+status, v, back = run_with_tap("reverse", read=True, link="fc_detector", scenario_path=with_params)
+c = v["counters"]
+check(f"reverse: exit status {status}, result {v['result']}", status == 0 and v["result"] == "pass")
+sent_back = delivered("reverse", "fc>detector")
+check(f"reverse: {len(back)} bytes read, {len(sent_back)} delivered to the detector, verdict counts "
+      f"{c.get('tap_fc_detector_bytes')}", back == sent_back and len(back) > 0 and
+      c.get("tap_fc_detector_bytes") == len(back))
+check(f"reverse: the detector acknowledged the set: {v.get('lgmd_params')}", v.get("lgmd_params") is not None)
 
 faulty = os.path.join(work, "faulty.yaml")
 with open(faulty, "w") as f:
