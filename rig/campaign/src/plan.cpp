@@ -150,6 +150,9 @@ std::vector<std::string> PlanFirmware::trial_args() const {
                                                ",detector=" + (detector_board ? "board" : "host")};
   if (fc_board) a.insert(a.end(), {"--board-image", "fc=" + fc_image});
   if (detector_board) a.insert(a.end(), {"--board-image", "detector=" + detector_image});
+  // Trials at once fill the cores already: a second thread per trial would
+  // only add hand-overs (a sweep's --board-threads comes after and wins).
+  if (fc_board && detector_board) a.insert(a.end(), {"--board-threads", "1"});
   return a;
 }
 

@@ -450,7 +450,10 @@ std::optional<TrialReport> run_trial(const scenario::Scenario& scenario_in, cons
     const auto sha = rig::board::sha256_hex_of_file(options.fc_board_image, error);
     if (!sha) return std::nullopt;
     try {
-      auto board = fc_bench.board_endpoint(options.fc_board_image, options.board_threads > 1);
+      // Its own thread pays only beside a detector emulated in the rig's
+      // thread; a host detector runs in its own process anyway.
+      auto board = fc_bench.board_endpoint(options.fc_board_image,
+                                           options.board_threads > 1 && !options.detector_board_image.empty());
       fc_board = board.get();
       fc = std::move(board);
     } catch (const std::exception& e) {

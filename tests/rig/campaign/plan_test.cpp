@@ -144,6 +144,15 @@ TEST_F(PlanLoad, FirmwareBoardImagesGoToEveryTrialAndIntoTheDigest) {
   EXPECT_NE(host->digest, a->digest);
   EXPECT_NE(a->digest, b->digest);
   EXPECT_EQ(a->digest, a2->digest);
+  // Both images: each trial keeps its board emulation in one thread (the
+  // campaign's trials at once fill the cores).
+  const auto both = load(base + "firmware: {fc: board, detector: board, fc_image: " + (dir_ / "fc-a.elf").string() +
+                             ", detector_image: " + (dir_ / "fc-b.elf").string() + "}\n", diag);
+  ASSERT_TRUE(both) << all(diag);
+  EXPECT_EQ(both->firmware.trial_args(),
+            (std::vector<std::string>{"--firmware", "fc=board,detector=board", "--board-image",
+                                      "fc=" + (dir_ / "fc-a.elf").string(), "--board-image",
+                                      "detector=" + (dir_ / "fc-b.elf").string(), "--board-threads", "1"}));
 }
 
 TEST_F(PlanLoad, FirmwareMistakesNameTheField) {

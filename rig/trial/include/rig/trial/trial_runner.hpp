@@ -43,9 +43,9 @@ struct TrialOptions {
   // Non-empty: the detector runs this board image in the STM32F407
   // emulator, its DCMI fed the rendered camera frames (rig/board).
   std::string detector_board_image;
-  // 2: the FC's board image runs its quanta in a thread of its own, beside
-  // the rig's (which runs the detector's); 1: every board quantum in the
-  // rig's thread. The logs are the same either way.
+  // 2: with both board images, the FC's runs its quanta in a thread of its
+  // own, beside the rig's (which runs the detector's); 1: every board
+  // quantum in the rig's thread. The logs are the same either way.
   unsigned board_threads = 2;
   // Lockstep quantum: both firmwares run this much simulated time between
   // two synchronisations. 2 ms is one FC control cycle (500 Hz); the cost of
