@@ -20,6 +20,7 @@ add_library(emulator_stm32f4 STATIC
   src/nvic.cpp
   src/peripheral.cpp
   src/poll_skipper.cpp
+  src/profile.cpp
   src/rcc.cpp
   src/semihosting.cpp
   src/spi.cpp

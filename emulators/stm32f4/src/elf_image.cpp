@@ -1,5 +1,6 @@
 #include "emulators/stm32f4/elf_image.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -66,9 +67,14 @@ ElfImage parse_elf(const std::vector<uint8_t>& f, const std::string& path) {
         const char* str = reinterpret_cast<const char*>(f.data() + stroff + name);
         const size_t len = strnlen(str, strsize - name);
         img.symbols.emplace(std::string(str, len), u32(f, e + 4));
+        constexpr uint8_t kSttFunc = 2;
+        if ((f[e + 12] & 0x0Fu) == kSttFunc && u32(f, e + 8) > 0)
+          img.functions.push_back({std::string(str, len), u32(f, e + 4) & ~1u, u32(f, e + 8)});
       }
     }
   }
+  std::sort(img.functions.begin(), img.functions.end(),
+            [](const FunctionSymbol& a, const FunctionSymbol& b) { return a.address < b.address; });
   return img;
 }
 

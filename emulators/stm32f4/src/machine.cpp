@@ -42,6 +42,7 @@ Machine::Machine(MachineConfig config)
                   Core::on_mmio_write, &c.ppb_region) != UC_ERR_OK) {
     throw std::runtime_error("cannot map the peripheral buses");
   }
+  c.profiling = config_.profile;
   uc_hook h;
   uc_hook_add(c.uc, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(Core::on_block), &c, 1, 0);
   uc_hook_add(c.uc, &h, UC_HOOK_INTR, reinterpret_cast<void*>(Core::on_interrupt), &c, 1, 0);
@@ -126,6 +127,8 @@ void Machine::on_semihost_output(std::function<void(semihost::Stream, std::strin
 }
 
 uint32_t Machine::pc() const { return core_->reg(UC_ARM_REG_PC); }
+
+const std::unordered_map<uint32_t, uint64_t>& Machine::block_profile() const { return core_->profile; }
 
 void Machine::fail(const std::string& message) {
   if (state_ != RunState::error) {

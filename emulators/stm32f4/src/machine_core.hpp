@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "emulators/stm32f4/address_map.hpp"
@@ -74,6 +75,7 @@ struct Machine::Core : GuestMemory {
     Core& c = *static_cast<Core*>(user);
     Machine& m = c.machine;
     // The previous block ran to its end: its instructions count now.
+    if (c.profiling && c.block_pending != 0) c.profile[c.last_block] += c.block_pending;
     m.instructions_ += c.block_pending;
     m.clock_.add_cycles(c.block_pending);
     c.block_pending = 0;
@@ -159,6 +161,8 @@ struct Machine::Core : GuestMemory {
   int64_t interrupt = -1;
   uint32_t last_block = 0;
   uint32_t last_pc = 0;  // with MachineConfig::exact_pc
+  bool profiling = false;                           // MachineConfig::profile
+  std::unordered_map<uint32_t, uint64_t> profile;   // block address -> instructions
 };
 
 }  // namespace emulators::stm32f4

@@ -58,6 +58,7 @@ void Machine::execute_slice() {
   ++core_starts_;
   const uc_err err = uc_emu_start(c.uc, start | 1u, 0xFFFFFFFFull, 0, 0);
   // The last block ran (a block hook stop discards the block before it runs).
+  if (c.profiling && c.block_pending != 0) c.profile[c.last_block] += c.block_pending;
   instructions_ += c.block_pending;
   clock_.add_cycles(c.block_pending);
   c.block_pending = 0;

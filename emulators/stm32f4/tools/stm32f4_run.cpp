@@ -1,11 +1,12 @@
 // stm32f4-run: runs an STM32F407 board image in the emulator.
 //
 //   stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]
-//               [--no-poll-skip]
+//               [--no-poll-skip] [--profile N]
 //
 // Semihosting output goes to stdout/stderr as the image writes it; a USART
 // named with --usart N=stdout has its TX bytes written to stdout. At the end
-// the instructions executed, cycles and simulated time go to stderr. The exit
+// the instructions executed, cycles and simulated time go to stderr, and with
+// --profile N the N functions that executed the most (profile.hpp). The exit
 // status is the image's semihosting exit status; 2 for bad arguments or an
 // image that cannot be loaded, 3 when the emulation stopped on an
 // unmodelled access or fault, 4 on a system reset request, 124 when
@@ -18,6 +19,7 @@
 
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/machine.hpp"
+#include "emulators/stm32f4/profile.hpp"
 
 namespace {
 
@@ -25,13 +27,14 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "stm32f4-run: %s\n"
                "usage: stm32f4-run IMAGE.elf [--max-sim-s S] [--usart N=stdout]... [--absent NAME]... [--exact-pc]\n"
-               "                   [--no-poll-skip]\n"
+               "                   [--no-poll-skip] [--profile N]\n"
                "  --max-sim-s S     stop after S simulated seconds (default 10), exit status 124\n"
                "  --usart N=stdout  write USART N's (1..6) transmitted bytes to stdout\n"
                "  --absent NAME     treat the RM0090 block NAME (I2C1, CAN1, TIM1, DCMI, DMA2, ...) as\n"
                "                    not bonded out: reads 0, writes dropped, accesses counted\n"
                "  --exact-pc        name the exact instruction of an access error (slower)\n"
-               "  --no-poll-skip    emulate every iteration of a status-polling wait loop\n",
+               "  --no-poll-skip    emulate every iteration of a status-polling wait loop\n"
+               "  --profile N       at the end, the N functions that executed the most instructions\n",
                why);
   return 2;
 }
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
   double max_sim_s = 10.0;
   std::vector<int> usarts_to_stdout;
   MachineConfig config;
+  size_t profile_rows = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -68,6 +72,13 @@ int main(int argc, char** argv) {
       config.exact_pc = true;
     } else if (a == "--no-poll-skip") {
       config.skip_polls = false;
+    } else if (a == "--profile") {
+      const char* v = value();
+      char* end = nullptr;
+      const long n = v == nullptr ? 0 : std::strtol(v, &end, 10);
+      if (v == nullptr || *end != '\0' || n < 1 || n > 10000) return usage("--profile takes a number of functions, 1..10000");
+      config.profile = true;
+      profile_rows = static_cast<size_t>(n);
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (image_path.empty()) {
@@ -80,7 +91,8 @@ int main(int argc, char** argv) {
 
   try {
     Machine board(config);
-    board.load(read_elf(image_path));
+    const ElfImage image = read_elf(image_path);
+    board.load(image);
     board.on_semihost_output([](semihost::Stream s, std::string_view text) {
       std::FILE* f = s == semihost::Stream::err ? stderr : stdout;
       std::fwrite(text.data(), 1, text.size(), f);
@@ -126,6 +138,10 @@ int main(int argc, char** argv) {
       if (!spi.attached() && spi.words() > 0)
         std::fprintf(stderr, "stm32f4-run: SPI%d: %llu word(s) clocked with no device attached: MISO read all ones\n",
                      n, static_cast<unsigned long long>(spi.words()));
+    }
+    if (config.profile) {
+      std::fprintf(stderr, "stm32f4-run: profile (share, instructions, address, function):\n%s",
+                   format_profile(profile_by_function(image, board.block_profile()), profile_rows).c_str());
     }
     for (const AccessNote& n : board.access_notes()) {
       std::fprintf(stderr, "stm32f4-run: note: %s (%llu time(s), first at 0x%08x %s 0x%08x)\n", n.text.c_str(),

@@ -13,8 +13,10 @@ DetectorBench::DetectorBench(const scenario::Scenario& sc, const world::World& w
 std::unique_ptr<rig::board::BoardEndpoint> DetectorBench::board_endpoint(const std::string& image_path,
                                                                          emulators::camera::Ov7670& sensor,
                                                                          const std::string& camera_shm,
-                                                                         rig::board::I2cTargetDevices& sccb) {
-  auto det = std::make_unique<rig::board::BoardEndpoint>(rig::board::BoardEndpointConfig{"lgmd-detector", image_path, {}});
+                                                                         rig::board::I2cTargetDevices& sccb,
+                                                                         emulators::stm32f4::MachineConfig machine) {
+  auto det = std::make_unique<rig::board::BoardEndpoint>(
+      rig::board::BoardEndpointConfig{"lgmd-detector", image_path, std::move(machine)});
   sccb.attach(sensor);
   det->attach_i2c(detector::pinout::kSccbI2c, &sccb);
   std::string error;

@@ -15,6 +15,7 @@ add_executable(emulator_stm32f4_tests
   machine_test.cpp
   nvic_test.cpp
   poll_skipper_test.cpp
+  profile_test.cpp
   rcc_test.cpp
   semihosting_test.cpp
   spi_test.cpp

@@ -13,6 +13,7 @@
 
 #include "emulators/stm32f4/elf_image.hpp"
 #include "emulators/stm32f4/machine.hpp"
+#include "emulators/stm32f4/profile.hpp"
 
 namespace {
 
@@ -224,6 +225,33 @@ TEST(Stm32f4BoardImages, LgmdDetectorCapturesFramesThroughDcmiAndDma) {
   EXPECT_GE(m.dcmi().stats().frames_captured, 40u) << "missed " << m.dcmi().stats().frames_missed;
   EXPECT_LE(m.dcmi().stats().frames_missed, 5u);
   EXPECT_GT(usart1_bytes, 0u);
+}
+
+// The profile of a whole board-smoke run names the image's own functions
+// (from its symbol table, demangled) and accounts for every emulated
+// instruction: all of them but the fast-forwarded wait loops.
+TEST(Stm32f4BoardImages, TheProfileNamesTheImagesFunctions) {
+  const std::string path = image("board-smoke.elf");
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
+  MachineConfig cfg;
+  cfg.absent = {"I2C1"};
+  cfg.profile = true;
+  Machine m(cfg);
+  const ElfImage elf = read_elf(path);
+  EXPECT_GT(elf.functions.size(), 50u);
+  m.load(elf);
+  RunState st = RunState::running;
+  for (uint64_t t_us = 1000; st == RunState::running && t_us <= 10'000'000; t_us += 1000) st = m.run_until_us(t_us);
+  ASSERT_EQ(st, RunState::exited) << m.error();
+  const auto rows = emulators::stm32f4::profile_by_function(elf, m.block_profile());
+  uint64_t sum = 0;
+  bool main_seen = false;
+  for (const auto& r : rows) {
+    sum += r.instructions;
+    main_seen = main_seen || r.name == "firmware_main(hal::Board&)";
+  }
+  EXPECT_EQ(sum, m.instructions() - m.poll_skipped_cycles());
+  EXPECT_TRUE(main_seen) << emulators::stm32f4::format_profile(rows, 10);
 }
 
 TEST(Stm32f4BoardImages, BoardFaultEndsInTheFaultHandler) {

@@ -9,7 +9,7 @@ namespace tools::openloop {
 std::string openloop_usage() {
   return "usage: lgmd-openloop VIDEO --csv OUT.csv [--size WxH] [--params FILE] [--plot OUT.png]\n"
          "                     [--loop N] [--firmware host|board|PATH] [--board-image ELF]\n"
-         "                     [--stop-after-frames N] [--no-camera]\n"
+         "                     [--stop-after-frames N] [--no-camera] [--profile N]\n"
          "Runs the detector firmware (lgmd-detector) as a process in lockstep simulated time,\n"
          "its OV7670 emulated and fed from VIDEO, decodes its USART1 results and writes them\n"
          "as lgmd-replay's CSV (and plot). --loop N plays the video N times.\n"
@@ -18,7 +18,9 @@ std::string openloop_usage() {
          "unless the firmware acknowledges exactly that set. Without it: the compiled-in flight set.\n"
          "--firmware host (default): the lgmd-detector host build beside lgmd-openloop; PATH: another\n"
          "host build; board: the detector's board image in the STM32F407 emulator, --board-image ELF\n"
-         "(default build-arm/bin/lgmd-detector.elf, as scripts/board-size.sh builds it).\n";
+         "(default build-arm/bin/lgmd-detector.elf, as scripts/board-size.sh builds it).\n"
+         "--profile N (board): at the end, the image's N functions that executed the most\n"
+         "instructions, with their share.\n";
 }
 
 namespace {
@@ -84,6 +86,12 @@ bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& 
         error = "--stop-after-frames " + v + ": expected a count >= 1";
         return false;
       }
+    } else if (a == "--profile") {
+      if (!value(v)) return false;
+      if (!parse_u32(v, out.profile_rows) || out.profile_rows == 0 || out.profile_rows > 10000) {
+        error = "--profile " + v + ": expected a number of functions, 1..10000";
+        return false;
+      }
     } else if (a == "--no-camera") {
       out.no_camera = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -95,6 +103,10 @@ bool parse_openloop_options(int argc, const char* const* argv, OpenloopOptions& 
       error = "unexpected argument '" + a + "' (VIDEO is already '" + out.video + "')";
       return false;
     }
+  }
+  if (out.profile_rows > 0 && out.firmware_kind != OpenloopOptions::FirmwareKind::board) {
+    error = "--profile needs --firmware board (it counts the emulated image's instructions)";
+    return false;
   }
   if (board_image_given && out.firmware_kind != OpenloopOptions::FirmwareKind::board) {
     error = "--board-image " + out.board_image + " needs --firmware board";

@@ -12,6 +12,7 @@
 #include "detector/ov7670_setup.hpp"
 #include "emulators/camera/ov7670.hpp"
 #include "emulators/camera/stimulus_injector.hpp"
+#include "emulators/stm32f4/profile.hpp"
 #include "lgmd/params.hpp"
 #include "lgmd/yaml/params_yaml.hpp"
 #include "tools/openloop/replay_frame_source.hpp"
@@ -161,7 +162,9 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
     const auto sha = rig::board::sha256_hex_of_file(o.board_image, error);
     if (!sha) return fail("--board-image: " + error + " (scripts/board-size.sh builds the images)");
     try {
-      auto b = rig::trial::DetectorBench::board_endpoint(o.board_image, sensor, port->shm_name(), sccb);
+      emulators::stm32f4::MachineConfig machine;
+      machine.profile = o.profile_rows > 0;
+      auto b = rig::trial::DetectorBench::board_endpoint(o.board_image, sensor, port->shm_name(), sccb, machine);
       board = b.get();
       fw = std::move(b);
     } catch (const std::exception& e) {
@@ -257,6 +260,10 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
                     m.yuv_order == cam::YuvOrder::yuyv;
   }
   if (board != nullptr) s.compute_cycles = rig::trial::read_compute_cycles(*board);
+  std::string profile;
+  if (board != nullptr && o.profile_rows > 0)
+    profile = emulators::stm32f4::format_profile(
+        emulators::stm32f4::profile_by_function(board->image(), board->machine().block_profile()), o.profile_rows);
   s.firmware_cpu_s = fw->cpu_s();
   rig::endpoint::QuantumResult last = fw->shutdown();
   if (last.outcome != rig::endpoint::Outcome::exited || last.exit_status != 0) {
@@ -310,6 +317,7 @@ int run_openloop(const OpenloopOptions& o, std::ostream& out, std::ostream& err,
           << "; one emulated cycle per instruction: a lower bound); emulator CPU " << s.firmware_cpu_s << " s\n";
     else
       out << "  C-LGMD cycles per frame not read: " << c.why_not << "\n";
+    if (!profile.empty()) out << "  profile of the image (share, instructions, address, function):\n" << profile;
   }
   return 0;
 }

@@ -14,11 +14,21 @@ struct LoadSegment {
   std::vector<uint8_t> bytes;  // the p_filesz bytes from the file
 };
 
+// A function symbol (STT_FUNC) of .symtab: its name as the file has it
+// (mangled), its first instruction's address (the Thumb bit cleared) and
+// its size in bytes.
+struct FunctionSymbol {
+  std::string name;
+  uint32_t address = 0;
+  uint32_t size = 0;
+};
+
 struct ElfImage {
   std::string path;
   uint32_t entry = 0;
   std::vector<LoadSegment> segments;
   std::map<std::string, uint32_t> symbols;  // from .symtab, when the file has one
+  std::vector<FunctionSymbol> functions;    // likewise, by address
 };
 
 // Throws std::runtime_error naming the file and what is wrong with it.

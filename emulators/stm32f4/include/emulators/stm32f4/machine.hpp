@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "emulators/stm32f4/poll_skipper.hpp"
@@ -53,6 +54,10 @@ struct MachineConfig {
   // have had, and the skipped cycles count as executed (one per
   // instruction). Off: every iteration is emulated.
   bool skip_polls = true;
+  // Count the instructions each translated block executes (block_profile(),
+  // profile.hpp attributes them to the image's functions); a hash-map
+  // update per block, so off unless asked for.
+  bool profile = false;
 };
 
 // A note a model left on an access it served (see Peripheral): counted per
@@ -91,6 +96,9 @@ class Machine {
 
   uint64_t now_ps() const { return clock_.now_ps(); }
   uint64_t instructions() const { return instructions_; }
+  // MachineConfig::profile: instructions executed per block start address
+  // (emulated ones only: fast-forwarded wait loops are in poll_skipped_cycles()).
+  const std::unordered_map<uint32_t, uint64_t>& block_profile() const;
   uint64_t cycles() const { return clock_.cycles(); }
   uint64_t sleep_cycles() const { return sleep_cycles_; }
   // Of cycles() and instructions(): those fast-forwarded in wait loops.

@@ -42,11 +42,13 @@ class DetectorBench {
     return board_endpoint(image_path, io_.sensor(), io_.shm_name(), board_i2c_);
   }
   // The same wiring on any OV7670 and camera shm (lgmd-openloop's): `sccb`
-  // carries the sensor to the image's I2C2 and must outlive the endpoint.
+  // carries the sensor to the image's I2C2 and must outlive the endpoint;
+  // `machine` configures the emulator (lgmd-openloop --profile).
   static std::unique_ptr<rig::board::BoardEndpoint> board_endpoint(const std::string& image_path,
                                                                    emulators::camera::Ov7670& sensor,
                                                                    const std::string& camera_shm,
-                                                                   rig::board::I2cTargetDevices& sccb);
+                                                                   rig::board::I2cTargetDevices& sccb,
+                                                                   emulators::stm32f4::MachineConfig machine = {});
   static constexpr uint32_t kReadoutLines = 480;
   static constexpr uint32_t kFrameLines = 510;
   const rig::board::I2cTargetDevices& board_sccb() const { return board_i2c_; }

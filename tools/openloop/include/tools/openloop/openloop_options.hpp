@@ -24,6 +24,9 @@ struct OpenloopOptions {
   FirmwareKind firmware_kind = FirmwareKind::host;
   std::string firmware;
   std::string board_image = "build-arm/bin/lgmd-detector.elf";
+  // Board only: print the image's N functions that executed the most
+  // instructions (emulators/stm32f4/profile.hpp); 0: no profile.
+  uint32_t profile_rows = 0;
   // Fault knobs for trials: the camera stops streaming after N frames (0 =
   // never); the camera does not answer SCCB at all.
   uint32_t stop_after_frames = 0;
