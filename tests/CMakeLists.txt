@@ -8,6 +8,7 @@
 #   socketcan  need vcan0 (run inside User-Mode Linux when the kernel has none)
 #   board    need the board images (RIG_BOARD_IMAGES_DIR, or the environment
 #            variable of that name at run time); whole_flight: the long ones
+#   seed_sweep  the same trials over many seeds (not run under the sanitizers)
 set(RIG_BOARD_IMAGES_DIR "${CMAKE_SOURCE_DIR}/build-arm/bin"
     CACHE PATH "Folder with the board images (scripts/board-size.sh builds them)")
 file(GLOB _test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *)

@@ -7,6 +7,10 @@
 #               public stimuli, and the board images in the STM32F407
 #               emulator (built by 50-board); uninstrumented only: the
 #               SocketCAN tests, which need User-Mode Linux (30-socketcan),
+#               the two seed sweeps (label seed_sweep: trial.hovering_sweep
+#               and trial.arena_margin fly the same scenarios over 10 and 2
+#               seeds, 52 trials and about 7 minutes under ASan; every code
+#               path they take runs under ASan in the single trials),
 #               and the two board trials labelled whole_flight
 #               (trial.board_hil_hover, trial.board_radio: 50-board), which
 #               fly whole flights at a quarter speed under ASan (530 s of
@@ -56,8 +60,8 @@ if [ -z "$only" ] || [ "$only" = asan ]; then
   # this project's memory, and no camera is wanted: the backend is left out.
   export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
   t1=$SECONDS
-  # The README's test selection, then the stimuli and the board images.
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board' || status=1
+  # The README's test selection but the seed sweeps, then the stimuli and the board images.
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'stimuli|socketcan|board|seed_sweep' || status=1
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -L stimuli -LE board || status=1
   board_images=${RIG_BOARD_BUILD_DIR:-build-arm}/bin
   if [ -d "$board_images" ]; then

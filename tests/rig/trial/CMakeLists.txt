@@ -72,7 +72,9 @@ add_test(NAME trial.arena_margin
                  ${CMAKE_CURRENT_BINARY_DIR}/arena_margin 0.15 2
                  arena-static-left arena-static-right arena-static-above arena-static-below
                  arena-intruder-headon arena-intruder-side)
-set_tests_properties(trial.arena_margin PROPERTIES LABELS trial TIMEOUT 900)
+# Label seed_sweep: the same trials over many seeds, left out under the
+# sanitizers (.ci/steps/60-sanitizers.sh), where single trials run the code.
+set_tests_properties(trial.arena_margin PROPERTIES LABELS "trial;seed_sweep" TIMEOUT 900)
 
 # The paper's hovering test: an object pushed toward the hovering vehicle from
 # each of four directions, 10 seeds each. Every trial must pass (escapes away
@@ -83,7 +85,7 @@ add_test(NAME trial.hovering_sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/margin_sweep.sh $<TARGET_FILE:lgmd-rig>
                  ${CMAKE_CURRENT_BINARY_DIR}/hovering_sweep 0.15 10
                  hover-push-left hover-push-right hover-push-up hover-push-down)
-set_tests_properties(trial.hovering_sweep PROPERTIES LABELS trial TIMEOUT 1200)
+set_tests_properties(trial.hovering_sweep PROPERTIES LABELS "trial;seed_sweep" TIMEOUT 1200)
 
 # The escape survives a bad detector link, and the FC counts what it dropped.
 add_test(NAME trial.link_faults
