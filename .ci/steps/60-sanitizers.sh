@@ -9,7 +9,7 @@
 #               SocketCAN tests, which need User-Mode Linux (30-socketcan),
 #               the two seed sweeps (label seed_sweep: trial.hovering_sweep
 #               and trial.arena_margin fly the same scenarios over 10 and 2
-#               seeds, 52 trials and about 7 minutes under ASan; every code
+#               seeds, 52 trials, natively the two longest tests; every code
 #               path they take runs under ASan in the single trials),
 #               and the two board trials labelled whole_flight
 #               (trial.board_hil_hover, trial.board_radio: 50-board), which
