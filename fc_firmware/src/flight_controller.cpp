@@ -78,7 +78,11 @@ void FlightController::init() {
     console_.send(console_uart_);
   }
   const hal::TimeUs now = clock.now_us();
-  next_tick_us_ = now;
+  // The schedule lies on multiples of kLoopPeriodUs, which are whole
+  // SysTick ticks: the board port's sleep_until_us() sleeps in WFI up to the
+  // last tick before a deadline and busy-waits the rest, so a deadline off
+  // the tick grid costs up to a tick of spinning every cycle.
+  next_tick_us_ = now - now % kLoopPeriodUs;
   last_imu_us_ = now;
   next_telemetry_us_ = now;
   initialised_ = true;
@@ -90,7 +94,8 @@ void FlightController::cycle() {
   const hal::TimeUs now = clock.now_us();
   if (now > next_tick_us_) {
     ++overruns_;
-    next_tick_us_ = now;  // restart the schedule; never a burst of catch-up cycles
+    // Restart at the next slot of the grid: never a burst of catch-up cycles.
+    next_tick_us_ = (now / kLoopPeriodUs + 1) * kLoopPeriodUs;
   }
   clock.sleep_until_us(next_tick_us_);
   step();
