@@ -63,6 +63,8 @@ const ParamInfo kParamTable[] = {
     FC_PARAM(escape_alt_kp, "1/s", 0.0f, 20.0f),
     FC_PARAM(escape_climb_accel_max_mps2, "m/s^2", 0.5f, 15.0f),
     FC_PARAM(escape_climb_rate_mps, "m/s", 0.1f, 3.0f),
+    FC_PARAM(escape_brake_accel_mps2, "m/s^2", 0.5f, 15.0f),
+    FC_PARAM(escape_brake_done_mps, "m/s", 0.01f, 1.0f),
     FC_PARAM(link_timeout_ms, "ms", 50.0f, 5000.0f),
     FC_PARAM(frame_max_age_ms, "ms", 10.0f, 5000.0f),
     FC_PARAM(imu_fail_limit, "count", 1.0f, 500.0f),

@@ -95,6 +95,13 @@ struct Params {
                                           //           side-step's): vertical escapes get the least warning
                                           //           (0.25-0.35 s in the hovering test) and 1.5 m/s sideways
                                           //           braked into self-induced escapes
+  float escape_brake_accel_mps2 = 3.0f;   // [0.5, 15] after a side-step in a hover, the vehicle brakes at this rate
+                                          //           and holds where it stops: holding where the escape ended
+                                          //           (the position loop's pos_kp/vel_kp) overshot speed0's 1 m/s
+                                          //           by 0.5 m and flew back, and that ego-motion confirmed a
+                                          //           false escape (hover-push-left seed 1, board FC). 3 = the
+                                          //           cruise's accel_max_mps2 (17 deg): 0.17 m from 1 m/s
+  float escape_brake_done_mps = 0.1f;     // [0.01, 1] the brake ends (hold point taken) below this speed
   float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
   float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale
   // --- failsafe ------------------------------------------------------------

@@ -17,6 +17,24 @@ Vec3 heading_to_world(float yaw, float x, float y) {
   return {c * x - s * y, s * x + c * y, 0.0f};
 }
 
+// Moves ref (horizontal) toward target by at most accel * dt; returns the step.
+Vec3 ramp_toward(Vec3& ref, const Vec3& target, float accel_mps2, float dt) {
+  Vec3 step{target.x - ref.x, target.y - ref.y, 0.0f};
+  const float step_len = std::sqrt(step.x * step.x + step.y * step.y);
+  const float step_max = accel_mps2 * dt;
+  if (step_len > step_max) step *= step_max / step_len;
+  ref += step;
+  return step;
+}
+
+// The brake ends once the vehicle has been slower than escape_brake_done_mps
+// for kBrakeStillUs: the tilt lags, so the speed can pass zero while the
+// vehicle still leans back, and the hover's gentler loops would take over
+// that swing. If the estimate never settles (noise, a gust), the spot is
+// taken kBrakeMaxUs after the escape ended anyway.
+constexpr hal::TimeUs kBrakeStillUs = 250000;
+constexpr hal::TimeUs kBrakeMaxUs = 2000000;
+
 }  // namespace
 
 bool FlightSequencer::set_mission(const Mission& m) {
@@ -45,6 +63,12 @@ bool FlightSequencer::leg_done(const estimation::StateEstimate& est, hal::TimeUs
     return std::sqrt(dx * dx + dy * dy) < p_.waypoint_radius_m;
   }
   return leg_elapsed_s_ >= leg.duration_s;
+}
+
+bool FlightSequencer::holds_spot() const {
+  if (mission_done_) return true;
+  const LegKind kind = mission_.legs[leg_].kind;
+  return kind == LegKind::hover || kind == LegKind::hover_until;
 }
 
 Setpoint FlightSequencer::leg_setpoint() const {
@@ -181,7 +205,8 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
   }
   if (was_escaping_ && !escaping && flying) {
     escapes_from_us_ = now_us + static_cast<hal::TimeUs>(p_.escape_refractory_ms * 1000.0f);
-    // The escape is over: the leg goes on from here (see the header).
+    // The escape is over: the leg goes on from here (see the header); a
+    // hover first brakes, below, and holds where the vehicle stops.
     hold_point_.x = est.position_m.x;
     hold_point_.y = est.position_m.y;
     escaped_height_m_ = est.height_m > p_.escape_min_height_m ? est.height_m : p_.escape_min_height_m;
@@ -192,6 +217,40 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
       sp.position_m = hold_point_;
     } else {
       sp = leg_setpoint();
+    }
+    if (holds_spot()) {
+      braking_ = true;
+      brake_start_us_ = now_us;
+      brake_moving_us_ = now_us;
+    }
+  }
+  if (escaping || !flying) braking_ = false;
+  if (braking_) {
+    const float speed = std::sqrt(est.velocity_mps.x * est.velocity_mps.x + est.velocity_mps.y * est.velocity_mps.y);
+    if (speed >= p_.escape_brake_done_mps) brake_moving_us_ = now_us;
+    const bool stopped = now_us - brake_moving_us_ >= kBrakeStillUs || now_us - brake_start_us_ >= kBrakeMaxUs;
+    if (stopped) {
+      braking_ = false;
+      hold_point_.x = est.position_m.x;
+      hold_point_.y = est.position_m.y;
+      sp.position_m.x = hold_point_.x;
+      sp.position_m.y = hold_point_.y;
+    } else {
+      // Zero velocity on the escape's loops, the deceleration limited to
+      // escape_brake_accel_mps2; the height is the leg's (where the escape
+      // ended). No ramp with feed-forward as at the escape's start: when a
+      // ramp's feed-forward stops the lagging tilt carries on, and a brake
+      // ramp to zero reversed the vehicle at 0.7 m/s (the closed-loop
+      // escape test). The velocity loop's command fades as the speed does.
+      paused = true;
+      sp.horizontal = HorizontalMode::velocity;
+      sp.velocity_mps.x = 0.0f;
+      sp.velocity_mps.y = 0.0f;
+      sp.vel_kp_per_s = p_.escape_vel_kp;
+      sp.accel_max_mps2 = p_.escape_brake_accel_mps2;
+      sp.tilt_max_rad = p_.escape_tilt_max_rad;
+      sp.att_kp_per_s = p_.escape_att_kp;
+      sp.rate_max_radps = p_.escape_rate_max_radps;
     }
   }
   const bool escape_started = escaping && !was_escaping_;
@@ -216,11 +275,7 @@ SequencerOutput FlightSequencer::step(hal::TimeUs now_us, float dt, const estima
     // acceleration from the error alone made the rig's escapes oscillate).
     const math::Vec3 target = heading_to_world(yaw, escape.body_velocity_mps.x, escape.body_velocity_mps.y);
     if (escape_started) escape_ref_vel_ = {est.velocity_mps.x, est.velocity_mps.y, 0.0f};
-    math::Vec3 step{target.x - escape_ref_vel_.x, target.y - escape_ref_vel_.y, 0.0f};
-    const float step_len = std::sqrt(step.x * step.x + step.y * step.y);
-    const float step_max = p_.escape_accel_max_mps2 * dt;
-    if (step_len > step_max) step *= step_max / step_len;
-    escape_ref_vel_ += step;
+    const math::Vec3 step = ramp_toward(escape_ref_vel_, target, p_.escape_accel_max_mps2, dt);
     sp.velocity_mps = {escape_ref_vel_.x, escape_ref_vel_.y, target.z};
     sp.accel_ff_mps2 = dt > 0.0f ? (1.0f / dt) * step : math::Vec3{};
     if (escape.body_velocity_mps.z > 0.0f) {

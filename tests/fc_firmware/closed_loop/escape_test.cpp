@@ -67,9 +67,18 @@ TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenHoldsWhereItEscapedTo) {
   EXPECT_LT(worst_other, 0.12) << "moved along another axis";
   EXPECT_EQ(v.fc->commands().stats().escapes_started, 1u);
 
-  // The hover leg goes on where the escape ended: the vehicle stays on the
-  // escaped side, settles there, and keeps the other two coordinates.
-  v.run_for_s(3.0);
+  // The hover leg goes on where the escape left the vehicle: it stays on the
+  // escaped side, settles there, and keeps the other two coordinates. It
+  // brakes and holds where it stopped, so it does not fly back from the
+  // farthest point (holding the escape's end point, it flew 0.55 m back).
+  double farthest = moved, back = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    v.run_for_s(0.01);
+    const double d = c.sign * (coord(v, c.axis) - start[c.axis]);
+    farthest = std::fmax(farthest, d);
+    back = std::fmax(back, farthest - d);
+  }
+  EXPECT_LT(back, 0.1) << "flew back toward the old spot after the escape";
   EXPECT_EQ(v.fc->mode(), FlightMode::hover);
   const double settled = coord(v, c.axis);
   EXPECT_GT(c.sign * (settled - start[c.axis]), 0.30) << "went back toward the old spot";
@@ -79,8 +88,8 @@ TEST_P(ClosedLoopEscape, MovesAlongTheCommandedAxisThenHoldsWhereItEscapedTo) {
     if (a == c.axis) continue;
     EXPECT_NEAR(coord(v, a), start[a], 0.12) << "axis " << a;
   }
-  std::printf("escape %d: moved %.2f m, released after %.2f s, others within %.2f m\n",
-              static_cast<int>(c.command), moved, t_release, worst_other);
+  std::printf("escape %d: moved %.2f m, released after %.2f s, others within %.2f m, back %.3f m\n",
+              static_cast<int>(c.command), moved, t_release, worst_other, back);
 }
 
 INSTANTIATE_TEST_SUITE_P(Algorithm1, ClosedLoopEscape,

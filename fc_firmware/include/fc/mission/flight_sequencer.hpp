@@ -11,7 +11,10 @@
 // climb-rate hold / level hold. When an escape ends the leg resumes from
 // where the escape left the vehicle: a hover leg holds that spot, every leg
 // keeps that height (until the next leg or landing), a waypoint leg flies on
-// to its waypoint. Seed Algorithm 1 sets the expected speed back to 0 once
+// to its waypoint. A leg that holds a spot (hover) first brakes to zero
+// velocity at up to escape_brake_accel_mps2 and the spot is where the vehicle
+// stops, so it does not overshoot and fly back (the return flight's
+// image motion confirmed escapes of its own). Seed Algorithm 1 sets the expected speed back to 0 once
 // no collision is confirmed, i.e. the vehicle stays where it escaped to;
 // flying back to the old spot would put it back in the object's path.
 #include <cstdint>
@@ -68,6 +71,8 @@ class FlightSequencer {
   void begin_leg(const estimation::StateEstimate& est);
   bool leg_done(const estimation::StateEstimate& est, hal::TimeUs now_us) const;
   control::Setpoint leg_setpoint() const;
+  // The leg (or the mission's end) holds a spot rather than flying somewhere.
+  bool holds_spot() const;
 
   Params p_;
   Mission mission_;
@@ -82,7 +87,10 @@ class FlightSequencer {
   float height_sp_ = 0.0f;
   float escaped_height_m_ = 0.0f;  // > 0: the height an escape ended at, held by the legs
   bool was_escaping_ = false;
-  math::Vec3 escape_ref_vel_{};  // world, horizontal: the escape's velocity reference, ramped (see step())
+  math::Vec3 escape_ref_vel_{};  // world, horizontal: the escape's velocity reference, ramped
+  bool braking_ = false;         // an escape ended in a hover: stopping before the spot is taken
+  hal::TimeUs brake_start_us_ = 0;     // when the escape that is braking ended
+  hal::TimeUs brake_moving_us_ = 0;    // the last cycle the brake saw escape_brake_done_mps or more
   hal::TimeUs escapes_from_us_ = 0;  // refractory: escape demands before this are ignored
   bool ignoring_ = false;            // an escape demand is being ignored (refractory)
   uint32_t refused_seq_ = 0;         // the detector result holding the demand last refused
