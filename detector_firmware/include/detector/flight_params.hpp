@@ -12,10 +12,15 @@
 // hovering sweep lost trials too (docs/lgmd.md, "Evaluation").
 //
 // Flight rule (docs/detector.md, "Departures and limits"): rising_accelerating
-// over 4-frame windows, Kbar_f >= 1.2 Kbar_{f-4} and the rise not smaller
+// over 4-frame windows, Kbar_f >= 1.15 Kbar_{f-4} and the rise not smaller
 // than 1.2x the window before (looming accelerates, an object sliding into
 // view does not), with an onset floor of 0.1 per cell (a rise out of nothing
-// is an edge appearing, not looming), rise_smoothing 0.3 and T_s 30.
+// is an edge appearing, not looming), rise_smoothing 0.3 and T_s 30. The
+// ratio was 1.2: cruising at 0.5 m/s toward arena-static-right's box, the
+// vehicle's own motion keeps a large K that the box's growth has to lift by
+// 20 % in 4 frames, and 7 of 10 seeds confirmed only 0.37 s before the
+// closest approach (0.077 m kept, seed 7); at 1.15 those seeds confirm
+// about 2 s earlier (docs/scenarios.md, "Margins").
 // Measured on recorded flights (scripts/lgmd-lead-time.sh; the figures are in
 // docs/detector.md): collisions confirmed before contact in the hovering test
 // and the arena flights, no confirmation on dr, lr, dth or grating, da/la at
@@ -38,7 +43,7 @@ constexpr lgmd::Params flight_model_params() {
   p.rise_smoothing = 0.3f;
   p.selectivity = lgmd::Selectivity::rising_accelerating;
   p.rise_window = 4;
-  p.rise_ratio = 1.2f;
+  p.rise_ratio = 1.15f;
   p.accel_ratio = 1.2f;
   p.rise_floor = 0.1f;
   p.escape_policy = lgmd::EscapePolicy::algorithm1_ties_away;
