@@ -100,7 +100,8 @@ struct Params {
                                           //           (the position loop's pos_kp/vel_kp) overshot speed0's 1 m/s
                                           //           by 0.5 m and flew back, and that ego-motion confirmed a
                                           //           false escape (hover-push-left seed 1, board FC). 3 = the
-                                          //           cruise's accel_max_mps2 (17 deg): 0.17 m from 1 m/s
+                                          //           cruise's accel_max_mps2 (17 deg); from 1 m/s it stops
+                                          //           0.26 m on (closed-loop test; 0.17 m at a constant 3)
   float escape_brake_done_mps = 0.1f;     // [0.01, 1] the brake ends (hold point taken) below this speed
   float link_timeout_ms = 500.0f;         // [50, 5000] detector silent longer -> failsafe hover
   float frame_max_age_ms = 200.0f;        // [10, 5000] older frames (detector time) are stale
