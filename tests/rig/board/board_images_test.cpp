@@ -89,6 +89,26 @@ FcRun run_fc(uint64_t until_us, uint64_t type_at_us, bool skip_polls = true, boo
   return r;
 }
 
+// Two runs that must not differ in anything the image did: console bytes
+// and their times, ESC pulses, I2C transactions, instructions and cycles.
+void expect_same_run(const FcRun& a, const FcRun& b) {
+  EXPECT_EQ(a.console, b.console);
+  ASSERT_EQ(a.console_runs.size(), b.console_runs.size());
+  for (size_t i = 0; i < a.console_runs.size(); ++i) {
+    EXPECT_EQ(a.console_runs[i].first_us, b.console_runs[i].first_us) << "run " << i;
+    EXPECT_EQ(a.console_runs[i].count, b.console_runs[i].count) << "run " << i;
+  }
+  ASSERT_EQ(a.pwm.size(), b.pwm.size());
+  for (size_t i = 0; i < a.pwm.size(); ++i) {
+    EXPECT_EQ(a.pwm[i].pulse_us, b.pwm[i].pulse_us) << i;
+    EXPECT_EQ(a.pwm[i].time_us, b.pwm[i].time_us) << i;
+  }
+  EXPECT_EQ(a.i2c_transactions, b.i2c_transactions);
+  EXPECT_EQ(a.instructions, b.instructions);
+  EXPECT_EQ(a.cycles, b.cycles);
+  EXPECT_EQ(a.sleep_cycles, b.sleep_cycles);
+}
+
 TEST(BoardEndpointImages, FcBootsWithTheRigsSensorsAndDrivesItsEscs) {
   const std::string path = image("fc-firmware.elf");
   ASSERT_TRUE(std::filesystem::exists(path)) << path << ": no such file (run scripts/board-size.sh, or set RIG_BOARD_IMAGES_DIR)";
@@ -142,21 +162,7 @@ TEST(BoardEndpointImages, FastForwardedWaitLoopsChangeNothingTheFcDoes) {
   ASSERT_TRUE(fast.failure.empty() && slow.failure.empty()) << fast.failure << slow.failure;
   EXPECT_GT(fast.poll_skipped_cycles, fast.cycles / 20) << "the I2C waits were not fast-forwarded";
   EXPECT_EQ(slow.poll_skipped_cycles, 0u);
-  EXPECT_EQ(fast.console, slow.console);
-  ASSERT_EQ(fast.console_runs.size(), slow.console_runs.size());
-  for (size_t i = 0; i < fast.console_runs.size(); ++i) {
-    EXPECT_EQ(fast.console_runs[i].first_us, slow.console_runs[i].first_us) << "run " << i;
-    EXPECT_EQ(fast.console_runs[i].count, slow.console_runs[i].count) << "run " << i;
-  }
-  ASSERT_EQ(fast.pwm.size(), slow.pwm.size());
-  for (size_t i = 0; i < fast.pwm.size(); ++i) {
-    EXPECT_EQ(fast.pwm[i].pulse_us, slow.pwm[i].pulse_us) << i;
-    EXPECT_EQ(fast.pwm[i].time_us, slow.pwm[i].time_us) << i;
-  }
-  EXPECT_EQ(fast.i2c_transactions, slow.i2c_transactions);
-  EXPECT_EQ(fast.instructions, slow.instructions);
-  EXPECT_EQ(fast.cycles, slow.cycles);
-  EXPECT_EQ(fast.sleep_cycles, slow.sleep_cycles);
+  expect_same_run(fast, slow);
 }
 
 // A quantum run in the endpoint's own thread (own_thread) is the same
@@ -169,20 +175,7 @@ TEST(BoardEndpointImages, AQuantumInItsOwnThreadIsTheSameQuantum) {
   const FcRun inline_run = run_fc(300'000, 200'000, true, false);
   ASSERT_TRUE(threaded.failure.empty() && inline_run.failure.empty()) << threaded.failure << inline_run.failure;
   EXPECT_NE(threaded.console.find("ok arm"), std::string::npos) << threaded.console;
-  EXPECT_EQ(threaded.console, inline_run.console);
-  ASSERT_EQ(threaded.console_runs.size(), inline_run.console_runs.size());
-  for (size_t i = 0; i < threaded.console_runs.size(); ++i) {
-    EXPECT_EQ(threaded.console_runs[i].first_us, inline_run.console_runs[i].first_us) << "run " << i;
-    EXPECT_EQ(threaded.console_runs[i].count, inline_run.console_runs[i].count) << "run " << i;
-  }
-  ASSERT_EQ(threaded.pwm.size(), inline_run.pwm.size());
-  for (size_t i = 0; i < threaded.pwm.size(); ++i) {
-    EXPECT_EQ(threaded.pwm[i].pulse_us, inline_run.pwm[i].pulse_us) << i;
-    EXPECT_EQ(threaded.pwm[i].time_us, inline_run.pwm[i].time_us) << i;
-  }
-  EXPECT_EQ(threaded.i2c_transactions, inline_run.i2c_transactions);
-  EXPECT_EQ(threaded.instructions, inline_run.instructions);
-  EXPECT_EQ(threaded.cycles, inline_run.cycles);
+  expect_same_run(threaded, inline_run);
 }
 
 // A quantum that fails in the endpoint's own thread (the fault image ends
