@@ -229,11 +229,11 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   uint64_t frames_unreceived_ = 0;
   uint32_t system_resets_ = 0;
   bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);
+  bool running_ = false;                    // a quantum is in the worker
+  bool worker_ok_ = true;                   // written by the worker's job
+  endpoint::QuantumResult worker_failure_;  // likewise
   // Last, so that it is destroyed first: its thread may be using the rest.
   std::unique_ptr<QuantumWorker> worker_;  // own_thread
-  bool running_ = false;                   // a quantum is in the worker
-  bool worker_ok_ = true;                  // written by the worker's job
-  endpoint::QuantumResult worker_failure_;  // likewise
 };
 
 }  // namespace rig::board
