@@ -2,6 +2,8 @@
 # The SocketCAN tests (CTest label "socketcan"): directly when this kernel
 # has vcan, otherwise inside User-Mode Linux (scripts/in-uml.sh). Never
 # skipped: no vcan and no UML, or no socketcan tests registered, fails.
+# trial.fc_board_standin_image flies fc-firmware-hil.elf, so the board
+# images are built first (scripts/board-size.sh; 50-board finds them built).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${RIG_BUILD_DIR:-build}
@@ -21,6 +23,9 @@ kernel_has_vcan() {
   modprobe vcan >/dev/null 2>&1 || true
   ip link add dev vcan0 type vcan >/dev/null 2>&1 && ip link set up vcan0
 }
+
+echo "30-socketcan: building the board images (scripts/board-size.sh)"
+scripts/board-size.sh > "$build/board-size.log" 2>&1 || { cat "$build/board-size.log" >&2; exit 1; }
 
 start=$(date +%s)
 if kernel_has_vcan; then
