@@ -53,7 +53,7 @@ BoardEndpoint::BoardEndpoint(BoardEndpointConfig config, emulators::stm32f4::Elf
 }
 
 void BoardEndpoint::require_idle(const char* what) const {
-  if (running_) throw std::logic_error(config_.name + ": " + what + " while its quantum runs in its own thread");
+  if (running()) throw std::logic_error(config_.name + ": " + what + " while its quantum runs in its own thread");
 }
 
 void BoardEndpoint::power_up() {
@@ -308,29 +308,27 @@ bool BoardEndpoint::begin_quantum(endpoint::TimeUs end_us, endpoint::QuantumResu
   require_idle("a quantum was granted");
   if (!worker_) return run_quantum(end_us, failure);
   worker_ok_ = true;
-  running_ = true;
   worker_->post([this, end_us] { worker_ok_ = run_quantum(end_us, worker_failure_); });
   return true;
 }
 
 void BoardEndpoint::collect_worker() {
-  running_ = false;
   worker_->collect();  // rethrows what the quantum threw, as the synchronous endpoint would
   if (!worker_ok_) result_ = std::move(worker_failure_);
 }
 
 void BoardEndpoint::poll_fds(std::vector<pollfd>& out) const {
-  if (running_) out.push_back(pollfd{worker_->fd(), POLLIN, 0});
+  if (running()) out.push_back(pollfd{worker_->fd(), POLLIN, 0});
 }
 
 void BoardEndpoint::service(const pollfd*) {
-  if (running_ && worker_->finished()) collect_worker();
+  if (running() && worker_->finished()) collect_worker();
 }
 
 void BoardEndpoint::on_deadline() {
   // The wall bound is the other endpoints' (reply_timeout_ms() is 0 here):
   // an emulated quantum always ends, so it is waited for.
-  if (running_) collect_worker();
+  if (running()) collect_worker();
 }
 
 bool BoardEndpoint::run_quantum(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) {
@@ -414,7 +412,7 @@ bool BoardEndpoint::collect_ahead(endpoint::TimeUs end_us, endpoint::QuantumResu
 endpoint::QuantumResult BoardEndpoint::take_result() { return std::move(result_); }
 
 endpoint::QuantumResult BoardEndpoint::shutdown() {
-  if (running_) collect_worker();
+  if (running()) collect_worker();
   endpoint::QuantumResult r;
   r.outcome = endpoint::Outcome::exited;
   r.exit_status = machine_->state() == RunState::exited ? machine_->exit_status() : 0;

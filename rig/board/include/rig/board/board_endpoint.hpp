@@ -145,10 +145,10 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   bool grant_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
   bool granted_ahead() const override { return false; }
   bool collect_ahead(endpoint::TimeUs end_us, endpoint::QuantumResult& failure) override;
-  bool waiting() const override { return running_; }
+  bool waiting() const override { return running(); }
   void poll_fds(std::vector<pollfd>& out) const override;
   void service(const pollfd* fds) override;
-  bool ring_ready() const override { return running_ && worker_->finished(); }
+  bool ring_ready() const override { return running() && worker_->finished(); }
   bool ringed() const override { return worker_ != nullptr; }
   void arm_rings(bool) override {}
   void on_deadline() override;
@@ -196,6 +196,8 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   // Ends the worker's turn: its failure, if any, becomes the result.
   void collect_worker();
   void require_idle(const char* what) const;
+  // A quantum is in the worker (posted, not collected yet).
+  bool running() const { return worker_ != nullptr && worker_->busy(); }
   void power_up();
   void power_down();
   bool run_to(uint64_t t_ps, endpoint::QuantumResult& failure);
@@ -229,7 +231,6 @@ class BoardEndpoint final : public endpoint::FirmwareEndpoint {
   uint64_t frames_unreceived_ = 0;
   uint32_t system_resets_ = 0;
   bool feed_frame(DcmiCameraFeed::Frame frame, endpoint::QuantumResult& failure);
-  bool running_ = false;                    // a quantum is in the worker
   bool worker_ok_ = true;                   // written by the worker's job
   endpoint::QuantumResult worker_failure_;  // likewise
   // Last, so that it is destroyed first: its thread may be using the rest.
